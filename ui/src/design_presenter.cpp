@@ -159,6 +159,21 @@ void DesignPresenter::setName(const QString& name) {
     undo_.push(new SetNameCommand(this, design_.name, after, editSession_));
 }
 
+void DesignPresenter::setDesign(core::Design design, const QString& undoText) {
+    if (editedDirection(design).empty()) return;  // nothing the window could edit
+    ++editSession_;
+    undo_.push(new SetDesignCommand(this, design_, std::move(design), undoText));
+    ++editSession_;
+}
+
+void DesignPresenter::applyDesign(const core::Design& design) {
+    design_ = design;
+    const auto it = design_.directions.find(direction_);
+    if (it == design_.directions.end() || it->second.type != core::BushingType::Rubber)
+        direction_ = editedDirection(design_);
+    changed();
+}
+
 void DesignPresenter::applyValue(const std::string& key, double value) {
     setInputValue(editableRubber(), key, value);
     changed();

@@ -61,4 +61,17 @@ bool SetNameCommand::mergeWith(const QUndoCommand* other) {
     return true;
 }
 
+SetDesignCommand::SetDesignCommand(DesignPresenter* p, core::Design before, core::Design after,
+                                   const QString& text)
+    : presenter_(p), before_(std::move(before)), after_(std::move(after)) {
+    setText(text);
+}
+
+void SetDesignCommand::redo() {
+    presenter_->applyDesign(after_);
+}
+void SetDesignCommand::undo() {
+    presenter_->applyDesign(before_);
+}
+
 }  // namespace bushing::ui

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bushing/core/calibration.hpp"
+#include "bushing/core/design.hpp"
 
 namespace bushing::ui {
 
@@ -53,6 +54,20 @@ class SetNameCommand : public QUndoCommand {
     std::string before_;
     std::string after_;
     int session_;
+};
+
+// Replaces the whole design (a fit applied, measured-data references changed): one undo
+// step whatever it changed.
+class SetDesignCommand : public QUndoCommand {
+  public:
+    SetDesignCommand(DesignPresenter* p, core::Design before, core::Design after, const QString& text);
+    void redo() override;
+    void undo() override;
+
+  private:
+    DesignPresenter* presenter_;
+    core::Design before_;
+    core::Design after_;
 };
 
 }  // namespace bushing::ui

@@ -65,6 +65,10 @@ class DesignPresenter : public QObject {
     void finishEdit();
     void setRoutine(bushing::core::Routine routine);
     void setName(const QString& name);
+    // Replaces the whole design in one undo step named `undoText` (a fit applied, the
+    // measured-data references changed). The edited direction stays if `design` still
+    // has it as an editable direction.
+    void setDesign(bushing::core::Design design, const QString& undoText);
 
   signals:
     void designChanged();    // any input, the routine or the name changed
@@ -76,11 +80,13 @@ class DesignPresenter : public QObject {
     friend class SetInputCommand;
     friend class SetRoutineCommand;
     friend class SetNameCommand;
+    friend class SetDesignCommand;
 
     core::RubberDesign& editableRubber();
     void applyValue(const std::string& key, double value);
     void applyRoutine(core::Routine routine);
     void applyName(const std::string& name);
+    void applyDesign(const core::Design& design);
     void replaceDesign(core::Design design, const QString& path);
     void changed();
     void onEvaluated(std::shared_ptr<const Evaluation> result);
