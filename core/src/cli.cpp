@@ -41,7 +41,9 @@ const char* kUsage =
     "              (--routine here is the Adams routine name, default Fiesub)\n"
     "  compare DESIGN MEASURED.csv... [--json] [--out FILE]   deviation table, model vs measurement\n"
     "  fit MEASURED.csv... [--design START.json] [--free KEY[=LO:HI],...] [--routine R]\n"
-    "              [--objective stiffness|force] [--out DESIGN.json]\n"
+    "              [--objective stiffness|force|kv] [--amplitude MM] [--out DESIGN.json]\n"
+    "              (kv: fractional Kelvin-Voigt law by eq 4.9 with friction, applied as routine\n"
+    "              fractional-kv; the stiffness points at one amplitude, --amplitude picks it)\n"
     "  compare-routines DESIGN [--json]   K_dyn and loss angle of every routine on the thesis grid\n"
     "  synthesize DESIGN --kind loops|triangle|table --out FILE [--noise F] [--seed N]\n"
     "              (SYNTHETIC example data from the model plus noise)\n"
@@ -487,6 +489,54 @@ struct StderrProgress : ProgressSink {
     bool cancelRequested() override { return false; }
 };
 
+// fit --objective kv: eq 4.9 with the friction element's rate-independent loss, applied
+// as a fractional-kv direction (fit.hpp applyKelvinVoigtFit).
+int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName, const std::string& direction,
+                   const RubberDesign& start, std::ostream& out) {
+    if (a.opt("free")) throw UsageError("--free does not apply to --objective kv (it fits K, K'', b and alpha)");
+    const auto data = importAll(a.positional);
+    describeImports(data, out);
+    std::vector<StiffnessPoint> all = stiffnessPoints(data), points;
+    if (auto am = a.opt("amplitude")) {
+        const double x0 = a.number("amplitude", std::nullopt);
+        for (const StiffnessPoint& p : all)
+            if (std::abs(p.amplitudeMm - x0) <= 0.05 * x0) points.push_back(p);
+        if (points.empty()) throw UsageError("--amplitude: no stiffness point within 5 % of " + *am + " mm");
+    } else {
+        points = all;
+    }
+    const KelvinVoigtFit fit = fitFractionalKelvinVoigt(points, KelvinVoigtForm::WithFriction);
+    out << "start design: " << designName << ", direction " << direction << "\n";
+    out << "fractional Kelvin-Voigt fit (eq 4.9, K complex) to " << fit.points << " points at " << formatNumber(fit.amplitudeMm)
+        << " mm:\n  K' = " << formatNumber(fit.kNPerMm) << " N/mm, K'' = " << formatNumber(fit.lossNPerMm)
+        << " N/mm, b = " << formatNumber(fit.bNPerMm) << " N*s^alpha/mm, alpha = " << formatNumber(fit.alpha)
+        << ", residual " << formatNumber(fit.residual) << "\n";
+    std::string note;
+    const RubberDesign fitted = applyKelvinVoigtFit(start, fit, &note);
+    if (!note.empty()) out << "note: " << note << "\n";
+    const std::vector<MeasuredData> used{[&] {
+        MeasuredData m;
+        m.source = "points";
+        m.kind = MeasuredData::Kind::Table;
+        m.table = points;
+        return m;
+    }()};
+    out << "\nbefore (" << routineName(start.routine) << "):\n" << formatDeviationTable(compareWithMeasured(start, used));
+    out << "\nafter (fractional-kv):\n" << formatDeviationTable(compareWithMeasured(fitted, used));
+    const CalibrationInputs& c = fitted.calibration;
+    out << "\ncalibration points of the fitted law: x0 " << formatNumber(c.amplitudeMm) << " mm, K_qs "
+        << formatNumber(c.kQsNPerMm) << " N/mm, phi_qs " << formatNumber(c.phaseQsDeg) << " deg at "
+        << formatNumber(c.qsFrequencyHz) << " Hz, K_dyn " << formatNumber(c.kDynNPerMm) << " N/mm, phi_dyn "
+        << formatNumber(c.phaseDynDeg) << " deg at " << formatNumber(c.frequencyHz) << " Hz\n";
+    if (auto o = a.opt("out")) {
+        design.directions[direction] = fitted;
+        design.name = design.name + " (fractional-kv fit)";
+        saveDesign(design, *o);
+        out << "wrote " << *o << "\n";
+    }
+    return 0;
+}
+
 int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     if (a.positional.empty()) throw UsageError("expected at least one MEASURED.csv");
     Design design = defaultDesign();
@@ -506,7 +556,8 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     }
     if (auto f = a.opt("free")) prob.free = parseFree(*f);
     const std::string objective = a.opt("objective").value_or("stiffness");
-    if (objective != "stiffness" && objective != "force") throw UsageError("--objective: expected stiffness or force");
+    if (objective == "kv") return fitKelvinVoigt(a, design, designName, direction, prob.start, out);
+    if (objective != "stiffness" && objective != "force") throw UsageError("--objective: expected stiffness, force or kv");
     prob.objective = objective == "force" ? FitObjective::LoopForce : FitObjective::ComplexStiffness;
     const auto data = importAll(a.positional);
     describeImports(data, out);
@@ -628,7 +679,7 @@ int runCli(const std::vector<std::string>& argv, std::ostream& out, std::ostream
         if (cmd == "export")
             return cmdExport(parseArgs(argv, {"format", "out", "field-id", "i-marker", "j-marker", "library", "routine", "units", "direction"}, {}), out);
         if (cmd == "compare") return cmdCompare(parseArgs(argv, with({"out"}), {"json"}), out);
-        if (cmd == "fit") return cmdFit(parseArgs(argv, {"design", "free", "routine", "out", "objective", "direction"}, {}), out, err);
+        if (cmd == "fit") return cmdFit(parseArgs(argv, {"design", "free", "routine", "out", "objective", "direction", "amplitude"}, {}), out, err);
         if (cmd == "compare-routines") return cmdCompareRoutines(parseArgs(argv, {"direction"}, {"json"}), out);
         if (cmd == "synthesize") return cmdSynthesize(parseArgs(argv, with({"kind", "out", "noise", "seed"}), {}), out);
         if (cmd == "simulate") return cmdSimulate(parseArgs(argv, with({"input", "out"}), {}), out);

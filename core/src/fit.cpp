@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Dense>
+#include <complex>
 #include <nlopt.hpp>
+
+#include "bushing/core/elastic.hpp"
 
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
@@ -193,53 +197,138 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     return res;
 }
 
-KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& points) {
-    if (points.size() < 2) throw InputError("", 0, 0, "", "the fractional Kelvin-Voigt fit needs at least two stiffness points");
-    // For fixed alpha the model is linear in (K, b): weighted linear least squares, then a
-    // 1-D search over alpha (eq 4.9, relative weights).
-    auto solve = [&](double alpha, double& k, double& b) {
-        double a11 = 0, a12 = 0, a22 = 0, r1 = 0, r2 = 0;
+KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& points, KelvinVoigtForm form) {
+    const bool withLoss = form == KelvinVoigtForm::WithFriction;
+    const std::size_t minPoints = withLoss ? 3 : 2;
+    if (points.size() < minPoints)
+        throw InputError("", 0, 0, "", "the fractional Kelvin-Voigt fit needs at least " + std::to_string(minPoints) +
+                                           " stiffness points (frequencies), got " + std::to_string(points.size()));
+    for (const StiffnessPoint& p : points) {
+        if (!(p.frequencyHz > 0.0) || !(p.kDynNPerMm > 0.0) || !std::isfinite(p.lossAngleDeg))
+            throw InputError("", p.line, 0, "", "the fractional Kelvin-Voigt fit needs positive frequencies and stiffnesses");
+        if (std::abs(p.amplitudeMm - points.front().amplitudeMm) > 0.05 * std::max(1e-9, points.front().amplitudeMm))
+            throw InputError("", p.line, 0, "",
+                             "the fractional Kelvin-Voigt fit takes points at one amplitude; this point is at " +
+                                 std::to_string(p.amplitudeMm) + " mm, the first at " + std::to_string(points.front().amplitudeMm) +
+                                 " mm (select one amplitude)");
+    }
+    // For fixed alpha the model is linear in (K', K'', b): weighted linear least squares
+    // in the real and imaginary parts, then a 1-D search over alpha (eq 4.9, relative
+    // weights). K'' < 0 (a loss no friction element gives) falls back to K'' = 0.
+    struct Trial {
+        double k = 0, loss = 0, b = 0, e = HUGE_VAL;
+    };
+    auto solve = [&](double alpha, bool loss) {
+        Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d r = Eigen::Vector3d::Zero();
         for (const auto& p : points) {
             const std::complex<double> km = std::polar(p.kDynNPerMm, degToRad(p.lossAngleDeg));
             const double w2 = 1.0 / std::norm(km);
             const std::complex<double> g = std::pow(hzToRadPerS(p.frequencyHz), alpha) * std::polar(1.0, alpha * kPi / 2);
-            a11 += w2;
-            a12 += w2 * g.real();
-            a22 += w2 * std::norm(g);
-            r1 += w2 * km.real();
-            r2 += w2 * (g.real() * km.real() + g.imag() * km.imag());
+            const Eigen::Vector3d re(1.0, 0.0, g.real()), im(0.0, loss ? 1.0 : 0.0, g.imag());
+            a += w2 * (re * re.transpose() + im * im.transpose());
+            r += w2 * (re * km.real() + im * km.imag());
         }
-        const double det = a11 * a22 - a12 * a12;
-        k = (r1 * a22 - a12 * r2) / det;
-        b = (a11 * r2 - a12 * r1) / det;
-        double e = 0.0;
+        if (!loss) a(1, 1) = 1.0;  // K'' pinned at 0
+        const Eigen::Vector3d x = a.ldlt().solve(r);
+        Trial t{x(0), loss ? x(1) : 0.0, x(2), 0.0};
         for (const auto& p : points) {
             const std::complex<double> km = std::polar(p.kDynNPerMm, degToRad(p.lossAngleDeg));
-            const std::complex<double> ks = k + b * std::pow(hzToRadPerS(p.frequencyHz), alpha) * std::polar(1.0, alpha * kPi / 2);
-            e += std::norm(ks - km) / std::norm(km);
+            const std::complex<double> ks = std::complex<double>(t.k, t.loss) +
+                                            t.b * std::pow(hzToRadPerS(p.frequencyHz), alpha) * std::polar(1.0, alpha * kPi / 2);
+            t.e += std::norm(ks - km) / std::norm(km);
         }
-        return e;
+        if (!std::isfinite(t.e)) t.e = HUGE_VAL;
+        return t;
     };
-    KelvinVoigtFit best;
-    best.residual = HUGE_VAL;
-    for (int i = 1; i < 200; ++i) {
+    auto trial = [&](double alpha) {
+        Trial t = solve(alpha, withLoss);
+        if (withLoss && t.loss < 0.0) t = solve(alpha, false);
+        if (t.b < 0.0) t.e = HUGE_VAL;
+        return t;
+    };
+    double bestAlpha = 0.0;
+    Trial best;
+    for (int i = 1; i <= 200; ++i) {
         const double alpha = i / 200.0;
-        double k = 0, b = 0;
-        const double e = solve(alpha, k, b);
-        if (e < best.residual && b >= 0.0) best = {k, b, alpha, e};
+        const Trial t = trial(alpha);
+        if (t.e < best.e) best = t, bestAlpha = alpha;
     }
+    if (!std::isfinite(best.e))
+        throw InputError("", 0, 0, "", "the fractional Kelvin-Voigt fit found no law with b >= 0 (the stiffness falls with frequency)");
     // golden-section refinement around the grid optimum
-    double lo = std::max(1e-4, best.alpha - 0.005), hi = std::min(1.0, best.alpha + 0.005);
+    double lo = std::max(1e-4, bestAlpha - 0.005), hi = std::min(1.0, bestAlpha + 0.005);
     for (int it = 0; it < 60; ++it) {
         const double m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
-        double k1, b1, k2, b2;
-        if (solve(m1, k1, b1) < solve(m2, k2, b2)) hi = m2; else lo = m1;
+        if (trial(m1).e < trial(m2).e) hi = m2;
+        else lo = m1;
     }
-    double k = 0, b = 0;
     const double a = 0.5 * (lo + hi);
-    const double e = solve(a, k, b);
-    if (e < best.residual && b >= 0.0) best = {k, b, a, e};
-    return best;
+    const Trial t = trial(a);
+    if (t.e < best.e) best = t, bestAlpha = a;
+    KelvinVoigtFit out;
+    out.kNPerMm = best.k;
+    out.lossNPerMm = best.loss;
+    out.bNPerMm = best.b;
+    out.alpha = bestAlpha;
+    out.residual = best.e;
+    double sum = 0.0;
+    for (const auto& p : points) sum += p.amplitudeMm;
+    out.amplitudeMm = sum / static_cast<double>(points.size());  // a rig's amplitudes scatter a little
+    out.points = static_cast<int>(points.size());
+    return out;
+}
+
+std::vector<StiffnessPoint> stiffnessPoints(const std::vector<MeasuredData>& data) {
+    std::vector<StiffnessPoint> out;
+    for (const MeasuredData& m : data) {
+        if (m.kind == MeasuredData::Kind::Table) {
+            out.insert(out.end(), m.table.begin(), m.table.end());
+            continue;
+        }
+        for (const MeasuredLoop& l : m.loops) {
+            if (l.shape != LoopShape::Sine) continue;  // a triangle test has no single frequency
+            out.push_back({l.frequencyHz, l.amplitudeMm, l.harmonic.kDynNPerMm, l.harmonic.lossAngleDeg, 0});
+        }
+    }
+    return out;
+}
+
+RubberDesign applyKelvinVoigtFit(const RubberDesign& start, const KelvinVoigtFit& fit, std::string* note) {
+    if (!(fit.kNPerMm > 0.0) || !(fit.bNPerMm >= 0.0) || !(fit.alpha > 0.0 && fit.alpha <= 1.0))
+        throw InputError("", 0, 0, "", "the fractional Kelvin-Voigt fit has no positive K, b and alpha in (0, 1] to apply");
+    if (!(fit.lossNPerMm > 0.0))
+        throw InputError("", 0, 0, "",
+                         "the fitted law has no rate-independent loss (K'' = 0), so nothing is left for the friction element of "
+                         "the fractional-kv routine: fit with friction (the WithFriction form) or use a linear direction");
+    RubberDesign d = start;
+    d.type = BushingType::Rubber;
+    d.routine = Routine::FractionalKelvinVoigt;
+    CalibrationInputs& c = d.calibration;
+    if (fit.amplitudeMm > 0.0) c.amplitudeMm = fit.amplitudeMm;
+    const std::complex<double> kc(fit.kNPerMm, fit.lossNPerMm);
+    auto law = [&](double hz) {
+        return kc + fit.bNPerMm * std::pow(hzToRadPerS(hz), fit.alpha) * std::polar(1.0, fit.alpha * kPi / 2);
+    };
+    const std::complex<double> kq = law(c.qsFrequencyHz), kd = law(c.frequencyHz);
+    c.kQsNPerMm = std::abs(kq);
+    c.phaseQsDeg = radToDeg(std::arg(kq));
+    c.kDynNPerMm = std::abs(kd);
+    c.phaseDynDeg = radToDeg(std::arg(kd));
+    // Friction takes K + iK'' - Ke: keep at least 20 % of K for it.
+    const double ke = elasticFirstHarmonicNPerMm(ElasticCurve(d.elastic), c.amplitudeMm);
+    if (ke > 0.8 * fit.kNPerMm) {
+        // K, c1, c2 and Kmax scaled together: the whole curve, so Ke scales exactly
+        const double scale = 0.6 * fit.kNPerMm / ke;
+        d.elastic.kNPerMm *= scale;
+        d.elastic.c1NPerMm3 *= scale;
+        d.elastic.c2NPerMm3 *= scale;
+        d.elastic.kmaxNPerMm *= scale;
+        if (note)
+            *note = "elastic K lowered from " + std::to_string(start.elastic.kNPerMm) + " to " + std::to_string(d.elastic.kNPerMm) +
+                    " N/mm (c1, c2 and Kmax in proportion) so that the friction element keeps 40 % of the fitted K";
+    }
+    return d;
 }
 
 }  // namespace bushing::core

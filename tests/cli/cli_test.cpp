@@ -178,6 +178,33 @@ TEST(Cli, CompareAndFitTheShippedExampleData) {
     EXPECT_EQ(cli("check " + out.string()).code, 0);
 }
 
+// fit --objective kv: eq 4.9 (with friction) on the shipped table's 0.5 mm points, applied
+// as a fractional-kv direction that passes check and reproduces the table within 2 %.
+TEST(Cli, FitsTheFractionalKelvinVoigtLawAndWritesAFractionalKvDesign) {
+    const std::string ex = std::string(BUSHING_SOURCE_DIR) + "/resources/examples/";
+    const fs::path out = dir() / "kv.json";
+    CliRun r = cli("fit " + ex + "synthetic_stiffness_table.csv --objective kv --amplitude 0.5 --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("alpha = "), std::string::npos) << r.out;
+    ASSERT_EQ(cli("check " + out.string()).code, 0);
+    const auto j = nlohmann::json::parse(slurp(out));
+    EXPECT_EQ(j["directions"]["x"]["routine"], "fractional-kv");
+    r = cli("compare " + out.string() + " " + ex + "synthetic_stiffness_table.csv --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    int checked = 0;
+    const auto compared = nlohmann::json::parse(r.out);
+    for (const auto& row : compared["rows"]) {
+        if (std::abs(row["amplitude"].get<double>() - 0.5) > 1e-9) continue;
+        EXPECT_LT(std::abs(row["k_dyn_deviation_pct"].get<double>()), 2.0) << row.dump();
+        ++checked;
+    }
+    EXPECT_GT(checked, 5);
+    // points at several amplitudes without --amplitude: refused with the reason
+    r = cli("fit " + ex + "synthetic_stiffness_table.csv --objective kv");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("one amplitude"), std::string::npos) << r.err;
+}
+
 TEST(Cli, CompareRoutinesOnTheThesisGrid) {
     const CliRun r = cli("compare-routines " + defaultDesign() + " --json");
     ASSERT_EQ(r.code, 0) << r.err;

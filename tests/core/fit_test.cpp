@@ -108,3 +108,98 @@ TEST(KelvinVoigt, RecoversKBAndAlphaFromComplexStiffness) {
     EXPECT_NEAR(r.alpha, 0.3, 1e-4);
     EXPECT_LT(r.residual, 1e-10);
 }
+
+// K_s(w) = K' + i K'' + b (i w)^alpha sampled at 0.1-100 Hz is fitted back: the
+// rate-independent loss K'' (the friction element at one amplitude) included.
+struct KvCase {
+    double k, loss, b, alpha;
+};
+class KelvinVoigtWithFriction : public ::testing::TestWithParam<KvCase> {};
+
+std::vector<StiffnessPoint> kvPoints(const KvCase& c, double amplitudeMm) {
+    std::vector<StiffnessPoint> pts;
+    for (double f : logSpace(0.1, 100.0, 10)) {
+        const std::complex<double> k =
+            std::complex<double>(c.k, c.loss) + c.b * std::pow(hzToRadPerS(f), c.alpha) * std::polar(1.0, c.alpha * kPi / 2);
+        pts.push_back({f, amplitudeMm, std::abs(k), radToDeg(std::arg(k)), 0});
+    }
+    return pts;
+}
+
+TEST_P(KelvinVoigtWithFriction, RecoversTheRateIndependentLossToo) {
+    const KvCase c = GetParam();
+    const KelvinVoigtFit r = fitFractionalKelvinVoigt(kvPoints(c, 0.5), KelvinVoigtForm::WithFriction);
+    EXPECT_TRUE(relNear(r.kNPerMm, c.k, 1e-4)) << r.kNPerMm;
+    EXPECT_TRUE(relNear(r.lossNPerMm, c.loss, 1e-3)) << r.lossNPerMm;
+    EXPECT_TRUE(relNear(r.bNPerMm, c.b, 1e-3)) << r.bNPerMm;
+    EXPECT_NEAR(r.alpha, c.alpha, 1e-4);
+    EXPECT_DOUBLE_EQ(r.amplitudeMm, 0.5);
+}
+
+// The fitted law applied as a fractional-kv direction: the routine's exact step returns
+// the fitted b and alpha, and the calibrated model's equivalent-linear stiffness at x0
+// follows K_s(w) at frequencies between and beyond the two calibration points.
+TEST_P(KelvinVoigtWithFriction, AppliedAsFractionalKvTheModelFollowsTheLaw) {
+    const KvCase c = GetParam();
+    const KelvinVoigtFit fit = fitFractionalKelvinVoigt(kvPoints(c, 0.8), KelvinVoigtForm::WithFriction);
+    std::string note;
+    const RubberDesign d = applyKelvinVoigtFit(test::defaultRubber(), fit, &note);
+    EXPECT_EQ(d.routine, Routine::FractionalKelvinVoigt);
+    EXPECT_DOUBLE_EQ(d.calibration.amplitudeMm, 0.8);
+    const CalibrationResult cal = calibrate(d);
+    ASSERT_TRUE(cal.ok()) << (cal.issues.empty() ? "" : cal.issues.front().message);
+    EXPECT_TRUE(relNear(cal.parameters.springPot.bNPerMm, fit.bNPerMm, 1e-6));
+    EXPECT_NEAR(cal.parameters.springPot.alpha, fit.alpha, 1e-9);
+    const Model model(cal.parameters);
+    for (const SweepPoint& p : frequencySweep(model, 0.8, {0.3, 2.0, 15.0, 60.0})) {
+        const std::complex<double> law = std::complex<double>(fit.kNPerMm, fit.lossNPerMm) +
+                                         fit.bNPerMm * std::pow(hzToRadPerS(p.frequencyHz), fit.alpha) *
+                                             std::polar(1.0, fit.alpha * kPi / 2);
+        EXPECT_LT(std::abs(p.kStarNPerMm - law) / std::abs(law), 1e-3) << p.frequencyHz << " Hz";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Laws, KelvinVoigtWithFriction,
+                         ::testing::Values(KvCase{700.0, 40.0, 45.0, 0.3}, KvCase{400.0, 25.0, 12.0, 0.55},
+                                           KvCase{1500.0, 120.0, 150.0, 0.12}, KvCase{250.0, 8.0, 3.0, 0.85}));
+
+TEST(KelvinVoigt, ApplyingALawWithoutLossSaysWhatToDo) {
+    const KelvinVoigtFit pure = fitFractionalKelvinVoigt(kvPoints({700.0, 0.0, 45.0, 0.3}, 0.5));
+    try {
+        applyKelvinVoigtFit(test::defaultRubber(), pure);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("friction"), std::string::npos) << e.what();
+    }
+}
+
+TEST(KelvinVoigt, RefusesPointsAtSeveralAmplitudes) {
+    auto pts = kvPoints({700.0, 40.0, 45.0, 0.3}, 0.5);
+    pts.back().amplitudeMm = 1.0;
+    EXPECT_THROW(fitFractionalKelvinVoigt(pts, KelvinVoigtForm::WithFriction), InputError);
+    EXPECT_THROW(fitFractionalKelvinVoigt({pts.front()}, KelvinVoigtForm::Pure), InputError);
+}
+
+// Recovery end to end: loops simulated from a fractional-kv design at one amplitude and
+// five frequencies with 1 % noise, imported, fitted by eq 4.9 with friction and applied:
+// the spring-pot comes back within a few per cent.
+TEST(KelvinVoigt, RecoversTheSpringPotOfAFractionalKvDesignFromNoisyLoops) {
+    RubberDesign truth = test::defaultRubber();
+    truth.routine = Routine::FractionalKelvinVoigt;
+    const CalibrationResult t = calibrate(truth);
+    ASSERT_TRUE(t.ok());
+    SyntheticLoopSpec s;
+    s.amplitudesMm = {truth.calibration.amplitudeMm};
+    s.frequenciesHz = {0.1, 1.0, 5.0, 15.0, 40.0};
+    s.noise = 0.01;
+    const MeasuredData data = importMeasured(synthesizeLoopCsv(truth, s), "kv.csv");
+    const KelvinVoigtFit fit = fitFractionalKelvinVoigt(stiffnessPoints({data}), KelvinVoigtForm::WithFriction);
+    EXPECT_EQ(fit.points, 5);
+    const RubberDesign back = applyKelvinVoigtFit(truth, fit);
+    const CalibrationResult r = calibrate(back);
+    ASSERT_TRUE(r.ok());
+    EXPECT_NEAR(r.parameters.springPot.alpha, t.parameters.springPot.alpha, 0.03);
+    EXPECT_TRUE(relNear(r.parameters.springPot.bNPerMm, t.parameters.springPot.bNPerMm, 0.1));
+    EXPECT_TRUE(relNear(back.calibration.kDynNPerMm, truth.calibration.kDynNPerMm, 0.02));
+    EXPECT_NEAR(back.calibration.phaseDynDeg, truth.calibration.phaseDynDeg, 0.3);
+}

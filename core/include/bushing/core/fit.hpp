@@ -49,11 +49,40 @@ double* designInput(RubberDesign& d, const std::string& key);
 FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& data, ProgressSink* progress = nullptr);
 
 // Fractional Kelvin-Voigt viscous part by eq 4.9 (thesis §4.2.1): K_s(w) = K + b (i w)^alpha
-// fitted to measured complex stiffness points (all at one amplitude).
+// fitted to measured complex stiffness points (all at one amplitude), minimising
+// sum |K_s - K_m|^2 / |K_m|^2.
+//   Pure:         K real, eq 4.9 as the thesis writes it (elastic + spring-pot).
+//   WithFriction: K = K' + i K'' complex and rate independent: the elastic element plus
+//                 the friction element's equivalent stiffness at the test amplitude (a
+//                 friction loop gives the same out-of-phase stiffness at every rate). This
+//                 is the form the fractional-kv routine (elastic + friction + spring-pot)
+//                 can take: see applyKelvinVoigtFit.
+enum class KelvinVoigtForm { Pure, WithFriction };
 struct KelvinVoigtFit {
     double kNPerMm = 0.0, bNPerMm = 0.0, alpha = 0.0;
-    double residual = 0.0;  // sum |K_s - K_m|^2 / |K_m|^2
+    double lossNPerMm = 0.0;  // K'' (WithFriction), >= 0; 0 for Pure
+    double residual = 0.0;    // sum |K_s - K_m|^2 / |K_m|^2
+    double amplitudeMm = 0.0;  // mean of the points' (0 if the table has none)
+    int points = 0;
 };
-KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& points);
+// Throws InputError for fewer than two points (three for WithFriction), points whose
+// amplitudes differ by more than 5 %, or non-positive frequencies or stiffnesses.
+KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& points,
+                                        KelvinVoigtForm form = KelvinVoigtForm::Pure);
+// The stiffness points a data set gives: table rows as they are, each loop test by its
+// first-harmonic K_dyn and loss angle (the same analysis as the model).
+std::vector<StiffnessPoint> stiffnessPoints(const std::vector<MeasuredData>& data);
+
+// `start` turned into a fractional-kv direction whose model reproduces the fitted law:
+// x0 = the fit's amplitude (start's x0 if 0), the calibration points K_qs, phi_qs at f_qs
+// and K_dyn, phi_dyn at f_cal read off K_s(w) = K + i K'' + b (i w)^alpha. The routine's
+// exact step (alpha = 2 arg(dK)/pi, b = |dK| / (w_cal^alpha - w_qs^alpha)) then returns
+// the fitted b and alpha, and friction gets K + i K'' - Ke. The elastic curve (K, c1, c2,
+// Kmax together) is scaled to Ke = 0.6 K when Ke would leave less than 20 % of K for
+// friction; `note` says so.
+// Throws InputError when the fit has no loss left for friction (K'' = 0: use the
+// WithFriction form) or K <= 0.
+RubberDesign applyKelvinVoigtFit(const RubberDesign& start, const KelvinVoigtFit& fit,
+                                 std::string* note = nullptr);
 
 }  // namespace bushing::core
