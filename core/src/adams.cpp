@@ -41,7 +41,7 @@ std::string nowIso() {
 
 // Fortran-readable shortest round-trip form: digits, '.', 'E'.
 std::string fortranNumber(double v) {
-    if (!std::isfinite(v)) throw std::invalid_argument("non-finite number in export");
+    if (!std::isfinite(v)) throw InputError("", 0, 0, "", "a model constant is not a finite number: the design cannot be exported (check its inputs)");
     std::string s = formatNumber(v);
     for (char& c : s)
         if (c == 'e') c = 'E';

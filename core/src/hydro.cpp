@@ -69,6 +69,9 @@ void hydroLossPeak(double ks, const HydroParameters& p, double& fHz, double& deg
     deg = radToDeg(a);
 }
 
+// Hard bounds of the peak frequency: beyond them m = k_b / w^2 and c overflow or vanish.
+constexpr double kMinPeakHz = 0.01, kMaxPeakHz = 10000.0;
+
 HydroCalibration calibrateHydro(const HydroInputs& in) {
     HydroCalibration out;
     auto err = [&](std::vector<std::string> keys, const std::string& msg) { out.issues.push_back({Severity::Error, std::move(keys), msg}); };
@@ -78,6 +81,10 @@ HydroCalibration calibrateHydro(const HydroInputs& in) {
         if (!std::isfinite(v) || !(v > 0.0)) err({key}, std::string(what) + " must be a positive number (it is " + num(v) + ")");
     if (!std::isfinite(in.peakLossAngleDeg) || !(in.peakLossAngleDeg > 0.0 && in.peakLossAngleDeg < 85.0))
         err({"hydro.peak_loss_angle_deg"}, "peak loss angle must lie between 0 and 85 deg (it is " + num(in.peakLossAngleDeg) + ")");
+    if (!hasErrors(out.issues) && !(in.peakFrequencyHz >= kMinPeakHz && in.peakFrequencyHz <= kMaxPeakHz))
+        err({"hydro.peak_frequency_hz"}, "peak frequency " + num(in.peakFrequencyHz) + " Hz is outside " + num(kMinPeakHz) + "-" +
+                                             num(kMaxPeakHz) + " Hz, where the fluid branch's mass and damping stay representable "
+                                                           "(hydro-bushings are tuned to 2-50 Hz)");
     if (hasErrors(out.issues)) return out;
     if (!(in.kHighNPerMm > in.kStaticNPerMm)) {
         err({"hydro.k_high", "hydro.k_static"}, "the high-frequency stiffness k_high (" + num(in.kHighNPerMm) +

@@ -1,7 +1,7 @@
 # Hardening: regression tests for what fuzzing found, the FIESUB soak test, and the fuzz
 # targets (tests/fuzz, which holds the BUSHING_FUZZ option).
 
-add_executable(hardening_tests reader_regression_test.cpp)
+add_executable(hardening_tests reader_regression_test.cpp input_extremes_test.cpp)
 target_link_libraries(hardening_tests PRIVATE bushing_core bushing_warnings GTest::gtest_main)
 gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
 
