@@ -14,3 +14,12 @@ target_compile_definitions(fiesub_soak PRIVATE BUSHING_FIESUB_PATH="$<TARGET_FIL
 gtest_discover_tests(fiesub_soak DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "hardening;soak" TIMEOUT 1200)
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../fuzz ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+
+# Permission cases (unreadable file, read-only folder) mean nothing to root, who reads and
+# writes anyway: when the suite runs as root (as CI does), run them again as `nobody`.
+add_test(NAME hardening_permissions_unprivileged
+  COMMAND sh -c "if [ \"$(id -u)\" = 0 ] && command -v setpriv >/dev/null; then exec setpriv --reuid=65534 --regid=65534 --clear-groups \"$0\" \"$1\"; else exec \"$0\" \"$1\"; fi"
+          $<TARGET_FILE:hardening_tests>
+          "--gtest_filter=ReaderExtremes.UnreadableFileIsRefusedWithTheReason:ReaderExtremes.SavingIntoAReadOnlyFolderKeepsThePreviousFile")
+set_tests_properties(hardening_permissions_unprivileged PROPERTIES LABELS hardening
+  FAIL_REGULAR_EXPRESSION "SKIPPED \\]|FAILED")
