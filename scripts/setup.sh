@@ -157,7 +157,8 @@ if [ "$mode" = "test" ]; then
   fi
   cd "$build"
   echo "== benchmarks (figures only, never asserted)"
-  ctest -L bench -V 2>&1 | grep -E "^[0-9]+: (BM_|Run on|CPU|---|Benchmark|\*\*\*)" | sed 's/^[0-9]*: //' || true
+  # one table (tests/bench/bench_report.cpp); the designer benchmark runs offscreen
+  ctest -L bench -V 2>&1 | grep -E "^[0-9]+: (Benchmarks:|\||CMake Error|benchmarks failed)" | sed 's/^[0-9]*: //' || true
   echo "== test suite"
   exec ctest -LE bench --output-on-failure -j "$jobs" --timeout 600
 fi

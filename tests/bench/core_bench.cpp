@@ -15,12 +15,23 @@ RubberDesign rubber(Routine r) {
 }
 }  // namespace
 
+// Calibration of the default rubber direction by every routine (argument: index into
+// allRoutines()), then of a linear and a hydro direction.
 static void BM_Calibrate(benchmark::State& state) {
-    const RubberDesign d = rubber(static_cast<Routine>(state.range(0)));
+    const RubberDesign d = rubber(allRoutines().at(static_cast<std::size_t>(state.range(0))));
     for (auto _ : state) benchmark::DoNotOptimize(calibrate(d));
     state.SetLabel(std::string(routineName(d.routine)));
 }
-BENCHMARK(BM_Calibrate)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Calibrate)->DenseRange(0, static_cast<int>(allRoutines().size()) - 1)->Unit(benchmark::kMicrosecond);
+
+static void BM_CalibrateType(benchmark::State& state) {
+    RubberDesign d;
+    d.type = state.range(0) == 0 ? BushingType::Linear : BushingType::Hydro;
+    d.linear.byLossAngle = true;
+    for (auto _ : state) benchmark::DoNotOptimize(calibrate(d));
+    state.SetLabel(std::string(bushingTypeName(d.type)));
+}
+BENCHMARK(BM_CalibrateType)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 // What one slider move asks of the core once calibrated: steady loops at 4 amplitudes
 // x 1024 points plus a 200-point frequency sweep.

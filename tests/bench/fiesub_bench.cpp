@@ -92,4 +92,40 @@ static void BM_FiesubVariableFrequencyVariableStepWithTrials(benchmark::State& s
 }
 BENCHMARK(BM_FiesubVariableFrequencyVariableStepWithTrials);
 
+// One fixed-step call for each model the library runs: 0 fractional-kv (spring-pot by
+// Grunwald-Letnikov with its bounded memory), 1 linear, 2 hydro.
+static void BM_FiesubModel(benchmark::State& state) {
+    bushing_fiesub_reset();
+    RubberDesign r = defaultDesign().directions.at("x");
+    const char* label = "";
+    switch (state.range(0)) {
+        case 0:
+            r.routine = Routine::FractionalKelvinVoigt;
+            label = "fractional-kv";
+            break;
+        case 1:
+            r.type = BushingType::Linear;
+            r.linear.cNsPerMm = 1.5;
+            label = "linear";
+            break;
+        default:
+            r.type = BushingType::Hydro;
+            label = "hydro";
+            break;
+    }
+    const std::vector<double> par = encodeParList(calibrate(r).parameters, r.routine, 0, UnitSystem::MmNS, r.type);
+    const sAdamsField fie{5 + static_cast<int>(state.range(0)), static_cast<int>(par.size()), par.data(), 1, 2};
+    double disp[6] = {}, velo[6] = {}, field[6], dfd[36], dfv[36];
+    double t = 0.0;
+    for (auto _ : state) {
+        t += 1e-3;
+        disp[0] = 0.5 * std::sin(94.2 * t);
+        velo[0] = 47.1 * std::cos(94.2 * t);
+        Fiesub(&fie, t, disp, velo, 0, 0, field, dfd, dfv);
+        benchmark::DoNotOptimize(field[0]);
+    }
+    state.SetLabel(label);
+}
+BENCHMARK(BM_FiesubModel)->DenseRange(0, 2);
+
 BENCHMARK_MAIN();
