@@ -17,9 +17,10 @@ add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../fuzz ${CMAKE_CURRENT_BINARY_DIR}
 
 # Permission cases (unreadable file, read-only folder) mean nothing to root, who reads and
 # writes anyway: when the suite runs as root (as CI does), run them again as `nobody`.
+# The binary is copied to a fresh temporary folder first: the build tree may sit where
+# nobody cannot reach it (e.g. under /root).
 add_test(NAME hardening_permissions_unprivileged
-  COMMAND sh -c "if [ \"$(id -u)\" = 0 ] && command -v setpriv >/dev/null; then exec setpriv --reuid=65534 --regid=65534 --clear-groups \"$0\" \"$1\"; else exec \"$0\" \"$1\"; fi"
-          $<TARGET_FILE:hardening_tests>
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_unprivileged.sh $<TARGET_FILE:hardening_tests>
           "--gtest_filter=ReaderExtremes.UnreadableFileIsRefusedWithTheReason:ReaderExtremes.SavingIntoAReadOnlyFolderKeepsThePreviousFile")
 set_tests_properties(hardening_permissions_unprivileged PROPERTIES LABELS hardening
   FAIL_REGULAR_EXPRESSION "SKIPPED \\]|FAILED")
