@@ -60,11 +60,26 @@ std::vector<Curve> designCurves(const RubberDesign& d, const CurveOptions& o) {
     return out;
 }
 
+namespace {
+// RFC 4180: a field holding a comma, a quote or a line break is quoted, quotes doubled
+// (curve names such as "loop x0=0.5mm, f=15Hz" or a file name with a comma).
+std::string csvField(const std::string& v) {
+    if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+    std::string q = "\"";
+    for (char ch : v) {
+        if (ch == '"') q += '"';
+        q += ch;
+    }
+    return q + "\"";
+}
+}  // namespace
+
 std::string curvesToCsv(const std::vector<Curve>& curves) {
     std::string s = "curve,x_label,y_label,x,y\n";
-    for (const Curve& c : curves)
-        for (std::size_t i = 0; i < c.x.size(); ++i)
-            s += c.name + "," + c.xLabel + "," + c.yLabel + "," + formatNumber(c.x[i]) + "," + formatNumber(c.y[i]) + "\n";
+    for (const Curve& c : curves) {
+        const std::string head = csvField(c.name) + "," + csvField(c.xLabel) + "," + csvField(c.yLabel) + ",";
+        for (std::size_t i = 0; i < c.x.size(); ++i) s += head + formatNumber(c.x[i]) + "," + formatNumber(c.y[i]) + "\n";
+    }
     return s;
 }
 

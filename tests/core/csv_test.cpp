@@ -1,6 +1,8 @@
 // Displacement-history CSV reader: accepted forms and errors with line and column.
 #include "bushing/core/csv.hpp"
 
+#include "bushing/core/curves.hpp"
+
 #include "bushing/core/errors.hpp"
 #include "test_support.hpp"
 
@@ -56,4 +58,34 @@ TEST(Csv, BinaryContentIsRefused) {
 
 TEST(Csv, FormatNumberRoundTrips) {
     for (double v : {0.1, 1.0 / 3.0, 1e-300, -123456.789, 0.0}) EXPECT_EQ(std::stod(formatNumber(v)), v);
+}
+
+// Curve export: names with commas or quotes are quoted (RFC 4180), so every row splits
+// into exactly the five columns of the header.
+std::vector<std::string> splitRfc4180(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char ch = line[i];
+        if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
+        else if (ch == '"') quoted = !quoted;
+        else if (ch == ',' && !quoted) out.emplace_back();
+        else out.back() += ch;
+    }
+    return out;
+}
+
+TEST(Csv, CurveNamesWithCommasAndQuotesStayInTheirColumn) {
+    const std::vector<Curve> curves = {{"loop x0=0.5mm, f=15Hz", "x [mm]", "F [N]", {0.0, 1.0}, {2.0, 3.0}},
+                                       {"rig \"A\", run 2", "f [Hz]", "K [N/mm]", {5.0}, {900.5}}};
+    const std::string csv = curvesToCsv(curves);
+    std::vector<std::vector<std::string>> rows;
+    std::size_t start = 0;
+    for (std::size_t end; (end = csv.find('\n', start)) != std::string::npos; start = end + 1)
+        rows.push_back(splitRfc4180(csv.substr(start, end - start)));
+    ASSERT_EQ(rows.size(), 4u);
+    for (const auto& r : rows) ASSERT_EQ(r.size(), 5u);
+    EXPECT_EQ(rows[1][0], "loop x0=0.5mm, f=15Hz");
+    EXPECT_EQ(rows[3][0], "rig \"A\", run 2");
+    EXPECT_EQ(rows[3][4], "900.5");
 }
