@@ -1,5 +1,7 @@
 #include "bushing/core/simulation.hpp"
 
+#include <unsupported/Eigen/FFT>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -60,6 +62,36 @@ void addHydroPeriodic(const Model& model, const std::vector<double>& t, const st
     double yN, vN;
     run(y0, v0, true, yN, vN);
 }
+// Spring-pot at the periodic steady state of the Grunwald-Letnikov operator (infinite
+// memory): each harmonic q of the period's m uniform samples is multiplied by the
+// operator's transfer b h^-alpha (1 - e^{-i 2 pi q / m})^alpha, the same transfer the
+// steady loop uses at its fundamental. Needs uniform steps, as the GL sum does.
+void addSpringPotPeriodic(const SpringPotParameters& sp, const std::vector<double>& t, const std::vector<double>& x,
+                          std::vector<double>& f) {
+    if (!(sp.bNPerMm > 0.0)) return;
+    const std::size_t m = t.size() - 1;
+    const double h = (t[m] - t[0]) / static_cast<double>(m);
+    for (std::size_t k = 1; k <= m; ++k)
+        if (std::abs((t[k] - t[k - 1]) - h) > 1e-6 * h)
+            throw std::invalid_argument("the fractional spring-pot needs uniformly sampled time");
+    Eigen::FFT<double> fft;
+    const std::vector<double> period(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m));
+    std::vector<std::complex<double>> spectrum;
+    fft.fwd(spectrum, period);  // full length m
+    const double scale = sp.bNPerMm * std::pow(h, -sp.alpha);
+    for (std::size_t q = 0; q < m; ++q) {
+        const double th = 2.0 * kPi * static_cast<double>(q) / static_cast<double>(m);
+        // (1 - e^{-i th})^alpha on the principal branch; conjugate-symmetric in q
+        spectrum[q] *= scale * std::pow(1.0 - std::polar(1.0, -th), sp.alpha);
+    }
+    spectrum[0] = 0.0;
+    if (m % 2 == 0) spectrum[m / 2] = std::real(spectrum[m / 2]);  // keep the Nyquist term real
+    std::vector<double> out;
+    fft.inv(out, spectrum);
+    for (std::size_t k = 0; k < m; ++k) f[k] += out[k];
+    f[m] += out[0];
+}
+
 }  // namespace
 
 LoopResult simulateSteadyLoop(const Model& model, double amplitudeMm, double frequencyHz,
@@ -222,6 +254,7 @@ std::vector<double> simulatePeriodic(const Model& model, const std::vector<doubl
             }
         }
     }
+    addSpringPotPeriodic(p.springPot, t, x, f);
     return f;
 }
 

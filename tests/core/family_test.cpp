@@ -173,3 +173,42 @@ TEST(SixDirections, EveryTypeExportsAndRunsInTheSolverLibrary) {
     const std::string bus = exportBusFile(d, {});
     EXPECT_NE(bus.find("direction rx is not modelled"), std::string::npos);
 }
+
+// simulatePeriodic (the deviation table's and the fit's model response) on one period of
+// a sine equals the steady loop of simulateSteadyLoop for every model: friction on its
+// steady loop, Maxwell branches, hydro fluid column and the spring-pot (GL steady state,
+// applied per harmonic) all at their periodic solutions.
+struct PeriodicCase {
+    const char* name;
+    BushingType type;
+    Routine routine;
+    double amplitudeMm, frequencyHz;
+};
+class PeriodicResponse : public ::testing::TestWithParam<PeriodicCase> {};
+
+TEST_P(PeriodicResponse, EqualsTheSteadyLoopOnASine) {
+    const PeriodicCase c = GetParam();
+    RubberDesign d = test::defaultRubber();
+    d.type = c.type;
+    d.routine = c.routine;
+    d.linear.cNsPerMm = 1.2;
+    const CalibrationResult cal = calibrate(d);
+    ASSERT_TRUE(cal.ok());
+    const Model m(cal.parameters);
+    const LoopResult loop = simulateSteadyLoop(m, c.amplitudeMm, c.frequencyHz, 512);
+    const std::vector<double> f = simulatePeriodic(m, loop.timeS, loop.displacementMm);
+    ASSERT_EQ(f.size(), loop.forceN.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < f.size(); ++k) worst = std::max(worst, std::abs(f[k] - loop.forceN[k]));
+    EXPECT_LT(worst, 2e-4 * loop.peakForceN) << c.name << ": worst difference " << worst << " N";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, PeriodicResponse,
+    ::testing::Values(PeriodicCase{"exact", BushingType::Rubber, Routine::Exact, 0.5, 15.0},
+                      PeriodicCase{"exact_qs", BushingType::Rubber, Routine::Exact, 1.0, 0.03},
+                      PeriodicCase{"fractional_kv", BushingType::Rubber, Routine::FractionalKelvinVoigt, 0.5, 15.0},
+                      PeriodicCase{"fractional_kv_slow", BushingType::Rubber, Routine::FractionalKelvinVoigt, 0.2, 0.5},
+                      PeriodicCase{"linear", BushingType::Linear, Routine::Exact, 0.5, 15.0},
+                      PeriodicCase{"hydro", BushingType::Hydro, Routine::Exact, 0.5, 12.0}),
+    [](const ::testing::TestParamInfo<PeriodicCase>& i) { return std::string(i.param.name); });

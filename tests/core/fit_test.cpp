@@ -203,3 +203,20 @@ TEST(KelvinVoigt, RecoversTheSpringPotOfAFractionalKvDesignFromNoisyLoops) {
     EXPECT_TRUE(relNear(back.calibration.kDynNPerMm, truth.calibration.kDynNPerMm, 0.02));
     EXPECT_NEAR(back.calibration.phaseDynDeg, truth.calibration.phaseDynDeg, 0.3);
 }
+
+// The deviation table of a fractional-kv design against its own simulated loops: the
+// model response (simulatePeriodic) carries the spring-pot, so the design matches itself
+// (before the fix the spring-pot was missing and K_dyn came out 20 % low at 15 Hz).
+TEST(KelvinVoigt, AFractionalKvDesignMatchesItsOwnLoopsInTheDeviationTable) {
+    RubberDesign d = test::defaultRubber();
+    d.routine = Routine::FractionalKelvinVoigt;
+    SyntheticLoopSpec s;
+    s.noise = 0.0;
+    const MeasuredData data = importMeasured(synthesizeLoopCsv(d, s), "own.csv");
+    const DeviationTable t = compareWithMeasured(d, {data});
+    ASSERT_EQ(t.rows.size(), 6u);
+    for (const DeviationRow& r : t.rows) {
+        EXPECT_LT(std::abs(r.kDynDeviationPct), 0.5) << r.test;
+        EXPECT_LT(std::abs(r.lossDifferenceDeg), 0.3) << r.test;
+    }
+}
