@@ -14,6 +14,7 @@ add_executable(core_tests
   core/csv_test.cpp
   core/structure_test.cpp
   core/measured_test.cpp
+  core/measured_designer_support_test.cpp
   core/fit_test.cpp
   core/family_test.cpp
   core/variable_frequency_test.cpp

@@ -1,5 +1,6 @@
 #include "bushing/core/design.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -247,7 +248,7 @@ Design parseDesign(const std::string& text, const std::string& src) {
             const std::string p = "measured[" + std::to_string(i) + "]";
             const json& e = (*it)[i];
             r.object(e, p);
-            r.allowOnly(e, p, {"path", "visible", "mapping"});
+            r.allowOnly(e, p, {"path", "visible", "mapping", "units", "direction"});
             Design::MeasuredReference m;
             if (!e.contains("path") || !e["path"].is_string() || e["path"].get<std::string>().empty())
                 r.fail(p + ".path", "must be a non-empty file path");
@@ -255,6 +256,28 @@ Design parseDesign(const std::string& text, const std::string& src) {
             if (e.contains("visible")) {
                 if (!e["visible"].is_boolean()) r.fail(p + ".visible", "must be true or false");
                 m.visible = e["visible"].get<bool>();
+            }
+            if (e.contains("units")) {
+                const json& un = e["units"];
+                r.object(un, p + ".units");
+                r.allowOnly(un, p + ".units", {"time", "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle"});
+                std::pair<const char*, std::string*> fields[] = {
+                    {"time", &m.units.time}, {"displacement", &m.units.displacement}, {"force", &m.units.force},
+                    {"frequency", &m.units.frequency}, {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
+                    {"loss_angle", &m.units.lossAngle}};
+                for (auto& [k, dst] : fields) {
+                    if (!un.contains(k)) continue;
+                    if (!un[k].is_string()) r.fail(p + ".units." + k, "must be a unit such as \"kN\"");
+                    *dst = un[k].get<std::string>();
+                }
+            }
+            if (e.contains("direction")) {
+                const json& dn = e["direction"];
+                const bool known = dn.is_string() && std::find_if(std::begin(kDirectionNames), std::end(kDirectionNames),
+                                                                  [&](const char* n) { return dn.get<std::string>() == n; }) !=
+                                                         std::end(kDirectionNames);
+                if (!known) r.fail(p + ".direction", "must be one of \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\"");
+                m.direction = dn.get<std::string>();
             }
             if (e.contains("mapping")) {
                 const json& mp = e["mapping"];
@@ -346,6 +369,7 @@ std::string designToJson(const Design& d) {
         ojson list = ojson::array();
         for (const auto& m : d.measured) {
             ojson e = {{"path", m.path}, {"visible", m.visible}};
+            if (m.direction != "x") e["direction"] = m.direction;
             ojson mp = ojson::object();
             const std::pair<const char*, const std::string*> fields[] = {
                 {"time", &m.mapping.time}, {"displacement", &m.mapping.displacement}, {"force", &m.mapping.force},
@@ -354,6 +378,14 @@ std::string designToJson(const Design& d) {
             for (const auto& [k, v] : fields)
                 if (!v->empty()) mp[k] = *v;
             if (!mp.empty()) e["mapping"] = mp;
+            ojson un = ojson::object();
+            const std::pair<const char*, const std::string*> units[] = {
+                {"time", &m.units.time}, {"displacement", &m.units.displacement}, {"force", &m.units.force},
+                {"frequency", &m.units.frequency}, {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
+                {"loss_angle", &m.units.lossAngle}};
+            for (const auto& [k, v] : units)
+                if (!v->empty()) un[k] = *v;
+            if (!un.empty()) e["units"] = un;
             list.push_back(e);
         }
         j["measured"] = list;
@@ -366,6 +398,27 @@ std::string resolveMeasuredPath(const std::string& designPath, const std::string
     const fs::path ref(referencePath);
     if (ref.is_absolute() || designPath.empty()) return referencePath;
     return (fs::path(designPath).parent_path() / ref).lexically_normal().string();
+}
+
+std::string measuredReferencePath(const std::string& designPath, const std::string& filePath) {
+    namespace fs = std::filesystem;
+    const fs::path file = fs::absolute(fs::path(filePath)).lexically_normal();
+    if (designPath.empty()) return file.string();
+    const fs::path folder = fs::absolute(fs::path(designPath)).parent_path().lexically_normal();
+    if (file.root_name() != folder.root_name()) return file.string();
+    const fs::path rel = file.lexically_relative(folder);
+    if (rel.empty()) return file.string();
+    // only the root in common ("/srv/x.csv" from "/home/a"): the absolute path reads better
+    std::size_t up = 0, depth = 0;
+    for (const fs::path& part : rel) up += part == "..";
+    for (const fs::path& part : folder.relative_path()) depth += !part.empty();
+    return up >= depth ? file.string() : rel.string();
+}
+
+Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath, const std::string& toDesignPath) {
+    for (Design::MeasuredReference& m : d.measured)
+        m.path = measuredReferencePath(toDesignPath, resolveMeasuredPath(fromDesignPath, m.path));
+    return d;
 }
 
 bool isRotational(const std::string& direction) { return direction.size() == 2 && direction[0] == 'r'; }

@@ -321,7 +321,37 @@ ModelLoopResponse modelResponse(const Model& model, const MeasuredLoop& l) {
         ++cnt;
     }
     r.rmsForceErrorPct = 100.0 * std::sqrt(se / static_cast<double>(std::max<std::size_t>(cnt, 1))) / std::max(l.peakForceN, 1e-300);
+    r.periodForceN = f;
     return r;
+}
+
+ModelLoopResponse modelResponse(const ModelParameters& p, const MeasuredLoop& l) { return modelResponse(Model(p), l); }
+
+CsvPreview previewMeasured(const std::string& textIn, std::size_t maxRows) {
+    CsvPreview p;
+    const std::string_view text(textIn);
+    std::size_t pos = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+    int lineNo = 0;
+    bool haveHeader = false;
+    while (pos < text.size() && p.rows.size() < maxRows) {
+        std::size_t nl = text.find('\n', pos);
+        if (nl == std::string_view::npos) nl = text.size();
+        const std::string_view tl = trimView(text.substr(pos, nl - pos));
+        pos = nl + 1;
+        ++lineNo;
+        if (tl.empty() || tl[0] == '#') continue;
+        if (!haveHeader) {
+            const auto count = [&](char c) { return std::count(tl.begin(), tl.end(), c); };
+            p.delimiter = count(';') > 0 && count(';') >= count(',') && count(';') >= count('\t') ? ';'
+                          : count('\t') > count(',') ? '\t' : ',';
+            p.header = split(std::string(tl), p.delimiter);
+            haveHeader = true;
+            continue;
+        }
+        p.rows.push_back(split(std::string(tl), p.delimiter));
+        p.lines.push_back(lineNo);
+    }
+    return p;
 }
 
 MeasuredData importMeasured(const std::string& textIn, const std::string& src, const ImportOptions& o) {
@@ -336,6 +366,9 @@ MeasuredData importMeasured(const std::string& textIn, const std::string& src, c
     const char* roles[] = {"time", "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle", "test"};
     const std::string* explicitNames[] = {&o.mapping.time, &o.mapping.displacement, &o.mapping.force, &o.mapping.frequency,
                                           &o.mapping.amplitude, &o.mapping.stiffness, &o.mapping.lossAngle, &o.mapping.test};
+    static const std::string kNoUnit;
+    const std::string* unitOverrides[] = {&o.units.time,      &o.units.displacement, &o.units.force,     &o.units.frequency,
+                                          &o.units.amplitude, &o.units.stiffness,    &o.units.lossAngle, &kNoUnit};
     std::vector<double> scales;
     std::map<std::string, MeasuredLoop> groups;
     std::vector<std::string> groupOrder;
@@ -367,9 +400,12 @@ MeasuredData importMeasured(const std::string& textIn, const std::string& src, c
                     if (byName && colOfRole[static_cast<std::size_t>(r)] < 0) {
                         colOfRole[static_cast<std::size_t>(r)] = static_cast<int>(c);
                         dc.role = roles[r];
-                        dc.scale = unitScale(roles[r], unit);
+                        const bool overridden = !unitOverrides[r]->empty();
+                        if (overridden) dc.unit = *unitOverrides[r];
+                        dc.scale = unitScale(roles[r], dc.unit);
                         if (std::isnan(dc.scale))
-                            throw InputError(src, lineNo, static_cast<int>(c) + 1, header[c], "unknown unit '" + unit + "' for " + std::string(roles[r]));
+                            throw InputError(src, lineNo, static_cast<int>(c) + 1, header[c],
+                                             "unknown unit '" + dc.unit + "' for " + std::string(roles[r]) + (overridden ? " (unit override)" : ""));
                         scales[c] = dc.scale;
                         break;
                     }

@@ -32,13 +32,24 @@ struct Design {
     struct MeasuredReference {
         std::string path;
         ColumnMapping mapping;  // empty names: found by alias
+        ColumnUnits units;      // empty: the headers' units
         bool visible = true;
+        // The direction the tests were run in ("x" .. "rz"); the designer overlays only
+        // the data of the direction being edited. Written to the file only when not "x".
+        std::string direction = "x";
     };
     std::vector<MeasuredReference> measured;
 };
 
 // The path of a measured-data reference as seen from the working directory.
 std::string resolveMeasuredPath(const std::string& designPath, const std::string& referencePath);
+// The path to store for a measured file: relative to the design file's folder when both
+// are on the same root, else the absolute path (also when the design has no path yet).
+std::string measuredReferencePath(const std::string& designPath, const std::string& filePath);
+// The references of `d` as they must be written into a design saved at `toDesignPath`
+// when they were relative to `fromDesignPath` (empty: not saved yet, paths absolute or
+// relative to the working directory): each file keeps pointing at the same file.
+Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath, const std::string& toDesignPath);
 
 // Every modelled direction with same_as resolved (copies of the targets), in file order.
 std::vector<std::pair<std::string, RubberDesign>> modelledDirections(const Design& d);

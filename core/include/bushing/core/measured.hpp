@@ -19,8 +19,21 @@ struct ColumnMapping {
     std::string test;                                // tells tests apart in one file
 };
 
+// Units to read a column in instead of its header's (a rig that writes force in kN
+// without saying so); empty = the header's unit, or the core unit when it names none.
+// Same spellings as in headers: "ms", "m", "kN", "kN/mm", "rad", ...
+struct ColumnUnits {
+    std::string time, displacement, force;
+    std::string frequency, amplitude, stiffness, lossAngle;
+    bool empty() const {
+        return time.empty() && displacement.empty() && force.empty() && frequency.empty() && amplitude.empty() &&
+               stiffness.empty() && lossAngle.empty();
+    }
+};
+
 struct ImportOptions {
     ColumnMapping mapping;
+    ColumnUnits units;
     std::size_t maxBytes = 512u << 20;
 };
 
@@ -28,7 +41,7 @@ struct ImportOptions {
 struct DetectedColumn {
     std::string header;    // as in the file
     std::string role;      // "time", "displacement", ..., or "" if unused
-    std::string unit;      // as read from the header ("kN", "m", ...) or "" (default unit)
+    std::string unit;      // as read from the header ("kN", "m", ...) or the override; "" (default unit)
     double scale = 1.0;    // multiplier to the core unit (N, mm, s, Hz, N/mm, deg)
 };
 
@@ -62,9 +75,14 @@ struct ModelLoopResponse {
     HarmonicResult harmonic;        // energy per cycle
     double secantStiffnessNPerMm = 0.0;
     double rmsForceErrorPct = 0.0;  // RMS(model - measured) over the steady samples, % of peak
+    // The model's periodic force [N] at MeasuredLoop::periodTimeS / periodDisplacementMm:
+    // the model's loop at the test's excitation, for plotting over the measured points.
+    std::vector<double> periodForceN;
 };
 class Model;
 ModelLoopResponse modelResponse(const Model& m, const MeasuredLoop& loop);
+// The same for calibrated parameters (builds the Model).
+ModelLoopResponse modelResponse(const ModelParameters& p, const MeasuredLoop& loop);
 
 struct StiffnessPoint {
     double frequencyHz = 0.0;
@@ -90,6 +108,17 @@ struct MeasuredData {
 // naming source, line and column for every malformed input.
 MeasuredData importMeasured(const std::string& text, const std::string& sourceName, const ImportOptions& o = {});
 MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o = {});
+
+// The first rows of a CSV file as the importer splits them, for an import preview:
+// comment and blank lines skipped, the delimiter detected as importMeasured does.
+// Never throws (cells are text; a ragged row is shown as it is).
+struct CsvPreview {
+    char delimiter = ',';
+    std::vector<std::string> header;             // cells of the header row
+    std::vector<std::vector<std::string>> rows;  // up to maxRows data rows
+    std::vector<int> lines;                      // 1-based line number of each row
+};
+CsvPreview previewMeasured(const std::string& text, std::size_t maxRows = 20);
 
 // Detects shape, frequency, amplitude and steady cycles of one loop test and analyses
 // it; used by the importer, exposed for tests. Throws InputError if the record holds
