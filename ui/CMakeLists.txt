@@ -11,6 +11,7 @@ add_library(bushing_ui STATIC
   include/bushing/ui/application.hpp
   include/bushing/ui/curve_csv.hpp
   include/bushing/ui/design_presenter.hpp
+  include/bushing/ui/direction_selector.hpp
   include/bushing/ui/evaluation.hpp
   include/bushing/ui/evaluation_runner.hpp
   include/bushing/ui/input_catalog.hpp
@@ -26,11 +27,18 @@ add_library(bushing_ui STATIC
   include/bushing/ui/slider_scale.hpp
   include/bushing/ui/static_curve_plot.hpp
   include/bushing/ui/sweep_plot.hpp
+  include/bushing/ui/measured_data.hpp
+  include/bushing/ui/measured_overlay.hpp
+  include/bushing/ui/measured_import_dialog.hpp
+  include/bushing/ui/measured_panel.hpp
+  include/bushing/ui/deviation_table_window.hpp
+  include/bushing/ui/fit_dialog.hpp
   src/adams_export_dialog.cpp
   src/amplitude_plot.cpp
   src/application.cpp
   src/curve_csv.cpp
   src/design_presenter.cpp
+  src/direction_selector.cpp
   src/edit_commands.cpp
   src/edit_commands.hpp
   src/evaluation.cpp
@@ -48,6 +56,12 @@ add_library(bushing_ui STATIC
   src/slider_scale.cpp
   src/static_curve_plot.cpp
   src/sweep_plot.cpp
+  src/measured_data.cpp
+  src/measured_overlay.cpp
+  src/measured_import_dialog.cpp
+  src/measured_panel.cpp
+  src/deviation_table_window.cpp
+  src/fit_dialog.cpp
 )
 target_include_directories(bushing_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bushing_ui

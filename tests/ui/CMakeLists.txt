@@ -10,6 +10,7 @@ add_executable(ui_tests
   evaluation_test.cpp
   evaluation_runner_test.cpp
   design_presenter_test.cpp
+  directions_test.cpp
   curve_csv_test.cpp
   plot_view_test.cpp
   plot_options_bar_test.cpp
@@ -17,6 +18,8 @@ add_executable(ui_tests
   main_window_test.cpp
   latency_test.cpp
   ui_structure_test.cpp
+  measured_data_test.cpp
+  fit_dialog_test.cpp
 )
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_tests PRIVATE bushing_ui bushing_warnings GTest::gtest Qt6::Test)

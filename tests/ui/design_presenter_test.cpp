@@ -197,9 +197,8 @@ TEST(DesignPresenter, OpenEditsTheFirstDirectionWhenThereIsNoX) {
     EXPECT_EQ(p.design().directions.at("z").calibration.kDynNPerMm, 1500.0);
 }
 
-// Linear and hydro directions are not edited yet: the first rubber direction is, and the
-// others survive a save unchanged.
-TEST(DesignPresenter, EditsTheFirstRubberDirectionAndKeepsTheOthers) {
+// Every direction is shown and edited in turn; the ones not shown survive a save unchanged.
+TEST(DesignPresenter, EditsOneDirectionAndKeepsTheOthers) {
     QTemporaryDir dir;
     std::string text = xOnlyJson();
     const auto at = text.find("\"x\": {");
@@ -212,7 +211,9 @@ TEST(DesignPresenter, EditsTheFirstRubberDirectionAndKeepsTheOthers) {
     DesignPresenter p;
     QString error;
     ASSERT_TRUE(p.openFile(path, &error)) << error.toStdString();
-    EXPECT_EQ(p.directionName(), "y");
+    EXPECT_EQ(p.directionName(), "x");
+    EXPECT_EQ(p.rubber().type, core::BushingType::Linear);
+    p.setCurrentDirection("y");
     p.setValue(kKDyn, 1200.0);
     const QString saved = dir.filePath(QStringLiteral("saved.json"));
     ASSERT_TRUE(p.saveFile(saved, &error)) << error.toStdString();
@@ -222,7 +223,7 @@ TEST(DesignPresenter, EditsTheFirstRubberDirectionAndKeepsTheOthers) {
     EXPECT_EQ(back.directions.at("y").calibration.kDynNPerMm, 1200.0);
 }
 
-TEST(DesignPresenter, RefusesADesignWithoutRubberDirections) {
+TEST(DesignPresenter, OpensADesignWithOnlyALinearDirection) {
     QTemporaryDir dir;
     const QString path =
         writeFile(dir, QStringLiteral("linear.json"),
@@ -230,9 +231,12 @@ TEST(DesignPresenter, RefusesADesignWithoutRubberDirections) {
                   "{\"x\": {\"type\": \"linear\", \"linear\": {\"k\": 1000.0, \"c\": 1.0}}}}");
     DesignPresenter p;
     QString error;
-    EXPECT_FALSE(p.openFile(path, &error));
-    EXPECT_TRUE(error.contains(QStringLiteral("rubber"))) << error.toStdString();
-    EXPECT_EQ(p.directionName(), "x");  // the previous design stays
+    ASSERT_TRUE(p.openFile(path, &error)) << error.toStdString();
+    EXPECT_EQ(p.directionName(), "x");
+    EXPECT_EQ(p.value("linear.k"), 1000.0);
+    ASSERT_TRUE(waitForEvaluation(p));
+    EXPECT_TRUE(p.latest()->ok());
+    EXPECT_FALSE(p.latest()->loops.empty());
 }
 
 TEST(DesignPresenter, NewResetsToTheDefaults) {

@@ -4,6 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
+
+#include "bushing/core/units.hpp"
+#include "bushing/ui/input_catalog.hpp"
 
 #include "bushing/core/design.hpp"
 #include "ui_test_support.hpp"
@@ -15,6 +20,38 @@ using test::relativeError;
 
 core::RubberDesign defaultRubber() {
     return core::defaultDesign().directions.at("x");
+}
+
+bool findInputKey(const std::string& key) {
+    return findInput(key) != nullptr;
+}
+
+void expectAllFinite(const std::vector<double>& v, const std::string& what) {
+    for (double x : v) {
+        if (!std::isfinite(x)) {
+            ADD_FAILURE() << what << ": non-finite value";
+            return;
+        }
+    }
+}
+
+// Every number a plot or an export would take from the evaluation is finite.
+void expectFinite(const Evaluation& e, const std::string& what) {
+    for (const core::LoopResult& l : e.loops) expectAllFinite(l.forceN, what + " loop");
+    for (const core::LoopResult& l : e.curves.loops) expectAllFinite(l.forceN, what + " loop");
+    for (const auto& s : e.curves.sweeps)
+        for (const core::SweepPoint& p : s)
+            if (!std::isfinite(p.kDynNPerMm) || !std::isfinite(p.lossAngleDeg))
+                ADD_FAILURE() << what << ": non-finite sweep";
+    for (const AmplitudeSweep& a : e.amplitudeSweeps) {
+        expectAllFinite(a.kDynNPerMm, what + " amplitude");
+        expectAllFinite(a.lossAngleDeg, what + " amplitude");
+    }
+    expectAllFinite(e.staticCurve.elasticForceN, what + " static");
+    expectAllFinite(e.staticCurve.displacementMm, what + " static");
+    expectAllFinite(e.staticCurve.backboneForceN, what + " backbone");
+    const bool hasCurves = !e.loops.empty();
+    EXPECT_TRUE(e.ok() || !hasCurves) << what;
 }
 
 TEST(Evaluation, PlotOptionsChooseTheLoopsAndSweepsAndTheLoopAtX0HitsKDyn) {
@@ -78,10 +115,13 @@ TEST(Evaluation, DefaultDesignReproducesItsCalibrationPoint) {
     EXPECT_LT(relativeError(cal.kDynNPerMm, d.calibration.kDynNPerMm), 1e-3);
     EXPECT_NEAR(cal.lossAngleDeg, d.calibration.phaseDynDeg, 0.01);
 
-    ASSERT_EQ(e.sweep.size(), static_cast<std::size_t>(kSweepPoints));
-    const auto& band = e.calibration.parameters.realization;
-    EXPECT_NEAR(e.sweep.front().frequencyHz, band.fLowHz, 1e-12);
-    EXPECT_NEAR(e.sweep.back().frequencyHz, band.fHighHz, 1e-9);
+    // 0.1-100 Hz widened to f_qs = 0.03 Hz, with f_qs and f_cal as exact samples.
+    ASSERT_GE(e.sweep.size(), static_cast<std::size_t>(kSweepPoints));
+    EXPECT_NEAR(e.sweep.front().frequencyHz, d.calibration.qsFrequencyHz, 1e-12);
+    EXPECT_NEAR(e.sweep.back().frequencyHz, 100.0, 1e-9);
+    EXPECT_TRUE(std::any_of(e.sweep.begin(), e.sweep.end(), [&](const core::SweepPoint& p) {
+        return p.frequencyHz == d.calibration.frequencyHz;
+    }));
     // Stiffness rises with frequency (a positive viscous law).
     for (std::size_t i = 1; i < e.sweep.size(); ++i)
         EXPECT_GT(e.sweep[i].kDynNPerMm, e.sweep[i - 1].kDynNPerMm);
@@ -196,6 +236,187 @@ TEST(Evaluation, TargetsFollowTheRoutineInputs) {
     ASSERT_EQ(t.size(), 2u);
     EXPECT_EQ(t[0].kDynNPerMm, d.calibration.kQsNPerMm);
     EXPECT_TRUE(std::isnan(t[0].lossAngleDeg));
+}
+
+// Issue 3: the frequency axes span exactly 0.1-100 Hz, widened only for f_qs, f_cal and
+// (hydro) the loss-angle peak.
+TEST(Evaluation, FrequencyRangeIsPointOneToOneHundredHzWidenedOnlyForTheInputs) {
+    core::CalibrationInputs c;
+    c.qsFrequencyHz = 0.5;
+    c.frequencyHz = 15.0;
+    EXPECT_EQ(sweepRangeHz(c), std::make_pair(0.1, 100.0));
+    c.qsFrequencyHz = 0.03;
+    EXPECT_EQ(sweepRangeHz(c), std::make_pair(0.03, 100.0));
+    c.frequencyHz = 150.0;
+    EXPECT_EQ(sweepRangeHz(c), std::make_pair(0.03, 150.0));
+    c.frequencyHz = std::numeric_limits<double>::quiet_NaN();  // nonsense does not widen
+    EXPECT_EQ(sweepRangeHz(c), std::make_pair(0.03, 100.0));
+    core::RubberDesign h;
+    h.type = core::BushingType::Hydro;
+    EXPECT_EQ(sweepRangeHz(h), std::make_pair(0.1, 100.0));
+    h.hydro.peakFrequencyHz = 160.0;
+    h.hydro.kHighNPerMm = 2000.0;
+    EXPECT_EQ(sweepRangeHz(h), std::make_pair(0.1, 160.0));
+    core::RubberDesign rubber = defaultRubber();
+    rubber.calibration.qsFrequencyHz = 0.2;
+    const Evaluation e = evaluate(rubber);
+    ASSERT_TRUE(e.ok());
+    EXPECT_EQ(e.frequencyRangeHz, std::make_pair(0.1, 100.0));
+    for (const auto& sweep : e.curves.sweeps) {
+        EXPECT_DOUBLE_EQ(sweep.front().frequencyHz, 0.1);
+        EXPECT_DOUBLE_EQ(sweep.back().frequencyHz, 100.0);
+    }
+}
+
+core::RubberDesign linearDirection(bool byLossAngle) {
+    core::RubberDesign d;
+    d.type = core::BushingType::Linear;
+    d.linear.kNPerMm = 1500.0;
+    d.linear.byLossAngle = byLossAngle;
+    d.linear.lossAngleDeg = 7.0;
+    d.linear.frequencyHz = 20.0;
+    d.linear.cNsPerMm = 0.9;
+    return d;
+}
+
+// Physical check of a linear direction: every loop is an ellipse F = k x + c x', so its
+// in-phase stiffness is k and its loss angle at the loss-angle frequency is the input;
+// |K*| = k / cos(delta). The stiffness curve rises as sqrt(k^2 + (w c)^2).
+TEST(Evaluation, LinearDirectionLoopIsAnEllipseWithTheInputStiffnessAndLossAngle) {
+    const core::RubberDesign d = linearDirection(true);
+    PlotOptions o;
+    o.direction = "rx";
+    const Evaluation e = evaluate(d, 1, o);
+    ASSERT_TRUE(e.ok());
+    EXPECT_TRUE(e.units.rotational);
+    EXPECT_EQ(e.units.stiffness, "N*mm/deg");
+    EXPECT_EQ(e.titles.force, "Torque T [N\u00b7mm]");
+    EXPECT_EQ(e.titles.displacementUnit, "deg");
+    EXPECT_EQ(evaluate(d).titles.force, "Force F [N]");  // x: translational
+    ASSERT_EQ(e.loops.size(), 4u);
+    const core::LoopResult& loop = e.loops[kCalLoopIndex];
+    EXPECT_DOUBLE_EQ(loop.frequencyHz, d.linear.frequencyHz);
+    const double delta = core::degToRad(d.linear.lossAngleDeg);
+    EXPECT_LT(relativeError(loop.harmonic.kDynNPerMm, d.linear.kNPerMm / std::cos(delta)), 1e-3);
+    EXPECT_NEAR(loop.harmonic.lossAngleDeg, d.linear.lossAngleDeg, 0.01);
+    // Ellipse: every sample satisfies F = k x + c v with v = x0 w cos(w t).
+    const double w = core::hzToRadPerS(loop.frequencyHz);
+    const double c = d.linear.dampingNsPerMm();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < loop.timeS.size(); ++i) {
+        const double v = loop.amplitudeMm * w * std::cos(w * loop.timeS[i]);
+        worst = std::max(worst, std::abs(loop.forceN[i] - (d.linear.kNPerMm * loop.displacementMm[i] + c * v)));
+    }
+    EXPECT_LT(worst, 0.01 * loop.peakForceN);
+    // The plotted targets sit on the curves.
+    const std::vector<CalibrationTarget> t = calibrationTargets(d);
+    ASSERT_EQ(t.size(), 1u);
+    EXPECT_NEAR(t[0].lossAngleDeg, d.linear.lossAngleDeg, 1e-9);
+    const auto& sweep = e.curves.sweeps.front();
+    const auto at = std::find_if(sweep.begin(), sweep.end(), [&](const core::SweepPoint& p) {
+        return p.frequencyHz == d.linear.frequencyHz;
+    });
+    ASSERT_NE(at, sweep.end());
+    EXPECT_NEAR(at->lossAngleDeg, d.linear.lossAngleDeg, 1e-6);
+    EXPECT_LT(relativeError(at->kDynNPerMm, t[0].kDynNPerMm), 1e-9);
+    // Amplitude independent; a straight static spring.
+    const AmplitudeSweep& a = e.amplitudeSweeps.back();
+    EXPECT_DOUBLE_EQ(a.frequencyHz, d.linear.frequencyHz);
+    EXPECT_LT(relativeError(a.kDynNPerMm.front(), a.kDynNPerMm.back()), 1e-9);
+    EXPECT_FALSE(e.staticCurve.rubber);
+    const StaticCurveData& sc = e.staticCurve;
+    EXPECT_NEAR(sc.elasticForceN.back() / sc.displacementMm.back(), d.linear.kNPerMm, 1e-9);
+    EXPECT_TRUE(sc.backboneForceN.empty());
+    // Damping entered as c: the same physics.
+    const Evaluation byC = evaluate(linearDirection(false));
+    ASSERT_TRUE(byC.ok());
+    const core::HarmonicResult& h = byC.loops[kCalLoopIndex].harmonic;
+    EXPECT_NEAR(std::tan(core::degToRad(h.lossAngleDeg)),
+                core::hzToRadPerS(20.0) * 0.9 / 1500.0, 1e-4);
+}
+
+// A hydro direction: the plotted loss angle peaks at the input peak frequency (within
+// 1 %) with the input peak angle (0.2 deg), the stiffness rises from k_static towards
+// k_high, and the peak is the marked target.
+TEST(Evaluation, HydroLossAnglePeaksAtTheInputPeakFrequency) {
+    for (double peakHz : {8.0, 12.0, 30.0}) {
+        core::RubberDesign d;
+        d.type = core::BushingType::Hydro;
+        d.hydro.peakFrequencyHz = peakHz;
+        const Evaluation e = evaluate(d);
+        ASSERT_TRUE(e.ok()) << peakHz;
+        for (const auto& sweep : e.curves.sweeps) {
+            const auto peak = std::max_element(sweep.begin(), sweep.end(), [](const auto& a, const auto& b) {
+                return a.lossAngleDeg < b.lossAngleDeg;
+            });
+            EXPECT_LT(relativeError(peak->frequencyHz, peakHz), 0.01) << peakHz;
+            EXPECT_NEAR(peak->lossAngleDeg, d.hydro.peakLossAngleDeg, 0.2) << peakHz;
+            EXPECT_LT(relativeError(sweep.front().kDynNPerMm, d.hydro.kStaticNPerMm), 0.05);
+            // The stiffness rise: past the peak the column locks and |K*| nears k_high
+            // (a lightly damped track overshoots it just above the peak).
+            const auto stiffest = std::max_element(sweep.begin(), sweep.end(), [](const auto& a, const auto& b) {
+                return a.kDynNPerMm < b.kDynNPerMm;
+            });
+            EXPECT_GT(stiffest->kDynNPerMm, 0.9 * d.hydro.kHighNPerMm);
+            EXPECT_GT(stiffest->frequencyHz, peakHz);
+            EXPECT_GT(sweep.back().kDynNPerMm, 2.0 * d.hydro.kStaticNPerMm);
+        }
+        const std::vector<CalibrationTarget> t = calibrationTargets(d);
+        ASSERT_EQ(t.size(), 1u);
+        EXPECT_EQ(t[0].frequencyHz, peakHz);
+        EXPECT_EQ(t[0].lossAngleDeg, d.hydro.peakLossAngleDeg);
+        EXPECT_TRUE(std::isnan(t[0].kDynNPerMm));
+        EXPECT_DOUBLE_EQ(e.amplitudeSweeps.back().frequencyHz, peakHz);
+    }
+}
+
+// The validity issues of linear and hydro directions name the inputs the panel shows.
+TEST(Evaluation, LinearAndHydroIssuesNameCatalogueInputs) {
+    core::RubberDesign l = linearDirection(true);
+    l.linear.kNPerMm = -5.0;
+    core::RubberDesign h;
+    h.type = core::BushingType::Hydro;
+    h.hydro.kHighNPerMm = 300.0;  // below k_static
+    for (const core::RubberDesign& d : {l, h}) {
+        const Evaluation e = evaluate(d);
+        EXPECT_FALSE(e.ok());
+        bool named = false;
+        for (const core::Issue& i : e.calibration.issues)
+            for (const std::string& k : i.inputs) named = named || findInputKey(k);
+        EXPECT_TRUE(named);
+        EXPECT_TRUE(e.loops.empty());
+    }
+}
+
+// Extreme inputs never put a NaN or an infinity into a curve: an error instead.
+TEST(Evaluation, ExtremeInputsGiveAnErrorNotANonFiniteCurve) {
+    const double bad[] = {std::numeric_limits<double>::quiet_NaN(),
+                          std::numeric_limits<double>::infinity(), 1e300, 1e-300, 0.0, -3.0};
+    const std::vector<std::pair<core::BushingType, std::vector<std::string>>> cases = {
+        {core::BushingType::Rubber,
+         {"calibration.frequency_hz", "calibration.qs_frequency_hz", "calibration.amplitude",
+          "calibration.k_qs", "calibration.phase_qs_deg", "calibration.k_dyn",
+          "calibration.phase_dyn_deg", "elastic.k", "elastic.x1", "elastic.x2", "elastic.c1",
+          "elastic.c2", "elastic.kmax"}},
+        {core::BushingType::Linear, {"linear.k", "linear.loss_angle_deg", "linear.frequency_hz"}},
+        {core::BushingType::Hydro,
+         {"hydro.k_static", "hydro.peak_frequency_hz", "hydro.peak_loss_angle_deg", "hydro.k_high"}},
+    };
+    for (const auto& [type, keys] : cases) {
+        for (const std::string& key : keys) {
+            for (double v : bad) {
+                core::RubberDesign d = type == core::BushingType::Rubber ? defaultRubber() : core::RubberDesign{};
+                d.type = type;
+                d.linear.byLossAngle = true;
+                setInputValue(d, key, v);
+                const Evaluation e = evaluate(d);
+                expectFinite(e, key + " = " + std::to_string(v));
+                if (!std::isfinite(v)) {
+                    EXPECT_FALSE(e.ok()) << key << " = " << v;
+                }
+            }
+        }
+    }
 }
 
 class EvaluationPerRoutine : public ::testing::TestWithParam<core::Routine> {};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "bushing/core/design.hpp"
 
@@ -59,7 +60,10 @@ TEST(InputCatalog, EditLimitsAreAcceptedByTheDesignFile) {
     for (const InputSpec& s : inputCatalog()) {
         for (double v : {s.editMin, s.editMax}) {
             core::Design d = core::defaultDesign();
-            setInputValue(d.directions.at("x"), s.key, v);
+            core::RubberDesign& x = d.directions.at("x");
+            x.type = s.type;  // the block of the input's type is written
+            x.linear.byLossAngle = s.key != "linear.c";
+            setInputValue(x, s.key, v);
             EXPECT_NO_THROW(core::parseDesign(core::designToJson(d), "edited"))
                 << s.key << " = " << v;
         }
@@ -73,6 +77,71 @@ TEST(InputCatalog, RoutineUsesFollowsTheCore) {
     EXPECT_TRUE(routineUses(core::Routine::Kmax, "calibration.kmax_friction"));
     EXPECT_FALSE(routineUses(core::Routine::Original, "calibration.phase_qs_deg"));
     for (core::Routine r : core::allRoutines()) EXPECT_TRUE(routineUses(r, "viscous.branches"));
+}
+
+// Issue 6: the linear inputs (k, and c or loss angle + frequency, as core LinearInputs) and
+// the hydro inputs (core HydroInputs) have editors, with units, ranges and tooltips.
+TEST(InputCatalog, CoversTheLinearAndHydroInputs) {
+    const std::pair<const char*, core::BushingType> keys[] = {
+        {"linear.k", core::BushingType::Linear},
+        {"linear.c", core::BushingType::Linear},
+        {"linear.loss_angle_deg", core::BushingType::Linear},
+        {"linear.frequency_hz", core::BushingType::Linear},
+        {"hydro.k_static", core::BushingType::Hydro},
+        {"hydro.peak_frequency_hz", core::BushingType::Hydro},
+        {"hydro.peak_loss_angle_deg", core::BushingType::Hydro},
+        {"hydro.k_high", core::BushingType::Hydro},
+    };
+    for (const auto& [key, type] : keys) {
+        const InputSpec* s = findInput(key);
+        ASSERT_NE(s, nullptr) << key;
+        EXPECT_EQ(s->type, type) << key;
+        EXPECT_GT(s->description.size(), 40) << key;
+        EXPECT_FALSE(s->unit.isEmpty()) << key;
+    }
+    // Every default of the design file lies inside the spin-box range.
+    for (const auto& [name, d] : core::modelledDirections(core::defaultDesign()))
+        for (const InputSpec& s : inputCatalog())
+            if (s.type == d.type && inputUsed(d, s.key)) {
+                EXPECT_GE(inputValue(d, s.key), s.editMin) << name << " " << s.key;
+                EXPECT_LE(inputValue(d, s.key), s.editMax) << name << " " << s.key;
+            }
+}
+
+TEST(InputCatalog, InputUsedFollowsTheTypeAndTheDampingForm) {
+    core::RubberDesign d;
+    EXPECT_TRUE(inputUsed(d, "calibration.k_dyn"));
+    EXPECT_FALSE(inputUsed(d, "linear.k"));
+    d.type = core::BushingType::Linear;
+    EXPECT_FALSE(inputUsed(d, "calibration.k_dyn"));
+    EXPECT_TRUE(inputUsed(d, "linear.k"));
+    EXPECT_TRUE(inputUsed(d, "linear.c"));
+    EXPECT_FALSE(inputUsed(d, "linear.loss_angle_deg"));
+    d.linear.byLossAngle = true;
+    EXPECT_FALSE(inputUsed(d, "linear.c"));
+    EXPECT_TRUE(inputUsed(d, "linear.frequency_hz"));
+    d.type = core::BushingType::Hydro;
+    EXPECT_TRUE(inputUsed(d, "hydro.k_high"));
+    EXPECT_FALSE(inputUsed(d, "linear.k"));
+    EXPECT_FALSE(inputUsed(d, "viscous.branches"));
+}
+
+// Rotational directions: lengths in deg, forces in N*mm; angles and frequencies unchanged.
+TEST(InputCatalog, RotationalUnits) {
+    const auto unit = [](const char* key, bool rotational) {
+        return inputUnit(*findInput(key), rotational);
+    };
+    EXPECT_EQ(unit("calibration.k_dyn", false), QStringLiteral("N/mm"));
+    EXPECT_EQ(unit("calibration.k_dyn", true), QStringLiteral("N\u00b7mm/deg"));
+    EXPECT_EQ(unit("calibration.amplitude", true), QStringLiteral("deg"));
+    EXPECT_EQ(unit("calibration.ffmax", true), QStringLiteral("N\u00b7mm"));
+    EXPECT_EQ(unit("elastic.c1", true), QStringLiteral("N\u00b7mm/deg\u00b3"));
+    EXPECT_EQ(unit("linear.c", true), QStringLiteral("N\u00b7mm\u00b7s/deg"));
+    EXPECT_EQ(unit("calibration.phase_dyn_deg", true), QStringLiteral("deg"));
+    EXPECT_EQ(unit("hydro.peak_frequency_hz", true), QStringLiteral("Hz"));
+    EXPECT_TRUE(unit("viscous.branches", true).isEmpty());
+    for (const InputSpec& s : inputCatalog())  // translational units are the spec's own
+        EXPECT_EQ(inputUnit(s, false), s.unit) << s.key;
 }
 
 TEST(InputCatalog, BranchCountIsWrittenAsAnInteger) {

@@ -1,29 +1,93 @@
 #include "bushing/ui/design_presenter.hpp"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QFileSystemWatcher>
 #include <QSaveFile>
+#include <algorithm>
+#include <cmath>
 
 #include "bushing/core/errors.hpp"
+#include "bushing/core/units.hpp"
+#include "bushing/core/validity.hpp"
 #include "bushing/ui/evaluation_runner.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "edit_commands.hpp"
 
 namespace bushing::ui {
 
+namespace {
+
+bool isDirectionName(const std::string& name) {
+    return std::any_of(std::begin(core::kDirectionNames), std::end(core::kDirectionNames),
+                       [&](const char* n) { return name == n; });
+}
+
+bool shown(const core::Design& d, const std::string& name) {
+    return d.directions.count(name) > 0 || d.sameAs.count(name) > 0;
+}
+
+QString qs(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+// Fills the inputs of the type a direction switches to from the stiffness it has now,
+// unless they were set before (differ from the struct defaults).
+void seedType(core::RubberDesign& d, core::BushingType to) {
+    const auto stiffness = [&] {
+        switch (d.type) {
+            case core::BushingType::Rubber:  // in-phase stiffness: dynamic for a linear
+                                             // bushing, quasi-static for a main spring
+                return to == core::BushingType::Hydro
+                           ? d.calibration.kQsNPerMm *
+                                 std::cos(core::degToRad(d.calibration.phaseQsDeg))
+                           : d.calibration.kDynNPerMm *
+                                 std::cos(core::degToRad(d.calibration.phaseDynDeg));
+            case core::BushingType::Linear:
+                return d.linear.kNPerMm;
+            case core::BushingType::Hydro:
+                return d.hydro.kStaticNPerMm;
+        }
+        return 1000.0;
+    }();
+    const bool usable = std::isfinite(stiffness) && stiffness > 0.0;
+    if (to == core::BushingType::Linear && usable) {
+        const core::LinearInputs fresh;
+        const core::LinearInputs& l = d.linear;
+        if (l.kNPerMm == fresh.kNPerMm && l.cNsPerMm == fresh.cNsPerMm &&
+            l.byLossAngle == fresh.byLossAngle) {
+            d.linear.kNPerMm = stiffness;
+            d.linear.byLossAngle = true;
+            if (d.type == core::BushingType::Rubber) {
+                d.linear.lossAngleDeg = d.calibration.phaseDynDeg;
+                d.linear.frequencyHz = d.calibration.frequencyHz;
+            }
+        }
+    }
+    if (to == core::BushingType::Hydro && usable) {
+        const core::HydroInputs fresh;
+        const core::HydroInputs& h = d.hydro;
+        if (h.kStaticNPerMm == fresh.kStaticNPerMm && h.kHighNPerMm == fresh.kHighNPerMm) {
+            d.hydro.kStaticNPerMm = stiffness;
+            d.hydro.kHighNPerMm = stiffness * fresh.kHighNPerMm / fresh.kStaticNPerMm;
+        }
+    }
+}
+
+}  // namespace
+
 std::string editedDirection(const core::Design& d) {
-    const auto rubber = [&](const std::string& name) {
-        const auto it = d.directions.find(name);
-        return it != d.directions.end() && it->second.type == core::BushingType::Rubber;
-    };
-    if (rubber("x")) return "x";
+    if (shown(d, "x")) return "x";
     for (const char* name : core::kDirectionNames)  // file order
-        if (rubber(name)) return name;
-    return {};
+        if (shown(d, name)) return name;
+    return "x";
 }
 
 DesignPresenter::DesignPresenter(QObject* parent)
     : QObject(parent), runner_(new EvaluationRunner(this)) {
+    watcher_ = new QFileSystemWatcher(this);
+    connect(watcher_, &QFileSystemWatcher::fileChanged, this, [this] { checkFileOnDisk(); });
     connect(runner_, &EvaluationRunner::evaluated, this, &DesignPresenter::onEvaluated);
     connect(&undo_, &QUndoStack::cleanChanged, this, &DesignPresenter::documentChanged);
     replaceDesign(core::defaultDesign(), QString());
@@ -31,12 +95,53 @@ DesignPresenter::DesignPresenter(QObject* parent)
 
 DesignPresenter::~DesignPresenter() = default;
 
-const core::RubberDesign& DesignPresenter::rubber() const {
-    return design_.directions.at(direction_);
+core::RubberDesign DesignPresenter::defaultDirection(const std::string& direction) {
+    static const std::vector<std::pair<std::string, core::RubberDesign>> defaults =
+        core::modelledDirections(core::defaultDesign());
+    for (const auto& [name, d] : defaults)
+        if (name == direction) return d;
+    for (const auto& [name, d] : defaults)  // a default of the same kind
+        if (core::isRotational(name) == core::isRotational(direction)) return d;
+    return {};
 }
 
-core::RubberDesign& DesignPresenter::editableRubber() {
-    return design_.directions.at(direction_);
+DirectionState DesignPresenter::directionState(const std::string& direction) const {
+    if (design_.directions.count(direction)) return DirectionState::Modelled;
+    const auto it = design_.sameAs.find(direction);
+    if (it != design_.sameAs.end() && design_.directions.count(it->second))
+        return DirectionState::SameAs;
+    return DirectionState::NotModelled;
+}
+
+std::string DesignPresenter::sameAsTarget(const std::string& direction) const {
+    if (directionState(direction) != DirectionState::SameAs) return {};
+    return design_.sameAs.at(direction);
+}
+
+std::vector<std::string> DesignPresenter::sameAsCandidates(const std::string& direction) const {
+    std::vector<std::string> out;
+    for (const char* name : core::kDirectionNames)
+        if (name != direction && design_.directions.count(name) &&
+            core::isRotational(name) == core::isRotational(direction))
+            out.emplace_back(name);
+    return out;
+}
+
+const core::RubberDesign& DesignPresenter::rubber() const {
+    switch (directionState(direction_)) {
+        case DirectionState::Modelled:
+            return design_.directions.at(direction_);
+        case DirectionState::SameAs:
+            return design_.directions.at(design_.sameAs.at(direction_));
+        case DirectionState::NotModelled:
+            break;
+    }
+    return shownDefault_;
+}
+
+core::RubberDesign* DesignPresenter::editableRubber() {
+    const auto it = design_.directions.find(direction_);
+    return it == design_.directions.end() ? nullptr : &it->second;
 }
 
 double DesignPresenter::value(const std::string& key) const {
@@ -52,50 +157,124 @@ void DesignPresenter::newDesign() {
 }
 
 bool DesignPresenter::openFile(const QString& path, QString* error) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = QStringLiteral("Cannot open %1: %2").arg(path, file.errorString());
+    const auto fail = [&](const QString& message) {
+        if (error) *error = message;
         return false;
-    }
-    const QByteArray bytes = file.readAll();
+    };
+    const QFileInfo info(path);
+    const QString shownPath = QDir::toNativeSeparators(path);
+    // Checked before reading, so a folder, a device or a huge file never reaches the
+    // parser and the current design stays.
+    if (!info.exists()) return fail(QStringLiteral("Cannot open %1: no such file.").arg(shownPath));
+    if (info.isDir())
+        return fail(
+            QStringLiteral("Cannot open %1: it is a folder, not a design file.").arg(shownPath));
+    if (!info.isFile())
+        return fail(QStringLiteral("Cannot open %1: not a regular file.").arg(shownPath));
+    if (info.size() == 0)
+        return fail(
+            QStringLiteral("Cannot open %1: the file is empty (0 bytes), not a design file.")
+                .arg(shownPath));
+    if (info.size() > kMaxDesignBytes)
+        return fail(QStringLiteral("Cannot open %1: it is %2 MB, far larger than a design file "
+                                   "(at most %3 MB); it was not read.")
+                        .arg(shownPath)
+                        .arg(static_cast<double>(info.size()) / (1024.0 * 1024.0), 0, 'f', 0)
+                        .arg(kMaxDesignBytes / (1024 * 1024)));
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return fail(QStringLiteral("Cannot open %1: %2%3")
+                        .arg(shownPath, file.errorString(),
+                             info.isReadable() ? QString()
+                                               : QStringLiteral(" (no permission to read it)")));
+    const QByteArray bytes = file.read(kMaxDesignBytes + 1);
+    if (bytes.size() > kMaxDesignBytes)
+        return fail(QStringLiteral("Cannot open %1: it grew beyond %2 MB while being read.")
+                        .arg(shownPath)
+                        .arg(kMaxDesignBytes / (1024 * 1024)));
     try {
         core::Design d = core::parseDesign(bytes.toStdString(), path.toStdString());
-        if (editedDirection(d).empty()) {
-            if (error)
-                *error = QStringLiteral(
-                             "%1: this version of the designer edits rubber directions, "
-                             "and the design has none (linear and hydro directions "
-                             "come with a later version).")
-                             .arg(path);
-            return false;
-        }
-        replaceDesign(std::move(d), QFileInfo(path).absoluteFilePath());
+        replaceDesign(std::move(d), info.absoluteFilePath());
+        watch(filePath_, bytes);
         return true;
     } catch (const core::InputError& e) {
-        if (error) *error = QString::fromStdString(e.what());
+        return fail(QString::fromStdString(e.what()));
     } catch (const std::exception& e) {
-        if (error) *error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what()));
+        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what())));
     }
-    return false;
 }
 
 bool DesignPresenter::saveFile(const QString& path, QString* error) {
+    const QString shownPath = QDir::toNativeSeparators(path);
+    const QString folder = QDir::toNativeSeparators(QFileInfo(path).absolutePath());
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
-        if (error) *error = QStringLiteral("Cannot write %1: %2").arg(path, file.errorString());
+        if (error)
+            *error = QStringLiteral(
+                         "Cannot save %1: %2.\nCheck that the folder %3 exists and is "
+                         "writable; any previous file there is unchanged.")
+                         .arg(shownPath, file.errorString(), folder);
         return false;
     }
     const std::string json = core::designToJson(design_);
     const auto size = static_cast<qint64>(json.size());
     if (file.write(json.data(), size) != size || !file.commit()) {
-        if (error) *error = QStringLiteral("Cannot write %1: %2").arg(path, file.errorString());
+        if (error)
+            *error = QStringLiteral("Cannot save %1: %2.\nThe previous file is unchanged.")
+                         .arg(shownPath, file.errorString());
         file.cancelWriting();
         return false;
     }
     filePath_ = QFileInfo(path).absoluteFilePath();
+    watch(filePath_, QByteArray(json.data(), static_cast<qsizetype>(json.size())));
     undo_.setClean();
     emit documentChanged();
     return true;
+}
+
+void DesignPresenter::watch(const QString& path, const QByteArray& contents) {
+    diskContents_ = contents;
+    const QStringList files = watcher_->files();
+    for (const QString& f : files)
+        if (f != path) watcher_->removePath(f);
+    if (!path.isEmpty() && !watcher_->files().contains(path)) watcher_->addPath(path);
+}
+
+void DesignPresenter::checkFileOnDisk() {
+    if (filePath_.isEmpty() || checkingDisk_) return;
+    checkingDisk_ = true;
+    const QString path = filePath_;
+    const QFileInfo info(path);
+    if (!info.exists()) {
+        emit fileReloadFailed(QStringLiteral("%1 was deleted or moved on disk; the design "
+                                             "shown is kept (save it to write it again).")
+                                  .arg(QDir::toNativeSeparators(path)));
+        checkingDisk_ = false;
+        return;
+    }
+    if (!watcher_->files().contains(path)) watcher_->addPath(path);  // replaced by a rename
+    QByteArray bytes;
+    QFile file(path);
+    if (info.size() <= kMaxDesignBytes && file.open(QIODevice::ReadOnly))
+        bytes = file.read(kMaxDesignBytes + 1);
+    if (bytes == diskContents_) {  // our own save, or touched without a change
+        checkingDisk_ = false;
+        return;
+    }
+    const bool reload = reloadPrompt_ && reloadPrompt_(path, isModified());
+    if (reload) {
+        QString error;
+        if (!openFile(path, &error)) {
+            diskContents_ = bytes;  // do not ask again for the same contents
+            undo_.resetClean();
+            emit fileReloadFailed(error);
+        }
+    } else {
+        diskContents_ = bytes;
+        undo_.resetClean();  // the design shown differs from the file: saving writes it
+        emit documentChanged();
+    }
+    checkingDisk_ = false;
 }
 
 namespace {
@@ -117,8 +296,7 @@ QString DesignPresenter::adamsFieldText(const core::FieldExportOptions& options,
     return exportText([&] { return core::exportFieldStatements(design_, options); }, error);
 }
 
-QString DesignPresenter::adamsBusText(const core::BusExportOptions& options,
-                                      QString* error) const {
+QString DesignPresenter::adamsBusText(const core::BusExportOptions& options, QString* error) const {
     return exportText([&] { return core::exportBusFile(design_, options); }, error);
 }
 
@@ -134,13 +312,13 @@ bool DesignPresenter::writeTextFile(const QString& path, const QString& text, QS
 }
 
 void DesignPresenter::setValue(const std::string& key, double value) {
-    if (!findInput(key)) return;
+    if (!findInput(key) || !editableRubber()) return;
     const double before = this->value(key);
     core::RubberDesign probe = rubber();
     setInputValue(probe, key, value);
     const double after = inputValue(probe, key);
-    if (after == before) return;
-    undo_.push(new SetInputCommand(this, key, before, after, editSession_));
+    if (after == before || (std::isnan(after) && std::isnan(before))) return;
+    undo_.push(new SetInputCommand(this, direction_, key, before, after, editSession_));
 }
 
 void DesignPresenter::finishEdit() {
@@ -148,9 +326,9 @@ void DesignPresenter::finishEdit() {
 }
 
 void DesignPresenter::setRoutine(core::Routine routine) {
-    if (routine == rubber().routine) return;
+    if (!editableRubber() || routine == rubber().routine) return;
     ++editSession_;
-    undo_.push(new SetRoutineCommand(this, rubber().routine, routine));
+    undo_.push(new SetRoutineCommand(this, direction_, rubber().routine, routine));
 }
 
 void DesignPresenter::setName(const QString& name) {
@@ -160,27 +338,155 @@ void DesignPresenter::setName(const QString& name) {
 }
 
 void DesignPresenter::setDesign(core::Design design, const QString& undoText) {
-    if (editedDirection(design).empty()) return;  // nothing the window could edit
+    pushDesign(std::move(design), undoText);
+}
+
+void DesignPresenter::pushDesign(core::Design after, const QString& text) {
     ++editSession_;
-    undo_.push(new SetDesignCommand(this, design_, std::move(design), undoText));
+    undo_.push(new SetDesignCommand(this, design_, std::move(after), text, direction_));
     ++editSession_;
 }
 
-void DesignPresenter::applyDesign(const core::Design& design) {
+void DesignPresenter::setCurrentDirection(const std::string& direction) {
+    if (!isDirectionName(direction) || direction == direction_) return;
+    ++editSession_;
+    showDirection(direction);
+    changed();
+}
+
+void DesignPresenter::showDirection(const std::string& direction) {
+    if (direction == direction_) return;
+    direction_ = direction;
+    shownDefault_ = defaultDirection(direction_);
+    latest_.reset();
+    lastValid_.reset();  // another direction's curves are not this one's "last valid"
+    viewChanged_ = true;
+    updateOtherIssues();
+    emit directionChanged();
+}
+
+void DesignPresenter::updateOtherIssues() {
+    otherIssues_.clear();
+    const std::string shownTarget = sameAsTarget(direction_);  // its findings are shown
+    for (const char* name : core::kDirectionNames) {
+        if (name == direction_) continue;
+        const std::string prefix = std::string("directions.") + name + ".";
+        switch (directionState(name)) {
+            case DirectionState::Modelled:
+                if (name == shownTarget) break;
+                for (core::Issue i : core::validate(design_.directions.at(name))) {
+                    i.message = std::string("direction ") + name + ": " + i.message;
+                    for (std::string& k : i.inputs) k = prefix + k;
+                    otherIssues_.push_back(std::move(i));
+                }
+                break;
+            case DirectionState::SameAs:
+                break;  // its target's findings
+            case DirectionState::NotModelled:
+                otherIssues_.push_back({core::Severity::Warning,
+                                        {},
+                                        std::string("direction ") + name +
+                                            " is not modelled: it is exported as zero stiffness"});
+                break;
+        }
+    }
+}
+
+void DesignPresenter::setDirectionType(core::BushingType type) {
+    core::RubberDesign* d = editableRubber();
+    if (!d || d->type == type) return;
+    core::Design after = design_;
+    core::RubberDesign& r = after.directions.at(direction_);
+    seedType(r, type);
+    r.type = type;
+    pushDesign(std::move(after),
+               QStringLiteral("make %1 %2").arg(qs(direction_), bushingTypeTitle(type)));
+}
+
+void DesignPresenter::modelDirection() {
+    if (directionState() != DirectionState::NotModelled) return;
+    core::Design after = design_;
+    after.sameAs.erase(direction_);
+    after.directions[direction_] = defaultDirection(direction_);
+    pushDesign(std::move(after), QStringLiteral("model direction %1").arg(qs(direction_)));
+}
+
+void DesignPresenter::removeDirection() {
+    const DirectionState state = directionState();
+    if (state == DirectionState::NotModelled) return;
+    core::Design after = design_;
+    if (state == DirectionState::Modelled) {
+        for (auto it = after.sameAs.begin(); it != after.sameAs.end();) {
+            if (it->second == direction_) {  // followers keep the bushing they had
+                after.directions[it->first] = design_.directions.at(direction_);
+                it = after.sameAs.erase(it);
+            } else {
+                ++it;
+            }
+        }
+        after.directions.erase(direction_);
+    }
+    after.sameAs.erase(direction_);
+    pushDesign(std::move(after), QStringLiteral("remove direction %1").arg(qs(direction_)));
+}
+
+void DesignPresenter::setSameAs(const std::string& target) {
+    const std::vector<std::string> candidates = sameAsCandidates(direction_);
+    if (std::find(candidates.begin(), candidates.end(), target) == candidates.end()) return;
+    if (sameAsTarget(direction_) == target) return;
+    core::Design after = design_;
+    after.directions.erase(direction_);
+    after.sameAs[direction_] = target;
+    for (auto& [follower, followed] : after.sameAs)  // no chains: followers follow the target
+        if (followed == direction_) followed = target;
+    pushDesign(std::move(after),
+               QStringLiteral("make %1 the same as %2").arg(qs(direction_), qs(target)));
+}
+
+void DesignPresenter::makeIndependent() {
+    if (directionState() != DirectionState::SameAs) return;
+    core::Design after = design_;
+    after.directions[direction_] = design_.directions.at(sameAsTarget(direction_));
+    after.sameAs.erase(direction_);
+    pushDesign(std::move(after), QStringLiteral("make %1 independent").arg(qs(direction_)));
+}
+
+void DesignPresenter::setLinearByLossAngle(bool byLossAngle) {
+    core::RubberDesign* d = editableRubber();
+    if (!d || d->type != core::BushingType::Linear || d->linear.byLossAngle == byLossAngle) return;
+    core::Design after = design_;
+    core::LinearInputs& l = after.directions.at(direction_).linear;
+    const double w = core::hzToRadPerS(l.frequencyHz);
+    if (byLossAngle) {
+        if (l.kNPerMm > 0.0 && w > 0.0 && std::isfinite(l.cNsPerMm))
+            l.lossAngleDeg = core::radToDeg(std::atan(w * l.cNsPerMm / l.kNPerMm));
+    } else {
+        const double c = l.dampingNsPerMm();
+        if (std::isfinite(c) && c >= 0.0) l.cNsPerMm = c;
+    }
+    l.byLossAngle = byLossAngle;
+    pushDesign(std::move(after),
+               byLossAngle ? QStringLiteral("enter %1 damping as loss angle").arg(qs(direction_))
+                           : QStringLiteral("enter %1 damping as c").arg(qs(direction_)));
+}
+
+void DesignPresenter::applyDesign(const core::Design& design, const std::string& direction) {
     design_ = design;
-    const auto it = design_.directions.find(direction_);
-    if (it == design_.directions.end() || it->second.type != core::BushingType::Rubber)
-        direction_ = editedDirection(design_);
+    showDirection(direction);
+    updateOtherIssues();
     changed();
 }
 
-void DesignPresenter::applyValue(const std::string& key, double value) {
-    setInputValue(editableRubber(), key, value);
+void DesignPresenter::applyValue(const std::string& direction, const std::string& key,
+                                 double value) {
+    showDirection(direction);
+    if (core::RubberDesign* d = editableRubber()) setInputValue(*d, key, value);
     changed();
 }
 
-void DesignPresenter::applyRoutine(core::Routine routine) {
-    editableRubber().routine = routine;
+void DesignPresenter::applyRoutine(const std::string& direction, core::Routine routine) {
+    showDirection(direction);
+    if (core::RubberDesign* d = editableRubber()) d->routine = routine;
     changed();
 }
 
@@ -191,32 +497,48 @@ void DesignPresenter::applyName(const std::string& name) {
 
 void DesignPresenter::replaceDesign(core::Design design, const QString& path) {
     design_ = std::move(design);
-    direction_ = editedDirection(design_);
+    const std::string first = editedDirection(design_);
+    if (first != direction_ || direction_.empty()) {
+        direction_ = first;
+        emit directionChanged();
+    }
+    shownDefault_ = defaultDirection(direction_);
+    updateOtherIssues();
     filePath_ = path;
+    watch(path, {});
     undo_.clear();
     ++editSession_;
     lastValid_.reset();
     latest_.reset();
+    viewChanged_ = true;
     changed();
-    firstOfDocument_ = requested_;
     emit documentChanged();
 }
 
 void DesignPresenter::changed() {
-    requested_ = runner_->request(rubber(), plotOptions_);
+    PlotOptions o = plotOptions_;
+    o.direction = direction_;
+    o.directionModelled = directionState() != DirectionState::NotModelled;
+    requested_ = runner_->request(rubber(), o);
+    if (viewChanged_) firstOfDocument_ = requested_;  // results for another view: dropped
+    viewChanged_ = false;
     emit designChanged();
 }
 
 void DesignPresenter::setPlotOptions(PlotOptions options) {
     plotOptions_ = std::move(options);
-    requested_ = runner_->request(rubber(), plotOptions_);
+    PlotOptions o = plotOptions_;
+    o.direction = direction_;
+    o.directionModelled = directionState() != DirectionState::NotModelled;
+    requested_ = runner_->request(rubber(), o);
     emit plotOptionsChanged();
 }
 
 void DesignPresenter::onEvaluated(std::shared_ptr<const Evaluation> result) {
-    if (result->sequence < firstOfDocument_) return;  // a design that was replaced
+    if (result->sequence < firstOfDocument_) return;  // a design or direction replaced
     latest_ = result;
     if (result->ok()) lastValid_ = result;
+    if (!result->modelled) lastValid_.reset();  // nothing to grey out: no model at all
     emit evaluated(std::move(result));
 }
 

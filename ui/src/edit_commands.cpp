@@ -5,39 +5,47 @@
 
 namespace bushing::ui {
 
-SetInputCommand::SetInputCommand(DesignPresenter* p, std::string key, double before, double after,
-                                 int session)
-    : presenter_(p), key_(std::move(key)), before_(before), after_(after), session_(session) {
+SetInputCommand::SetInputCommand(DesignPresenter* p, std::string direction, std::string key,
+                                 double before, double after, int session)
+    : presenter_(p),
+      direction_(std::move(direction)),
+      key_(std::move(key)),
+      before_(before),
+      after_(after),
+      session_(session) {
     const InputSpec* spec = findInput(key_);
-    setText(
-        QStringLiteral("change %1").arg(spec ? spec->symbolPlain : QString::fromStdString(key_)));
+    setText(QStringLiteral("change %1 %2")
+                .arg(QString::fromStdString(direction_),
+                     spec ? spec->symbolPlain : QString::fromStdString(key_)));
 }
 
 void SetInputCommand::redo() {
-    presenter_->applyValue(key_, after_);
+    presenter_->applyValue(direction_, key_, after_);
 }
 void SetInputCommand::undo() {
-    presenter_->applyValue(key_, before_);
+    presenter_->applyValue(direction_, key_, before_);
 }
 
 bool SetInputCommand::mergeWith(const QUndoCommand* other) {
     const auto* o = static_cast<const SetInputCommand*>(other);
-    if (o->key_ != key_ || o->session_ != session_) return false;
+    if (o->key_ != key_ || o->session_ != session_ || o->direction_ != direction_) return false;
     after_ = o->after_;
     setObsolete(after_ == before_);
     return true;
 }
 
-SetRoutineCommand::SetRoutineCommand(DesignPresenter* p, core::Routine before, core::Routine after)
-    : presenter_(p), before_(before), after_(after) {
-    setText(QStringLiteral("change routine to %1").arg(routineTitle(after)));
+SetRoutineCommand::SetRoutineCommand(DesignPresenter* p, std::string direction,
+                                     core::Routine before, core::Routine after)
+    : presenter_(p), direction_(std::move(direction)), before_(before), after_(after) {
+    setText(QStringLiteral("change %1 routine to %2")
+                .arg(QString::fromStdString(direction_), routineTitle(after)));
 }
 
 void SetRoutineCommand::redo() {
-    presenter_->applyRoutine(after_);
+    presenter_->applyRoutine(direction_, after_);
 }
 void SetRoutineCommand::undo() {
-    presenter_->applyRoutine(before_);
+    presenter_->applyRoutine(direction_, before_);
 }
 
 SetNameCommand::SetNameCommand(DesignPresenter* p, std::string before, std::string after,
@@ -62,16 +70,19 @@ bool SetNameCommand::mergeWith(const QUndoCommand* other) {
 }
 
 SetDesignCommand::SetDesignCommand(DesignPresenter* p, core::Design before, core::Design after,
-                                   const QString& text)
-    : presenter_(p), before_(std::move(before)), after_(std::move(after)) {
+                                   const QString& text, std::string direction)
+    : presenter_(p),
+      direction_(std::move(direction)),
+      before_(std::move(before)),
+      after_(std::move(after)) {
     setText(text);
 }
 
 void SetDesignCommand::redo() {
-    presenter_->applyDesign(after_);
+    presenter_->applyDesign(after_, direction_);
 }
 void SetDesignCommand::undo() {
-    presenter_->applyDesign(before_);
+    presenter_->applyDesign(before_, direction_);
 }
 
 }  // namespace bushing::ui

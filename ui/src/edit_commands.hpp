@@ -1,7 +1,8 @@
 #pragma once
 // Undo commands of DesignPresenter. Each stores values, not widgets; redo() applies
 // `after`, undo() applies `before`, and both go through the presenter so every change
-// reaches designChanged() and a recompute.
+// reaches designChanged() and a recompute. Each remembers the direction it was made in:
+// undoing or redoing it shows that direction again.
 #include <QUndoCommand>
 #include <string>
 
@@ -14,7 +15,8 @@ class DesignPresenter;
 
 class SetInputCommand : public QUndoCommand {
   public:
-    SetInputCommand(DesignPresenter* p, std::string key, double before, double after, int session);
+    SetInputCommand(DesignPresenter* p, std::string direction, std::string key, double before,
+                    double after, int session);
     void redo() override;
     void undo() override;
     int id() const override { return 1; }
@@ -23,6 +25,7 @@ class SetInputCommand : public QUndoCommand {
 
   private:
     DesignPresenter* presenter_;
+    std::string direction_;
     std::string key_;
     double before_;
     double after_;
@@ -31,12 +34,14 @@ class SetInputCommand : public QUndoCommand {
 
 class SetRoutineCommand : public QUndoCommand {
   public:
-    SetRoutineCommand(DesignPresenter* p, core::Routine before, core::Routine after);
+    SetRoutineCommand(DesignPresenter* p, std::string direction, core::Routine before,
+                      core::Routine after);
     void redo() override;
     void undo() override;
 
   private:
     DesignPresenter* presenter_;
+    std::string direction_;
     core::Routine before_;
     core::Routine after_;
 };
@@ -56,16 +61,19 @@ class SetNameCommand : public QUndoCommand {
     int session_;
 };
 
-// Replaces the whole design (a fit applied, measured-data references changed): one undo
-// step whatever it changed.
+// Replaces the whole design (a fit applied, measured-data references changed, a direction
+// modelled, removed, made the same as another or given another type): one undo step
+// whatever it changed.
 class SetDesignCommand : public QUndoCommand {
   public:
-    SetDesignCommand(DesignPresenter* p, core::Design before, core::Design after, const QString& text);
+    SetDesignCommand(DesignPresenter* p, core::Design before, core::Design after,
+                     const QString& text, std::string direction);
     void redo() override;
     void undo() override;
 
   private:
     DesignPresenter* presenter_;
+    std::string direction_;
     core::Design before_;
     core::Design after_;
 };

@@ -9,7 +9,9 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include "bushing/core/design.hpp"
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/direction_selector.hpp"
 #include "bushing/ui/parameter_row.hpp"
 
 namespace bushing::ui {
@@ -18,33 +20,40 @@ InputPanel::InputPanel(DesignPresenter* presenter, QWidget* parent)
     : QWidget(parent),
       presenter_(presenter),
       name_(new QLineEdit(this)),
-      direction_(new QLabel(this)),
+      selector_(new DirectionSelector(presenter, this)),
+      form_(nullptr),
       routine_(new QComboBox(this)),
-      routineHelp_(new QLabel(this)) {
+      routineHelp_(new QLabel(this)),
+      damping_(new QComboBox(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->setSpacing(8);
 
     auto* bushing = new QGroupBox(QStringLiteral("Bushing"), this);
-    auto* form = new QFormLayout(bushing);
-    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form_ = new QFormLayout(bushing);
+    form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     name_->setObjectName(QStringLiteral("edit:name"));
     name_->setPlaceholderText(QStringLiteral("bushing name"));
     name_->setToolTip(QStringLiteral(
         "Name of the bushing, kept in the design file and shown in the window title."));
-    form->addRow(QStringLiteral("Name"), name_);
-    form->addRow(QStringLiteral("Direction"), direction_);
+    form_->addRow(QStringLiteral("Name"), name_);
+    form_->addRow(selector_);
     routine_->setObjectName(QStringLiteral("combo:routine"));
     for (core::Routine r : core::allRoutines()) routine_->addItem(routineTitle(r));
     routine_->setToolTip(QStringLiteral(
         "Calibration routine: how the calibration points become model parameters. exact "
         "reproduces all four calibration numbers; the others follow the thesis."));
-    direction_->setToolTip(QStringLiteral(
-        "The direction being edited; the other directions of the file are kept unchanged."));
-    form->addRow(QStringLiteral("Routine"), routine_);
+    form_->addRow(QStringLiteral("Routine"), routine_);
     routineHelp_->setWordWrap(true);
     routineHelp_->setStyleSheet(QStringLiteral("color: #555;"));
-    form->addRow(routineHelp_);
+    form_->addRow(routineHelp_);
+    damping_->setObjectName(QStringLiteral("combo:linear_damping"));
+    damping_->addItem(QStringLiteral("loss angle at a frequency"));
+    damping_->addItem(QStringLiteral("damping coefficient c"));
+    damping_->setToolTip(QStringLiteral(
+        "How the damping of the linear bushing is entered: as the loss angle a test report "
+        "gives at a frequency, or as the coefficient c. Switching converts the value."));
+    form_->addRow(QStringLiteral("Damping"), damping_);
     layout->addWidget(bushing);
 
     QGroupBox* group = nullptr;
@@ -58,6 +67,7 @@ InputPanel::InputPanel(DesignPresenter* presenter, QWidget* parent)
             grid->setVerticalSpacing(4);
             grid->setColumnStretch(2, 1);
             layout->addWidget(group);
+            groups_.emplace_back(group, spec.type);
             gridRow = 0;
         }
         auto* row = new ParameterRow(spec, grid, gridRow++, group);
@@ -74,6 +84,8 @@ InputPanel::InputPanel(DesignPresenter* presenter, QWidget* parent)
         if (index >= 0 && index < static_cast<int>(routines.size()))
             presenter_->setRoutine(routines[static_cast<std::size_t>(index)]);
     });
+    connect(damping_, &QComboBox::activated, this,
+            [this](int index) { presenter_->setLinearByLossAngle(index == 0); });
     connect(presenter_, &DesignPresenter::designChanged, this, &InputPanel::refresh);
     connect(presenter_, &DesignPresenter::evaluated, this,
             [this](const std::shared_ptr<const Evaluation>& e) { showIssues(*e); });
@@ -86,30 +98,69 @@ ParameterRow* InputPanel::row(const std::string& key) const {
     return nullptr;
 }
 
+bool InputPanel::isRowShown(const std::string& key) const {
+    const ParameterRow* r = row(key);
+    if (!r) return false;
+    for (const auto& [group, type] : groups_)
+        if (group->title() == r->spec().group) return !group->isHidden();
+    return false;
+}
+
 void InputPanel::focusInput(const std::string& key) {
+    // "directions.z.calibration.k_dyn" (a finding of another direction): show z first.
+    const std::string prefix = "directions.";
+    if (key.rfind(prefix, 0) == 0) {
+        const auto dot = key.find('.', prefix.size());
+        if (dot == std::string::npos) return;
+        presenter_->setCurrentDirection(key.substr(prefix.size(), dot - prefix.size()));
+        focusInput(key.substr(dot + 1));
+        return;
+    }
     if (ParameterRow* r = row(key)) r->focusEditor();
 }
 
 void InputPanel::refresh() {
     const core::RubberDesign& d = presenter_->rubber();
+    const DirectionState state = presenter_->directionState();
+    const std::string& direction = presenter_->directionName();
+    const bool rotational = core::isRotational(direction);
     const QString name = QString::fromStdString(presenter_->design().name);
     if (name_->text() != name) name_->setText(name);
-    const auto dirs = presenter_->design().directions.size();
-    direction_->setText(dirs > 1
-                            ? QStringLiteral("%1 (rubber; the file's %2 other directions are kept)")
-                                  .arg(QString::fromStdString(presenter_->directionName()))
-                                  .arg(dirs - 1)
-                            : QStringLiteral("%1 (rubber)")
-                                  .arg(QString::fromStdString(presenter_->directionName())));
+
+    const bool rubber = d.type == core::BushingType::Rubber;
+    const bool shown = state != DirectionState::NotModelled;
+    form_->setRowVisible(routine_, shown && rubber);
+    form_->setRowVisible(routineHelp_, shown && rubber);
+    form_->setRowVisible(damping_, shown && d.type == core::BushingType::Linear);
+    routine_->setEnabled(state == DirectionState::Modelled);
+    damping_->setEnabled(state == DirectionState::Modelled);
+    damping_->setCurrentIndex(d.linear.byLossAngle ? 0 : 1);
     const auto routines = core::allRoutines();
     for (std::size_t i = 0; i < routines.size(); ++i)
         if (routines[i] == d.routine) routine_->setCurrentIndex(static_cast<int>(i));
     routineHelp_->setText(routineDescription(d.routine));
+    for (const auto& [group, type] : groups_) group->setVisible(shown && type == d.type);
+
+    const std::string_view routine = core::routineName(d.routine);
+    const QString routineText =
+        QString::fromUtf8(routine.data(), static_cast<qsizetype>(routine.size()));
+    const QString target = QString::fromStdString(presenter_->sameAsTarget(direction));
     for (ParameterRow* r : rows_) {
-        r->setValue(inputValue(d, r->spec().key));
-        r->setUsed(routineUses(d.routine, r->spec().key),
-                   QString::fromUtf8(core::routineName(d.routine).data(),
-                                     static_cast<qsizetype>(core::routineName(d.routine).size())));
+        const std::string& key = r->spec().key;
+        r->setUnit(inputUnit(r->spec(), rotational));
+        r->setValue(inputValue(d, key));
+        QString whyNot;
+        bool used = inputUsed(d, key);
+        if (!used && rubber)
+            whyNot = QStringLiteral("Not used by the %1 routine.").arg(routineText);
+        else if (!used && d.type == core::BushingType::Linear)
+            whyNot = QStringLiteral("Not used: the damping is entered the other way.");
+        if (state == DirectionState::SameAs) {
+            used = false;
+            whyNot = QStringLiteral("%1 follows %2: edit %2 or make %1 independent.")
+                         .arg(QString::fromStdString(direction), target);
+        }
+        r->setUsed(used, whyNot);
     }
 }
 

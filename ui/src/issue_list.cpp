@@ -53,7 +53,8 @@ IssueList::IssueList(QWidget* parent)
     showIssues({});
 }
 
-void IssueList::showIssues(const std::vector<core::Issue>& issues) {
+void IssueList::showIssues(const std::vector<core::Issue>& issues,
+                           const std::vector<core::Issue>& otherDirections) {
     issues_ = issues;
     std::stable_sort(
         issues_.begin(), issues_.end(), [](const core::Issue& a, const core::Issue& b) {
@@ -64,18 +65,43 @@ void IssueList::showIssues(const std::vector<core::Issue>& issues) {
     for (const core::Issue& issue : issues_) {
         const bool error = issue.severity == core::Severity::Error;
         (error ? errors : warnings)++;
+        auto* item = new QListWidgetItem(
+            style()->standardIcon(error ? QStyle::SP_MessageBoxCritical
+                                        : QStyle::SP_MessageBoxWarning),
+            issue.inputs.empty()
+                ? QString::fromStdString(issue.message)
+                : QStringLiteral("%1 \u2014 %2")
+                      .arg(inputNames(issue), QString::fromStdString(issue.message)));
+        if (!issue.inputs.empty())
+            item->setToolTip(QStringLiteral("Click to edit %1").arg(inputNames(issue)));
+        list_->addItem(item);
+    }
+    int otherErrors = 0;
+    for (const core::Issue& issue : otherDirections) {
+        const bool error = issue.severity == core::Severity::Error;
+        otherErrors += error ? 1 : 0;
         auto* item =
             new QListWidgetItem(style()->standardIcon(error ? QStyle::SP_MessageBoxCritical
                                                             : QStyle::SP_MessageBoxWarning),
-                                QStringLiteral("%1 \u2014 %2")
-                                    .arg(inputNames(issue), QString::fromStdString(issue.message)));
-        item->setToolTip(QStringLiteral("Click to edit %1").arg(inputNames(issue)));
+                                QString::fromStdString(issue.message));
+        item->setForeground(QColor(90, 90, 90));
+        if (!issue.inputs.empty())
+            item->setToolTip(QStringLiteral("Click to show that direction and edit %1")
+                                 .arg(QString::fromStdString(issue.inputs.front())));
         list_->addItem(item);
     }
+    issues_.insert(issues_.end(), otherDirections.begin(), otherDirections.end());
+    const QString others = otherErrors ? QStringLiteral(
+                                             "; <span style='color:#b00020'>%1 error%2 in other "
+                                             "directions</span> (export needs them fixed)")
+                                             .arg(otherErrors)
+                                             .arg(otherErrors == 1 ? "" : "s")
+                                       : QString();
     if (errors == 0 && warnings == 0) {
         summary_->setText(
             QStringLiteral("<span style='color:#1b7a3a'><b>\u2714 Valid model</b></span> "
-                           "\u2014 no issues found."));
+                           "\u2014 no issues found.") +
+            others);
     } else {
         QStringList parts;
         if (errors)
@@ -90,9 +116,10 @@ void IssueList::showIssues(const std::vector<core::Issue>& issues) {
                           (errors ? QStringLiteral(" \u2014 no model until the errors are fixed; "
                                                    "grey curves are the last valid model. "
                                                    "Click an error to edit its input.")
-                                  : QStringLiteral(" \u2014 the model is valid.")));
+                                  : QStringLiteral(" \u2014 the model is valid.")) +
+                          others);
     }
-    list_->setVisible(!issues_.empty());
+    list_->setVisible(list_->count() > 0);
 }
 
 int IssueList::issueCount() const {

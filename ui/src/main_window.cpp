@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -26,7 +27,12 @@
 #include "bushing/ui/loop_plot.hpp"
 #include "bushing/ui/curve_csv.hpp"
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/deviation_table_window.hpp"
+#include "bushing/ui/fit_dialog.hpp"
 #include "bushing/ui/input_panel.hpp"
+#include "bushing/ui/measured_data.hpp"
+#include "bushing/ui/measured_import_dialog.hpp"
+#include "bushing/ui/measured_panel.hpp"
 #include "bushing/ui/issue_list.hpp"
 #include "bushing/ui/model_summary.hpp"
 #include "bushing/ui/plot_options_bar.hpp"
@@ -95,11 +101,24 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addWidget(status_, 1);
     createActions();
     createMenus();
+    createMeasuredUi();
 
     connect(presenter_, &DesignPresenter::evaluated, this, &MainWindow::onEvaluated);
     connect(presenter_, &DesignPresenter::documentChanged, this, &MainWindow::updateTitle);
     connect(presenter_, &DesignPresenter::designChanged, this, &MainWindow::updateTitle);
     connect(issues_, &IssueList::inputActivated, inputs_, &InputPanel::focusInput);
+    // The open file changed on disk: ask before reloading (tests inject the answer).
+    presenter_->setReloadPrompt([this](const QString& path, bool unsaved) {
+        return QMessageBox::question(
+                   this, QStringLiteral("Design changed on disk"),
+                   QStringLiteral("%1 was changed by another program.%2\n\nReload it from disk?")
+                       .arg(QDir::toNativeSeparators(path),
+                            unsaved ? QStringLiteral(" Reloading discards your unsaved changes.")
+                                    : QString()),
+                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+    });
+    connect(presenter_, &DesignPresenter::fileReloadFailed, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
 
     QSettings settings;
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) {
@@ -115,29 +134,29 @@ MainWindow::~MainWindow() = default;
 void MainWindow::createActions() {
     QStyle* s = style();
     newAction_ = new QAction(s->standardIcon(QStyle::SP_FileIcon), QStringLiteral("&New"), this);
-    newAction_->setShortcut(QKeySequence::New);
+    newAction_->setShortcuts(QKeySequence::New);
     newAction_->setToolTip(QStringLiteral("New design from the defaults"));
     connect(newAction_, &QAction::triggered, this, &MainWindow::newDesign);
 
     openAction_ = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton),
                               QStringLiteral("&Open\u2026"), this);
-    openAction_->setShortcut(QKeySequence::Open);
+    openAction_->setShortcuts(QKeySequence::Open);
     connect(openAction_, &QAction::triggered, this, &MainWindow::openDialog);
 
     saveAction_ =
         new QAction(s->standardIcon(QStyle::SP_DialogSaveButton), QStringLiteral("&Save"), this);
-    saveAction_->setShortcut(QKeySequence::Save);
+    saveAction_->setShortcuts(QKeySequence::Save);
     connect(saveAction_, &QAction::triggered, this, &MainWindow::save);
 
     saveAsAction_ = new QAction(QStringLiteral("Save &As\u2026"), this);
-    saveAsAction_->setShortcut(QKeySequence::SaveAs);
+    saveAsAction_->setShortcuts(QKeySequence::SaveAs);
     connect(saveAsAction_, &QAction::triggered, this, &MainWindow::saveAs);
 
     undoAction_ = presenter_->undoStack()->createUndoAction(this, QStringLiteral("&Undo"));
-    undoAction_->setShortcut(QKeySequence::Undo);
+    undoAction_->setShortcuts(QKeySequence::Undo);
     undoAction_->setIcon(s->standardIcon(QStyle::SP_ArrowBack));
     redoAction_ = presenter_->undoStack()->createRedoAction(this, QStringLiteral("&Redo"));
-    redoAction_->setShortcut(QKeySequence::Redo);
+    redoAction_->setShortcuts(QKeySequence::Redo);
     redoAction_->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
 
     exportAllAction_ = new QAction(s->standardIcon(QStyle::SP_DriveHDIcon),
@@ -167,8 +186,13 @@ void MainWindow::createMenus() {
     file->addAction(saveAction_);
     file->addAction(saveAsAction_);
     file->addSeparator();
+    // One document per window: Close closes it (asking about unsaved changes first).
+    QAction* closeWindow = file->addAction(QStringLiteral("&Close"), this, &QWidget::close);
+    closeWindow->setObjectName(QStringLiteral("action:close"));
+    closeWindow->setShortcuts(QKeySequence::Close);
     QAction* quit = file->addAction(QStringLiteral("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
+    quit->setObjectName(QStringLiteral("action:quit"));
+    quit->setShortcuts(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(QStringLiteral("&Edit"));
     edit->addAction(undoAction_);
@@ -232,7 +256,7 @@ void MainWindow::createMenus() {
 void MainWindow::onEvaluated(const std::shared_ptr<const Evaluation>& e) {
     const std::shared_ptr<const Evaluation> lastValid = presenter_->lastValid();
     plots_->showEvaluation(*e, lastValid.get());
-    issues_->showIssues(e->calibration.issues);
+    issues_->showIssues(e->calibration.issues, presenter_->otherDirectionIssues());
     summary_->showEvaluation(*e);
     summary_->setVisible(e->ok());  // without a model the findings get the whole width
     int errors = 0;
@@ -251,8 +275,17 @@ void MainWindow::onEvaluated(const std::shared_ptr<const Evaluation>& e) {
                          e->compareIssues.empty()
                              ? QString()
                              : QString::fromStdString(e->compareIssues.front().message));
+    if (!e->modelled)
+        text = QStringLiteral("Direction %1 is not modelled (exported as zero stiffness)")
+                   .arg(QString::fromStdString(e->direction));
     status_->setText(text);
-    updateExportActions(e->calibration.issues);
+    // Export needs every modelled direction free of errors; the direction shown being
+    // not modelled does not block exporting the others.
+    std::vector<core::Issue> exportIssues = e->modelled ? e->calibration.issues
+                                                        : std::vector<core::Issue>{};
+    const std::vector<core::Issue>& others = presenter_->otherDirectionIssues();
+    exportIssues.insert(exportIssues.end(), others.begin(), others.end());
+    updateExportActions(exportIssues);
 }
 
 void MainWindow::updateExportActions(const std::vector<core::Issue>& issues) {
@@ -401,6 +434,87 @@ void MainWindow::exportPlotDialog(int plotIndex) {
     else
         statusBar()->showMessage(QStringLiteral("Wrote %1").arg(QDir::toNativeSeparators(path)),
                                  4000);
+}
+
+void MainWindow::createMeasuredUi() {
+    measured_ = new MeasuredController(presenter_, this);
+    measuredPanel_ = new MeasuredPanel(measured_);
+    auto* dock = new QDockWidget(QStringLiteral("Measured Data"), this);
+    dock->setObjectName(QStringLiteral("dock:measured"));
+    dock->setWidget(measuredPanel_);
+    dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
+                      QDockWidget::DockWidgetFloatable);
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+    resizeDocks({dock}, {fontMetrics().lineSpacing() * 8}, Qt::Vertical);
+    dock->setVisible(!presenter_->design().measured.empty());
+    connect(measuredPanel_, &MeasuredPanel::importRequested, this, [this] { importMeasuredDialog(); });
+    connect(measured_, &MeasuredController::filesChanged, this, [this, dock] {
+        if (!measured_->files().empty()) dock->setVisible(true);
+        const auto failed = std::count_if(measured_->files().begin(), measured_->files().end(),
+                                          [](const MeasuredFile& f) { return !f.ok(); });
+        if (failed > 0)
+            statusBar()->showMessage(
+                QStringLiteral("%1 measured-data file%2 could not be read: see Measured Data")
+                    .arg(failed)
+                    .arg(failed == 1 ? "" : "s"),
+                8000);
+        showMeasuredOnPlots();
+    });
+
+    QMenu* file = menuBar()->actions().isEmpty() ? nullptr : menuBar()->actions().front()->menu();
+    auto* import = new QAction(QStringLiteral("Import &Measured Data…"), this);
+    import->setObjectName(QStringLiteral("action:importMeasured"));
+    import->setToolTip(QStringLiteral("Overlay test-rig loops or a stiffness table (CSV) on the model"));
+    connect(import, &QAction::triggered, this, [this] { importMeasuredDialog(); });
+    if (file) file->insertAction(file->actions().value(file->actions().indexOf(saveAsAction_) + 1), import);
+
+    QMenu* m = new QMenu(QStringLiteral("&Measured"), this);
+    menuBar()->insertMenu(menuBar()->actions().value(menuBar()->actions().size() - 1), m);
+    m->addAction(import);
+    QAction* table = m->addAction(QStringLiteral("&Deviation Table"), this, [this] {
+        deviationTableWindow()->show();
+        deviationTableWindow()->raise();
+    });
+    table->setObjectName(QStringLiteral("action:deviationTable"));
+    QAction* fit = m->addAction(QStringLiteral("&Fit to Measured Data…"), this, &MainWindow::fitDialog);
+    fit->setObjectName(QStringLiteral("action:fit"));
+    m->addSeparator();
+    m->addAction(dock->toggleViewAction());
+    showMeasuredOnPlots();
+}
+
+DeviationTableWindow* MainWindow::deviationTableWindow() {
+    if (!deviation_) deviation_ = new DeviationTableWindow(measured_, this);
+    return deviation_;
+}
+
+void MainWindow::showMeasuredOnPlots() {
+    plots_->setMeasured(measured_->activeFiles());
+    if (const auto latest = presenter_->latest())
+        plots_->showEvaluation(*latest, presenter_->lastValid().get());
+}
+
+void MainWindow::importMeasuredDialog(const QString& given) {
+    QString path = given;
+    if (path.isEmpty())
+        path = QFileDialog::getOpenFileName(this, QStringLiteral("Import measured data"),
+                                            QFileInfo(presenter_->filePath()).path(),
+                                            QStringLiteral("CSV files (*.csv *.txt *.tsv);;All files (*)"));
+    if (path.isEmpty()) return;
+    MeasuredImportDialog dialog(this);
+    if (!dialog.load(path)) {
+        QMessageBox::critical(this, QStringLiteral("Cannot import"), dialog.model().error());
+        return;
+    }
+    if (dialog.exec() != QDialog::Accepted || !dialog.model().ok()) return;
+    measured_->addFile(path, dialog.model().mapping(), dialog.model().units(),
+                       dialog.model().data());
+    statusBar()->showMessage(QStringLiteral("Imported %1").arg(QDir::toNativeSeparators(path)), 4000);
+}
+
+void MainWindow::fitDialog() {
+    FitDialog dialog(measured_, this);
+    dialog.exec();
 }
 
 void MainWindow::about() {

@@ -30,13 +30,48 @@ QString checkCell(double model, double target, int decimals) {
            QStringLiteral(" <span style='color:#777'>(%1)</span>").arg(fixed(target, decimals));
 }
 
+QString unitHtml(const std::string& s) {
+    return QString::fromStdString(s).toHtmlEscaped().replace(QStringLiteral("*"),
+                                                             QStringLiteral("&middot;"));
+}
+
+// Linear and hydro directions: the spring, the damping or the fluid branch.
+QString linearOrHydroHtml(const Evaluation& e) {
+    const core::ModelParameters& p = e.calibration.parameters;
+    const QString k = unitHtml(e.units.stiffness), c = unitHtml(e.units.damping);
+    const QString row = QStringLiteral("<tr><td>%1</td><td>&nbsp;%2</td></tr>");
+    QString out = QStringLiteral("<table cellspacing='0' cellpadding='1'>");
+    if (e.design.type == core::BushingType::Linear) {
+        out += QStringLiteral("<tr><td colspan='2'><b>Linear bushing</b> (%1)</td></tr>")
+                   .arg(QString::fromStdString(e.direction));
+        out += row.arg(QStringLiteral("Stiffness k"), num(p.elastic.kNPerMm, 6) + " " + k);
+        out += row.arg(QStringLiteral("Damping c"), num(p.viscous.cvNsPerMm) + " " + c);
+    } else {
+        out += QStringLiteral("<tr><td colspan='2'><b>Hydro-bushing</b> (%1)</td></tr>")
+                   .arg(QString::fromStdString(e.direction));
+        out += row.arg(QStringLiteral("Main spring k<sub>static</sub>"),
+                       num(p.elastic.kNPerMm, 6) + " " + k);
+        out += row.arg(QStringLiteral("Bulge stiffness k<sub>b</sub>"),
+                       num(p.hydro.kBulgeNPerMm, 6) + " " + k);
+        out += row.arg(QStringLiteral("Track mass, damping"),
+                       num(p.hydro.massNs2PerMm) + QStringLiteral(" N&middot;s&sup2;/mm, ") +
+                           num(p.hydro.dampingNsPerMm) + " " + c);
+    }
+    out += QStringLiteral("</table>");
+    return out;
+}
+
 }  // namespace
 
 QString modelParametersHtml(const Evaluation& e) {
+    if (!e.modelled)
+        return QStringLiteral("<b>%1</b> is not modelled: exported as zero stiffness.")
+            .arg(QString::fromStdString(e.direction));
     if (!e.ok())
         return QStringLiteral(
             "<b>Calibrated model</b><br><span style='color:#b00020'>No valid "
             "model: the calibration has errors.</span>");
+    if (e.design.type != core::BushingType::Rubber) return linearOrHydroHtml(e);
     const core::ModelParameters& p = e.calibration.parameters;
     int active = 0;
     for (const core::MaxwellBranch& b : p.viscous.branches) active += b.kNPerMm > 0.0 ? 1 : 0;
@@ -47,10 +82,10 @@ QString modelParametersHtml(const Evaluation& e) {
                     core::routineName(e.design.routine).data(),
                     static_cast<qsizetype>(core::routineName(e.design.routine).size())));
     html += row.arg(QStringLiteral("Elastic K<sub>e</sub> at x<sub>0</sub>"),
-                    num(e.calibration.elasticStiffnessNPerMm) + QStringLiteral(" N/mm"));
+                    num(e.calibration.elasticStiffnessNPerMm) + " " + unitHtml(e.units.stiffness));
     html += row.arg(QStringLiteral("Friction F<sub>f,max</sub>, x<sub>2</sub>"),
-                    num(p.friction.ffmaxN) + QStringLiteral(" N, ") + num(p.friction.x2Mm) +
-                        QStringLiteral(" mm"));
+                    num(p.friction.ffmaxN) + " " + unitHtml(e.units.force) + ", " +
+                        num(p.friction.x2Mm) + " " + unitHtml(e.units.displacement));
     html += row.arg(QStringLiteral("Viscous law &alpha;, b"),
                     num(p.viscousLaw.alpha) + QStringLiteral(", ") + num(p.viscousLaw.bNPerMm) +
                         QStringLiteral(" N&middot;s<sup>&alpha;</sup>/mm"));
@@ -65,6 +100,30 @@ QString modelParametersHtml(const Evaluation& e) {
 
 QString calibrationCheckHtml(const Evaluation& e) {
     QString html;
+    if (e.loops.size() > kCalLoopIndex && e.design.type != core::BushingType::Rubber) {
+        // Linear / hydro: the loops at the reference amplitude against the inputs.
+        const std::vector<CalibrationTarget> targets = calibrationTargets(e.design);
+        const CalibrationTarget t = targets.empty() ? CalibrationTarget{} : targets.front();
+        const core::HarmonicResult& hq = e.loops[kQsLoopIndex].harmonic;
+        const core::HarmonicResult& hc = e.loops[kCalLoopIndex].harmonic;
+        const QString check = QStringLiteral(
+            "<tr><td>%1</td><td align='right'>&nbsp;%2</td>"
+            "<td align='right'>&nbsp;%3</td></tr>");
+        html += QStringLiteral(
+                    "<table cellspacing='0' cellpadding='1'>"
+                    "<tr><td colspan='3'><b>Loops at %1 %2</b></td></tr>"
+                    "<tr><td></td><td align='right'>&nbsp;|K*| [%3]</td><td "
+                    "align='right'>&nbsp;&delta; [deg]</td></tr>")
+                    .arg(num(e.referenceAmplitudeMm), unitHtml(e.units.displacement),
+                         unitHtml(e.units.stiffness));
+        html += check.arg(QStringLiteral("%1 Hz").arg(num(e.loops[kQsLoopIndex].frequencyHz)),
+                          fixed(hq.kDynNPerMm, 1), fixed(hq.lossAngleDeg, 2));
+        html += check.arg(QStringLiteral("%1 Hz").arg(num(e.loops[kCalLoopIndex].frequencyHz)),
+                          checkCell(hc.kDynNPerMm, t.kDynNPerMm, 1),
+                          checkCell(hc.lossAngleDeg, t.lossAngleDeg, 2));
+        html += QStringLiteral("</table>");
+        return html;
+    }
     if (e.loops.size() > kCalLoopIndex) {
         const std::vector<CalibrationTarget> targets = calibrationTargets(e.design);
         const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -76,11 +135,12 @@ QString calibrationCheckHtml(const Evaluation& e) {
         const core::HarmonicResult& hc = e.loops[kCalLoopIndex].harmonic;
         html += QStringLiteral(
                     "<table cellspacing='0' cellpadding='1'>"
-                    "<tr><td colspan='3'><b>Loops at x<sub>0</sub> = %1 mm</b> "
+                    "<tr><td colspan='3'><b>Loops at x<sub>0</sub> = %1 %2</b> "
                     "<span style='color:#777'>(input)</span></td></tr>"
-                    "<tr><td></td><td align='right'>&nbsp;|K*| [N/mm]</td><td "
+                    "<tr><td></td><td align='right'>&nbsp;|K*| [%3]</td><td "
                     "align='right'>&nbsp;&delta; [deg]</td></tr>")
-                    .arg(num(e.design.calibration.amplitudeMm));
+                    .arg(num(e.design.calibration.amplitudeMm), unitHtml(e.units.displacement),
+                         unitHtml(e.units.stiffness));
         const QString check = QStringLiteral(
             "<tr><td>%1</td><td align='right'>&nbsp;%2</td>"
             "<td align='right'>&nbsp;%3</td></tr>");

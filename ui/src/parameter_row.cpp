@@ -50,15 +50,12 @@ ParameterRow::ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QW
                                            : QAbstractSpinBox::AdaptiveDecimalStepType);
     spin_->setKeyboardTracking(false);
     spin_->setAlignment(Qt::AlignRight);
-    if (!spec_.unit.isEmpty()) spin_->setSuffix(QStringLiteral(" ") + spec_.unit);
     spin_->setAccelerated(true);
+    // Wide enough for a five-digit value with a rotational stiffness unit.
     spin_->setFixedWidth(
-        spin_->fontMetrics().horizontalAdvance(QStringLiteral("00000.0 N/mm\u00b3")) + 34);
-
+        spin_->fontMetrics().horizontalAdvance(QStringLiteral("00000.0 N\u00b7mm/deg")) + 34);
     slider_->setAccessibleName(spec_.symbolPlain);
-    spin_->setAccessibleName(spec_.symbolPlain + (spec_.unit.isEmpty()
-                                                      ? QString()
-                                                      : QStringLiteral(" [%1]").arg(spec_.unit)));
+    setUnit(spec_.unit);
 
     grid->addWidget(status_, row, 0);
     grid->addWidget(label_, row, 1);
@@ -82,9 +79,19 @@ void ParameterRow::setValue(double value) {
     if (spin_->value() != value) spin_->setValue(value);
 }
 
-void ParameterRow::setUsed(bool used, const QString& routine) {
+void ParameterRow::setUnit(const QString& unit) {
+    if (unit == unit_ && !spin_->accessibleName().isEmpty()) return;
+    unit_ = unit;
+    const QSignalBlocker block(spin_);
+    spin_->setSuffix(unit_.isEmpty() ? QString() : QStringLiteral(" ") + unit_);
+    spin_->setAccessibleName(spec_.symbolPlain +
+                             (unit_.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(unit_)));
+    updateToolTips();
+}
+
+void ParameterRow::setUsed(bool used, const QString& whyNot) {
     used_ = used;
-    unusedBy_ = routine;
+    unusedBy_ = whyNot;
     for (QWidget* w : {static_cast<QWidget*>(label_), static_cast<QWidget*>(slider_),
                        static_cast<QWidget*>(spin_)})
         w->setEnabled(used);
@@ -113,9 +120,9 @@ void ParameterRow::updateToolTips() {
     QString tip = QStringLiteral("<b>%1</b>: %2<br><span style='color:#666'>design file: %3</span>")
                       .arg(spec_.symbolHtml, spec_.description.toHtmlEscaped(),
                            QString::fromStdString(spec_.key));
-    if (!used_)
-        tip +=
-            QStringLiteral("<br><i>Not used by the %1 routine.</i>").arg(unusedBy_.toHtmlEscaped());
+    if (!unit_.isEmpty()) tip += QStringLiteral("<br>Unit: %1").arg(unit_.toHtmlEscaped());
+    if (!used_ && !unusedBy_.isEmpty())
+        tip += QStringLiteral("<br><i>%1</i>").arg(unusedBy_.toHtmlEscaped());
     if (issue_) tip += QStringLiteral("<hr>%1").arg(issueMessage_.toHtmlEscaped());
     for (QWidget* w : {static_cast<QWidget*>(label_), static_cast<QWidget*>(slider_),
                        static_cast<QWidget*>(spin_), static_cast<QWidget*>(status_)})

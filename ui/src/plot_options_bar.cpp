@@ -57,8 +57,9 @@ PlotOptionsBar::PlotOptionsBar(DesignPresenter* presenter, QWidget* parent)
     frequency_->setSpecialValueText(QStringLiteral("f_cal"));
     frequency_->setKeyboardTracking(false);
     frequency_->setToolTip(QStringLiteral(
-        "Frequency of the plotted hysteresis loops; at the lowest value (f_cal) they follow "
-        "the calibration frequency."));
+        "Frequency of the plotted hysteresis loops; at the lowest value they follow the "
+        "direction's own frequency: f_cal (rubber), the loss-angle frequency (linear), the "
+        "loss-angle peak (hydro)."));
     fLabel->setBuddy(frequency_);
 
     auto* aLabel = new QLabel(QStringLiteral("Amplitudes x\u2080 [mm]:"));
@@ -104,7 +105,24 @@ PlotOptionsBar::PlotOptionsBar(DesignPresenter* presenter, QWidget* parent)
         presenter_->setPlotOptions(std::move(o));
     });
     connect(presenter_, &DesignPresenter::plotOptionsChanged, this, &PlotOptionsBar::showOptions);
+    connect(presenter_, &DesignPresenter::designChanged, this, &PlotOptionsBar::showDirection);
     showOptions();
+    showDirection();
+}
+
+void PlotOptionsBar::showDirection() {
+    // The default loop frequency is the direction's own (f_cal, the loss-angle frequency,
+    // the loss-angle peak); compare routines exist for rubber directions only.
+    const core::BushingType type = presenter_->rubber().type;
+    frequency_->setSpecialValueText(type == core::BushingType::Rubber   ? QStringLiteral("f_cal")
+                                    : type == core::BushingType::Linear ? QStringLiteral("f_\u03b4")
+                                                                        : QStringLiteral("f_peak"));
+    compare_->setEnabled(type == core::BushingType::Rubber);
+    compare_->setToolTip(type == core::BushingType::Rubber
+                             ? QStringLiteral("Draws a second routine's curves dashed on the same "
+                                              "plots, calibrated from the same inputs (e.g. "
+                                              "qs-phase against exact).")
+                             : QStringLiteral("Routines are compared on rubber directions only."));
 }
 
 void PlotOptionsBar::applyAmplitudes() {

@@ -4,6 +4,7 @@
 
 #include "bushing/ui/amplitude_plot.hpp"
 #include "bushing/ui/loop_plot.hpp"
+#include "bushing/ui/measured_overlay.hpp"
 #include "bushing/ui/static_curve_plot.hpp"
 #include "bushing/ui/sweep_plot.hpp"
 
@@ -49,14 +50,28 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
         model->loops.size() > kQsLoopIndex ? &model->loops[kQsLoopIndex] : nullptr;
     std::vector<double> amplitudes;
     for (const core::LoopResult& l : model->curves.loops) amplitudes.push_back(l.amplitudeMm);
-    loops_->setModelLoops(model->curves, compare, qs, {}, message);
-    stiffness_->setModelSweeps(model->curves, compare, amplitudes, targets, sweepRangeHz(c), {},
-                               message);
-    phase_->setModelSweeps(model->curves, compare, amplitudes, targets, sweepRangeHz(c), {},
-                           message);
+    MeasuredOverlay overlay;
+    if (!measured_.empty()) {
+        overlay = measuredOverlay(measured_, model->ok() ? &model->calibration.parameters : nullptr,
+                                  amplitudes.empty() ? e.options.amplitudesMm : amplitudes, c);
+        measuredComputeMs_ = overlay.computeMs;
+        // the model's loops at the tests come from the last valid model: grey like the rest
+        if (!e.ok())
+            for (Series& s : overlay.loops)
+                if (!s.markers) s.stale = true;
+    }
+    loops_->setModelLoops(model->curves, compare, qs, std::move(overlay.loops), message);
+    stiffness_->setModelSweeps(model->curves, compare, amplitudes, targets, sweepRangeHz(c),
+                               std::move(overlay.stiffness), message);
+    phase_->setModelSweeps(model->curves, compare, amplitudes, targets, sweepRangeHz(c),
+                           std::move(overlay.lossAngle), message);
     static_->setCurve(e.staticCurve, e.design.elastic, &model->staticCurve, message);
     amplitude_->setSweeps(model->amplitudeSweeps, c.amplitudeMm, targets, amplitudeRangeMm(c),
-                          message, compare);
+                          message, compare, std::move(overlay.amplitude));
+}
+
+void PlotPanel::setMeasured(std::vector<MeasuredFile> files) {
+    measured_ = std::move(files);
 }
 
 }  // namespace bushing::ui

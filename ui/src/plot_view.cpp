@@ -62,6 +62,27 @@ Qt::PenStyle penStyle(LineStyle s) {
     return Qt::SolidLine;
 }
 
+// Scatter style of a measured-data marker shape (Default handled by the caller).
+QCPScatterStyle measuredScatter(MarkerShape shape, const QColor& color, double sizePx) {
+    const double size = sizePx > 0.0 ? sizePx : 5.0;
+    QPen pen(color, 1.2);
+    switch (shape) {
+        case MarkerShape::Disc:
+            return QCPScatterStyle(QCPScatterStyle::ssDisc, QPen(color, 0.0), QBrush(color), size);
+        case MarkerShape::Circle:
+            return QCPScatterStyle(QCPScatterStyle::ssCircle, pen, QBrush(Qt::white), size);
+        case MarkerShape::Square:
+            return QCPScatterStyle(QCPScatterStyle::ssSquare, pen, QBrush(Qt::white), size);
+        case MarkerShape::Triangle:
+            return QCPScatterStyle(QCPScatterStyle::ssTriangle, pen, QBrush(Qt::white), size);
+        case MarkerShape::Cross:
+            return QCPScatterStyle(QCPScatterStyle::ssCross, pen, Qt::NoBrush, size);
+        case MarkerShape::Default:
+            break;
+    }
+    return QCPScatterStyle(QCPScatterStyle::ssDisc, QPen(color, 0.0), QBrush(color), size);
+}
+
 QVector<double> toQVector(const std::vector<double>& v, std::size_t n) {
     return QVector<double>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
 }
@@ -196,7 +217,9 @@ void PlotView::rebuild() {
             curve->setData(toQVector(s.x, n), toQVector(s.y, n));
             curve->setPen(pen);
             if (s.line == LineStyle::None) curve->setLineStyle(QCPCurve::lsNone);
-            if (s.markers)
+            if (s.markers && s.markerShape != MarkerShape::Default)
+                curve->setScatterStyle(measuredScatter(s.markerShape, color, s.markerSizePx));
+            else if (s.markers)
                 curve->setScatterStyle(
                     QCPScatterStyle(QCPScatterStyle::ssCircle, color, Qt::white, 8));
             plottable = curve;
@@ -205,7 +228,9 @@ void PlotView::rebuild() {
             graph->setData(toQVector(s.x, n), toQVector(s.y, n), true);
             graph->setPen(pen);
             if (s.line == LineStyle::None) graph->setLineStyle(QCPGraph::lsNone);
-            if (s.markers) {
+            if (s.markers && s.markerShape != MarkerShape::Default) {
+                graph->setScatterStyle(measuredScatter(s.markerShape, color, s.markerSizePx));
+            } else if (s.markers) {
                 QPen markerPen(color, 2.0);
                 graph->setScatterStyle(
                     QCPScatterStyle(QCPScatterStyle::ssDiamond, markerPen, QBrush(Qt::white), 11));

@@ -36,6 +36,12 @@ void StaticCurvePlot::setCurve(const StaticCurveData& curve, const core::Elastic
     force.y = curve.elasticForceN;
     force.color = paletteColor(0);
     force.widthPx = 1.6;
+    if (!curve.rubber) {  // a straight spring: no hardening onsets, no cap
+        force.name = QStringLiteral("spring");
+        c.series.push_back(std::move(force));
+        setContent(std::move(c));
+        return;
+    }
     c.series.push_back(std::move(force));
     const QColor marker(120, 120, 120);
     c.lines.push_back({true, p.x1Mm, QStringLiteral("x\u2081"), marker});

@@ -16,7 +16,10 @@ PlotAxes sweepAxes(SweepPlot::Quantity q) {
             .yLabel = k ? QStringLiteral("|K*| [N/mm]") : QStringLiteral("Loss angle \u03b4 [deg]"),
             .xLog = true,
             .yFromZero = true,
-            .headroom = 0.15};
+            // |K*| rises from well above zero: the legend goes below the curves; the loss
+            // angle starts low at low frequency: above them, top left.
+            .legendCorner = k ? Qt::AlignBottom | Qt::AlignRight : Qt::AlignTop | Qt::AlignLeft,
+            .headroom = k ? 0.0 : 0.55};
 }
 
 }  // namespace

@@ -3,19 +3,28 @@
 // widgets call the edit slots, listen to designChanged() / evaluated(), and never touch
 // the design directly. Every edit is an undo step; consecutive edits of one input within
 // one interaction (a slider drag, typing into a spin box) merge into a single step.
+#include <QByteArray>
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bushing/core/adams.hpp"
 #include "bushing/core/design.hpp"
 #include "bushing/ui/evaluation.hpp"
 
+class QFileSystemWatcher;
+
 namespace bushing::ui {
 
 class EvaluationRunner;
+
+// How a direction stands in the design: its own inputs, the same bushing as another
+// direction (radial symmetry), or absent (exported as zero stiffness).
+enum class DirectionState { Modelled, SameAs, NotModelled };
 
 class DesignPresenter : public QObject {
     Q_OBJECT
@@ -24,11 +33,30 @@ class DesignPresenter : public QObject {
     ~DesignPresenter() override;
 
     const core::Design& design() const { return design_; }
-    // The direction being edited: "x", or the first rubber direction of the file; the
-    // other directions are kept as they are and saved back unchanged.
+    // The direction shown and edited (x .. rz): after new/open "x", or the first modelled
+    // direction of the file. Choosing it is window state, not an undo step; an undo or
+    // redo of an edit in another direction switches to that direction.
     const std::string& directionName() const { return direction_; }
+    // The inputs shown: the direction's own, its same_as target's, or (not modelled) the
+    // default the "Model this direction" action would add.
     const core::RubberDesign& rubber() const;
     double value(const std::string& key) const;
+    DirectionState directionState(const std::string& direction) const;
+    DirectionState directionState() const { return directionState(direction_); }
+    // The same_as target of a direction; empty unless it is SameAs.
+    std::string sameAsTarget(const std::string& direction) const;
+    // Directions a direction may be made the same as: modelled, of the same kind
+    // (translational / rotational), not itself, and not following another.
+    std::vector<std::string> sameAsCandidates(const std::string& direction) const;
+    // Findings of the directions not shown (core validity, inputs as "directions.z.<key>",
+    // messages starting "direction z: "), and a warning per direction that is not
+    // modelled. Export needs all of them free of errors. Recomputed when another direction
+    // is shown or the design is replaced, never per slider step (an edit changes only the
+    // direction shown, whose findings come with its evaluation).
+    const std::vector<core::Issue>& otherDirectionIssues() const { return otherIssues_; }
+    // What "Model this direction" adds for a direction: the default design's own entry
+    // for it when it has one, else a default of the direction's kind.
+    static core::RubberDesign defaultDirection(const std::string& direction);
 
     // What the plots show besides the design (amplitudes, loop frequency, compare
     // routine). Window state: not an undo step, not saved in the design file.
@@ -47,10 +75,22 @@ class DesignPresenter : public QObject {
     bool evaluationPending() const;
 
     // File operations. On failure they leave the design unchanged and return false with
-    // a message fit for the user in *error.
+    // a message fit for the user in *error. openFile refuses, before reading, a path that
+    // is a directory, an empty file, an unreadable one and one larger than kMaxDesignBytes.
     void newDesign();
     bool openFile(const QString& path, QString* error);
     bool saveFile(const QString& path, QString* error);  // QSaveFile: all or nothing
+    static constexpr qint64 kMaxDesignBytes = 64ll * 1024 * 1024;
+
+    // The open file is watched: when it changes on disk (another program saved it) and
+    // differs from what the designer last read or wrote, `reloadPrompt` is asked (the
+    // window shows a question; tests inject the answer) and on true the file is
+    // re-opened. On false, or when it cannot be read, the design shown stays; it is then
+    // marked modified so that saving writes it back. A deleted file is only reported.
+    using ReloadPrompt = std::function<bool(const QString& path, bool hasUnsavedChanges)>;
+    void setReloadPrompt(ReloadPrompt prompt) { reloadPrompt_ = std::move(prompt); }
+    // Checks the watched file now (the watcher calls it; tests may too).
+    void checkFileOnDisk();
 
     // Export texts of the current design (core/adams.hpp). Empty with the core's message
     // (the validity errors) in *error when the design cannot be exported.
@@ -66,15 +106,29 @@ class DesignPresenter : public QObject {
     void setRoutine(bushing::core::Routine routine);
     void setName(const QString& name);
     // Replaces the whole design in one undo step named `undoText` (a fit applied, the
-    // measured-data references changed). The edited direction stays if `design` still
-    // has it as an editable direction.
+    // measured-data references changed). The direction shown stays.
     void setDesign(bushing::core::Design design, const QString& undoText);
 
+    // Shows another direction (x .. rz; other names are ignored). Not an undo step.
+    void setCurrentDirection(const std::string& direction);
+    // Structural edits of the current direction, each one undo step:
+    void setDirectionType(bushing::core::BushingType type);  // rubber / linear / hydro
+    void modelDirection();                                   // not modelled -> defaultDirection()
+    void removeDirection();  // -> not modelled; directions following it get copies
+    void setSameAs(const std::string& target);  // -> same as target (sameAsCandidates)
+    void makeIndependent();                     // same_as -> its own copy of the target's inputs
+    // Linear: damping entered as loss angle + frequency (true) or as c; the other form is
+    // converted so the bushing itself does not change.
+    void setLinearByLossAngle(bool byLossAngle);
+
   signals:
-    void designChanged();    // any input, the routine or the name changed
+    void designChanged();     // any input, the routine, the name or the direction changed
+    void directionChanged();  // another direction is shown
     void plotOptionsChanged();
     void documentChanged();  // file path or modified state changed
     void evaluated(std::shared_ptr<const bushing::ui::Evaluation> result);
+    // The open file changed on disk and was not reloaded (or could not be): the message.
+    void fileReloadFailed(const QString& message);
 
   private:
     friend class SetInputCommand;
@@ -82,18 +136,30 @@ class DesignPresenter : public QObject {
     friend class SetNameCommand;
     friend class SetDesignCommand;
 
-    core::RubberDesign& editableRubber();
-    void applyValue(const std::string& key, double value);
-    void applyRoutine(core::Routine routine);
+    // The current direction's own inputs, or null when it is not Modelled.
+    core::RubberDesign* editableRubber();
+    void applyValue(const std::string& direction, const std::string& key, double value);
+    void applyRoutine(const std::string& direction, core::Routine routine);
     void applyName(const std::string& name);
-    void applyDesign(const core::Design& design);
+    void applyDesign(const core::Design& design, const std::string& direction);
+    void pushDesign(core::Design after, const QString& text);
+    void showDirection(const std::string& direction);  // no recompute, no signal
     void replaceDesign(core::Design design, const QString& path);
+    void watch(const QString& path, const QByteArray& contents);
+    void updateOtherIssues();
     void changed();
     void onEvaluated(std::shared_ptr<const Evaluation> result);
 
     core::Design design_;
     std::string direction_;
+    core::RubberDesign shownDefault_;  // what a not-modelled direction shows
+    std::vector<core::Issue> otherIssues_;
     QString filePath_;
+    QFileSystemWatcher* watcher_;
+    QByteArray diskContents_;  // the file as last read or written
+    ReloadPrompt reloadPrompt_;
+    bool checkingDisk_ = false;
+    bool viewChanged_ = true;  // the next request starts a new view (document, direction)
     QUndoStack undo_;
     int editSession_ = 0;  // bumped by finishEdit(); merging needs equal sessions
     PlotOptions plotOptions_;
@@ -104,8 +170,8 @@ class DesignPresenter : public QObject {
     std::shared_ptr<const Evaluation> lastValid_;
 };
 
-// The direction the designer edits: "x" if it is a rubber direction, else the first rubber
-// direction in file order; empty if there is none.
+// The direction the designer shows first: "x" if it is modelled (or same_as), else the
+// first such direction in file order; "x" if there is none.
 std::string editedDirection(const core::Design& d);
 
 }  // namespace bushing::ui

@@ -1,12 +1,16 @@
 #pragma once
-// Everything the designer window shows for one rubber direction, computed in one pass
-// from the design alone (a pure function: safe to run off the GUI thread).
+// Everything the designer window shows for one direction (rubber, linear or hydro),
+// computed in one pass from the design alone (a pure function: safe to run off the GUI
+// thread). Rotational directions use the same numbers read as deg and N*mm: `units`
+// carries the labels the plots put on their axes.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "bushing/core/calibration.hpp"
+#include "bushing/core/direction_units.hpp"
 #include "bushing/core/simulation.hpp"
 
 namespace bushing::ui {
@@ -31,6 +35,7 @@ struct StaticCurveData {
     std::vector<double> elasticForceN;   // F_e(x)
     std::vector<double> backboneForceN;  // F_e(x) + F_f(x) from (0, 0); empty unless ok()
     double capStartMm = 0.0;             // |x| where the Kmax cap starts (inf: never)
+    bool rubber = true;  // false (linear, hydro): a straight spring, no x1/x2/cap marks
 };
 
 // Equivalent-linear |K*| and loss angle against amplitude at one frequency (thesis §6.3).
@@ -48,9 +53,32 @@ struct PlotOptions {
     double loopFrequencyHz = 0.0;  // frequency of the plotted loops [Hz]; <= 0: f_cal
     // A second routine drawn dashed on the same plots (same inputs, other calibration).
     std::optional<core::Routine> compareRoutine;
+    // The direction shown (set by the presenter): its name gives the axis units; one that
+    // is not modelled evaluates to a message instead of curves.
+    std::string direction = "x";
+    bool directionModelled = true;
 };
 // The loop frequency in use: options.loopFrequencyHz, or f_cal when it is not positive.
 double plotLoopFrequencyHz(const PlotOptions& o, const core::CalibrationInputs& c);
+// The same for any direction type: f_cal (rubber), the loss-angle frequency (linear), the
+// loss-angle peak (hydro) unless the options give one.
+double plotLoopFrequencyHz(const PlotOptions& o, const core::RubberDesign& d);
+// The frequency that characterises a direction (the default loop frequency above).
+double characteristicFrequencyHz(const core::RubberDesign& d);
+
+// Axis titles with units (UTF-8) for the plots of a direction: translational
+// "Displacement x [mm]", "Force F [N]", "|K*| [N/mm]"; rotational "Rotation \u03b8 [deg]",
+// "Torque T [N\u00b7mm]", "|K*| [N\u00b7mm/deg]". `displacementUnit` labels amplitudes in
+// legends ("15 Hz, 0.5 deg").
+struct AxisTitles {
+    std::string displacement = "Displacement x [mm]";
+    std::string deflection = "Deflection x [mm]";  // static curve
+    std::string force = "Force F [N]";
+    std::string stiffness = "|K*| [N/mm]";
+    std::string amplitude = "Amplitude x\u2080 [mm]";
+    std::string displacementUnit = "mm";
+};
+AxisTitles axisTitles(const core::DirectionUnits& units);
 
 // The model curves of one routine that follow the plot options.
 struct ModelCurves {
@@ -75,6 +103,17 @@ struct Evaluation {
     std::optional<ModelCurves> compare;
     std::vector<core::Issue> compareIssues;
     double computeMs = 0.0;                       // wall time of evaluate()
+    // What is shown: the direction, whether it is modelled, and its unit labels. The plot
+    // axes follow `units` (rotational: "Rotation theta [deg]", "Torque T [N*mm]").
+    std::string direction = "x";
+    bool modelled = true;
+    core::DirectionUnits units;
+    AxisTitles titles;  // axisTitles(units)
+    // Axis spans of the frequency and amplitude plots (sweepRangeHz(design),
+    // amplitudeRangeMm(design)) and the amplitude at which the targets are marked.
+    std::pair<double, double> frequencyRangeHz{0.1, 100.0};
+    std::pair<double, double> amplitudeRangeMm{0.02, 3.0};
+    double referenceAmplitudeMm = 0.5;
 
     bool ok() const { return calibration.ok(); }
 };
@@ -86,7 +125,10 @@ struct CalibrationTarget {
     double kDynNPerMm = 0.0;    // |K*| target
     double lossAngleDeg = 0.0;  // loss-angle target
 };
-// (f_qs: K_qs, phi_qs) and (f_cal: K_dyn, phi_dyn), each number only if the routine uses it.
+// Rubber: (f_qs: K_qs, phi_qs) and (f_cal: K_dyn, phi_dyn), each number only if the
+// routine uses it. Linear: the loss angle at its frequency and |K*| = k / cos(delta) there
+// (with c: the |K*| and angle c gives at the loss-angle frequency). Hydro: the loss-angle
+// peak (peak frequency, peak angle; no |K*|).
 std::vector<CalibrationTarget> calibrationTargets(const core::RubberDesign& d);
 
 inline constexpr int kLoopPointsPerCycle = 1024;
@@ -99,11 +141,19 @@ Evaluation evaluate(const core::RubberDesign& design, std::uint64_t sequence = 0
 // Deflection range [mm] of the static curve: past the cap start and x2, at least 2*x0,
 // rounded up to a 1-1.5-2-2.5-3-4-5-6-8 step.
 double staticCurveRangeMm(const core::RubberDesign& d);
-// Frequency range [Hz] of the sweeps: the band the viscous law is realised over
-// (core::defaultRealization: f_qs/3 .. 30*f_cal), known before calibrating.
+// Frequency range [Hz] of the sweeps and of the frequency axes: 0.1-100 Hz (issue 3),
+// widened only to include f_qs and f_cal.
 std::pair<double, double> sweepRangeHz(const core::CalibrationInputs& c);
+// Per direction type: rubber as above; linear 0.1-100 Hz widened to its loss-angle
+// frequency; hydro widened to the loss-angle peak.
+std::pair<double, double> sweepRangeHz(const core::RubberDesign& d);
 // Amplitude range [mm] of the amplitude sweeps: 0.02-3 mm (the usual range), widened to
 // x0/5 .. 4*x0.
 std::pair<double, double> amplitudeRangeMm(const core::CalibrationInputs& c);
+std::pair<double, double> amplitudeRangeMm(const core::RubberDesign& d);
+// The amplitude of a direction's reference loop and targets: x0 (rubber), else 0.5.
+double referenceAmplitudeMm(const core::RubberDesign& d);
+// Frequency of the "quasi-static" curves of linear and hydro directions [Hz].
+inline constexpr double kLowFrequencyHz = 0.1;
 
 }  // namespace bushing::ui

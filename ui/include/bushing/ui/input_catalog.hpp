@@ -1,5 +1,5 @@
 #pragma once
-// The editable inputs of one rubber direction as the designer shows them: design-file key
+// The editable inputs of one direction as the designer shows them: design-file key
 // path (as used by core::Issue::inputs and core::routineInputs), label, unit, the range
 // the slider covers and the range the spin box accepts.
 //
@@ -16,6 +16,12 @@
 
 namespace bushing::ui {
 
+// What an input measures; its unit text follows the direction (unitText): rotational
+// directions read lengths as deg and forces as N*mm.
+enum class UnitKind { None, Frequency, Angle, Length, Force, Stiffness, Cubic, Damping };
+// The unit shown after a value: "N/mm" or, rotational, "N\u00b7mm/deg". Empty for None.
+QString unitText(UnitKind kind, bool rotational);
+
 struct InputSpec {
     std::string key{};       // e.g. "calibration.k_qs"
     QString group{};         // panel section
@@ -29,6 +35,8 @@ struct InputSpec {
     double editMin = 0.0;  // accepted by the spin box (and the design file)
     double editMax = 1.0;
     int decimals = 2;  // spin-box decimals; 0 for the integer branch count
+    core::BushingType type = core::BushingType::Rubber;  // the direction type it belongs to
+    UnitKind unitKind = UnitKind::None;                  // `unit` is its translational text
 
     SliderScale sliderScale() const { return {sliderMin, sliderMax, logSlider}; }
 };
@@ -45,6 +53,14 @@ void setInputValue(core::RubberDesign& d, std::string_view key, double value);
 
 // Whether the routine reads the input (core::routineInputs; the branch count always).
 bool routineUses(core::Routine r, std::string_view key);
+// Whether the direction reads the input: its type's inputs only; for rubber the routine's
+// (routineUses); for linear k and either c or loss angle + frequency.
+bool inputUsed(const core::RubberDesign& d, std::string_view key);
+// The unit of an input in a direction (translational or rotational).
+QString inputUnit(const InputSpec& spec, bool rotational);
+
+// Designer-facing names of the bushing types.
+QString bushingTypeTitle(core::BushingType t);
 
 // Designer-facing routine names and one-line descriptions.
 QString routineTitle(core::Routine r);

@@ -1,20 +1,26 @@
 #pragma once
-// The left-hand panel: bushing name, direction, calibration routine and one row per
-// input. It shows the presenter's design and sends every edit to the presenter.
+// The left-hand panel: bushing name, the direction selector (x .. rz with their state and
+// type), the calibration routine (rubber) or the damping form (linear), and one row per
+// input of the direction's type. It shows the presenter's design and sends every edit to
+// the presenter.
 #include <QWidget>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bushing/ui/evaluation.hpp"
 
 class QComboBox;
+class QFormLayout;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 
 namespace bushing::ui {
 
 class DesignPresenter;
+class DirectionSelector;
 class ParameterRow;
 
 class InputPanel : public QWidget {
@@ -27,6 +33,10 @@ class InputPanel : public QWidget {
     // Moves keyboard focus to the input's spin box (from the issue list).
     void focusInput(const std::string& key);
     QComboBox* routineBox() const { return routine_; }
+    QComboBox* linearDampingBox() const { return damping_; }
+    DirectionSelector* directionSelector() const { return selector_; }
+    // Whether the row of an input is shown (its group belongs to the direction's type).
+    bool isRowShown(const std::string& key) const;
 
   private:
     void refresh();
@@ -34,10 +44,13 @@ class InputPanel : public QWidget {
 
     DesignPresenter* presenter_;
     QLineEdit* name_;
-    QLabel* direction_;
+    DirectionSelector* selector_;
+    QFormLayout* form_;
     QComboBox* routine_;
     QLabel* routineHelp_;
+    QComboBox* damping_;
     std::vector<ParameterRow*> rows_;
+    std::vector<std::pair<QGroupBox*, core::BushingType>> groups_;
 };
 
 }  // namespace bushing::ui

@@ -17,7 +17,10 @@ class IssueList : public QWidget {
   public:
     explicit IssueList(QWidget* parent = nullptr);
 
-    void showIssues(const std::vector<core::Issue>& issues);
+    // `issues`: the direction shown (they decide "valid model"); `otherDirections`: the
+    // findings of the directions not shown, listed after them (they block export only).
+    void showIssues(const std::vector<core::Issue>& issues,
+                    const std::vector<core::Issue>& otherDirections = {});
     int issueCount() const;
     QString issueText(int index) const;
     QString summary() const;

@@ -19,7 +19,10 @@ class QMenu;
 namespace bushing::ui {
 
 class DesignPresenter;
+class DeviationTableWindow;
 class InputPanel;
+class MeasuredController;
+class MeasuredPanel;
 class IssueList;
 class ModelSummary;
 class PlotPanel;
@@ -35,6 +38,12 @@ class MainWindow : public QMainWindow {
     PlotPanel* plotPanel() const { return plots_; }
     IssueList* issueList() const { return issues_; }
     ModelSummary* modelSummary() const { return summary_; }
+    // Measured data (issue 5): the files, their dock, and the deviation-table window.
+    MeasuredController* measuredController() const { return measured_; }
+    MeasuredPanel* measuredPanel() const { return measuredPanel_; }
+    DeviationTableWindow* deviationTableWindow();
+    // Imports a measured-data file through the import dialog (shown with exec()).
+    void importMeasuredDialog(const QString& path = {});
 
     // Opens a design; on failure shows the error (file, line, column, key) and keeps the
     // current design.
@@ -67,6 +76,9 @@ class MainWindow : public QMainWindow {
     void about();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
+    void createMeasuredUi();
+    void showMeasuredOnPlots();
+    void fitDialog();
 
     DesignPresenter* presenter_;
     InputPanel* inputs_;
@@ -86,6 +98,9 @@ class MainWindow : public QMainWindow {
     QAction* busExportAction_ = nullptr;
     // Every export action with its tooltip when enabled.
     std::vector<std::pair<QAction*, QString>> exportActions_;
+    MeasuredController* measured_ = nullptr;
+    MeasuredPanel* measuredPanel_ = nullptr;
+    DeviationTableWindow* deviation_ = nullptr;
 };
 
 }  // namespace bushing::ui

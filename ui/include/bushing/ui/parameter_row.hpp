@@ -29,8 +29,12 @@ class ParameterRow : public QObject {
 
     // Shows a value without emitting edited().
     void setValue(double value);
-    // Greys the row out when the routine does not read the input.
-    void setUsed(bool used, const QString& routine);
+    // Greys the row out when the direction does not read the input; `whyNot` (a
+    // sentence: "Not used by the kmax routine.") goes into the tooltip.
+    void setUsed(bool used, const QString& whyNot);
+    // The unit after the value (rotational directions: deg, N*mm).
+    void setUnit(const QString& unit);
+    QString unit() const { return unit_; }
     bool isUsed() const { return used_; }
     // Marks the row with the most severe issue naming the input (nullopt: none).
     void setIssue(std::optional<core::Severity> severity, const QString& message);
@@ -52,6 +56,7 @@ class ParameterRow : public QObject {
     QDoubleSpinBox* spin_;
     bool used_ = true;
     QString unusedBy_;
+    QString unit_;
     std::optional<core::Severity> issue_;
     QString issueMessage_;
 };

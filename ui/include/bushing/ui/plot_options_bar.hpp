@@ -33,6 +33,7 @@ class PlotOptionsBar : public QWidget {
   private:
     void applyAmplitudes();
     void showOptions();
+    void showDirection();
 
     DesignPresenter* presenter_;
     QLineEdit* amplitudes_;

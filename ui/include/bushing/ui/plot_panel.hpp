@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bushing/ui/evaluation.hpp"
+#include "bushing/ui/measured_data.hpp"
 
 namespace bushing::ui {
 
@@ -27,12 +28,21 @@ class PlotPanel : public QWidget {
     // All plots in display order (for exports and tests).
     std::vector<PlotView*> plots() const;
 
+    // Measured data drawn with the model from the next showEvaluation() on (the visible
+    // files of the edited direction; empty: none).
+    void setMeasured(std::vector<MeasuredFile> files);
+    const std::vector<MeasuredFile>& measured() const { return measured_; }
+    // Time the last showEvaluation() spent on the model loops at the measured tests.
+    double measuredComputeMs() const { return measuredComputeMs_; }
+
   private:
     LoopPlot* loops_;
     SweepPlot* stiffness_;
     SweepPlot* phase_;
     StaticCurvePlot* static_;
     AmplitudePlot* amplitude_;
+    std::vector<MeasuredFile> measured_;
+    double measuredComputeMs_ = 0.0;
 };
 
 }  // namespace bushing::ui

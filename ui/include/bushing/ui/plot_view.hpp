@@ -17,6 +17,11 @@ namespace bushing::ui {
 
 enum class LineStyle { Solid, Dashed, Dotted, None };
 
+// Marker of a series with `markers`: Default is the calibration-target style (white
+// filled diamond on graphs, circle on parametric curves); the others are for measured
+// points, drawn at `markerSizePx` (0: 5 px).
+enum class MarkerShape { Default, Disc, Circle, Square, Triangle, Cross };
+
 struct Series {
     QString name{};         // legend text (and CSV curve name)
     std::vector<double> x;  // in the unit of the plot's x axis
@@ -24,7 +29,9 @@ struct Series {
     QColor color;
     LineStyle line = LineStyle::Solid;
     double widthPx = 2.0;
-    bool markers = false;     // draw every sample as a marker (calibration targets)
+    bool markers = false;  // draw every sample as a marker (calibration targets)
+    MarkerShape markerShape = MarkerShape::Default;  // with `markers`
+    double markerSizePx = 0.0;                       // 0: the shape's default size
     bool parametric = false;  // keep sample order (closed loops); otherwise x increases
     bool rightAxis = false;   // against the right value axis
     bool stale = false;       // from the last valid model: drawn light grey

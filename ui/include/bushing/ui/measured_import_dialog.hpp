@@ -1,0 +1,110 @@
+#pragma once
+// File > Import Measured Data: a preview of the file's first rows, the column mapping
+// (detected, editable per role) with the units read from the headers, and what the
+// importer detected (tests, amplitude, frequency, cycles, shape) or its error message.
+// The detection re-runs on every mapping edit; MeasuredImportModel holds the state so
+// tests drive it without the dialog.
+#include <QDialog>
+#include <QString>
+#include <array>
+#include <memory>
+#include <string>
+
+#include "bushing/core/measured.hpp"
+
+class QComboBox;
+class QLabel;
+class QTableWidget;
+class QPlainTextEdit;
+class QDialogButtonBox;
+
+namespace bushing::ui {
+
+// The column roles of core::ColumnMapping, in dialog order.
+enum class ColumnRole {
+    Time,
+    Displacement,
+    Force,
+    Frequency,
+    Amplitude,
+    Stiffness,
+    LossAngle,
+    Test
+};
+inline constexpr int kColumnRoleCount = 8;
+QString columnRoleLabel(ColumnRole r);
+// The mapping's field of a role ("" = find by alias).
+std::string& mappingField(core::ColumnMapping& m, ColumnRole r);
+const std::string& mappingField(const core::ColumnMapping& m, ColumnRole r);
+// The importer's role name ("time", ..., "loss_angle", "test").
+std::string columnRoleKey(ColumnRole r);
+// The unit override field of a role (null for the test id, which has no unit).
+std::string* unitField(core::ColumnUnits& u, ColumnRole r);
+// Units the importer reads for a role, the core unit first.
+QStringList roleUnits(ColumnRole r);
+
+class MeasuredImportModel {
+  public:
+    // Reads the file once (the mapping edits re-run the import on the text in memory).
+    bool load(const QString& path);
+    QString path() const { return path_; }
+
+    void setMapping(const core::ColumnMapping& m);
+    const core::ColumnMapping& mapping() const { return mapping_; }
+    // Sets one role's column ("" = automatic) and re-runs the import.
+    void setColumn(ColumnRole role, const std::string& header);
+    // Sets the unit a role's column is read in ("" = the header's) and re-runs the import.
+    void setUnit(ColumnRole role, const std::string& unit);
+    const core::ColumnUnits& units() const { return units_; }
+
+    const core::CsvPreview& preview() const { return preview_; }
+    // The import with the current mapping: data, or null with error().
+    std::shared_ptr<const core::MeasuredData> data() const { return data_; }
+    bool ok() const { return data_ != nullptr; }
+    QString error() const { return error_; }
+    // The column the import used for `role` (header as in the file), or "".
+    std::string detectedColumn(ColumnRole role) const;
+    // The detected column's unit and conversion, "force [kN] -> x 1000 N" style text.
+    QString detectedUnit(ColumnRole role) const;
+    // One line per test: shape, f, x0, cycles used / run-in skipped; or the table size.
+    QString detectionText() const;
+
+  private:
+    void run();
+
+    QString path_;
+    std::string text_;
+    core::ColumnMapping mapping_;
+    core::ColumnUnits units_;
+    core::CsvPreview preview_;
+    std::shared_ptr<const core::MeasuredData> data_;
+    QString error_;
+};
+
+class MeasuredImportDialog : public QDialog {
+    Q_OBJECT
+  public:
+    explicit MeasuredImportDialog(QWidget* parent = nullptr);
+    // Loads the file into the model and the widgets; false (and the message shown) when
+    // the file cannot be read at all.
+    bool load(const QString& path);
+    MeasuredImportModel& model() { return model_; }
+    QComboBox* roleCombo(ColumnRole r) const { return combos_[static_cast<std::size_t>(r)]; }
+    QComboBox* unitCombo(ColumnRole r) const { return unitCombos_[static_cast<std::size_t>(r)]; }
+
+  private:
+    void fillPreview();
+    void fillCombos();
+    void refresh();
+
+    MeasuredImportModel model_;
+    QTableWidget* preview_;
+    std::array<QComboBox*, kColumnRoleCount> combos_{};
+    std::array<QComboBox*, kColumnRoleCount> unitCombos_{};
+    std::array<QLabel*, kColumnRoleCount> units_{};
+    QPlainTextEdit* detection_;
+    QDialogButtonBox* buttons_;
+    bool filling_ = false;
+};
+
+}  // namespace bushing::ui

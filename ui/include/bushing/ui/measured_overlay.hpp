@@ -1,0 +1,33 @@
+#pragma once
+// Measured data as plot series: the measured loops as small points (drawn beneath the
+// model) with the model's loop at each test's own excitation, and the measured |K*| and
+// loss angle as markers on the frequency and amplitude plots. One legend entry per file.
+#include <vector>
+
+#include "bushing/core/calibration.hpp"
+#include "bushing/ui/measured_data.hpp"
+#include "bushing/ui/plot_view.hpp"
+
+namespace bushing::ui {
+
+struct MeasuredOverlay {
+    std::vector<Series> loops;      // loop plot, beneath the model
+    std::vector<Series> stiffness;  // |K*| against frequency
+    std::vector<Series> lossAngle;  // loss angle against frequency
+    std::vector<Series> amplitude;  // |K*| (left) and loss angle (right) against amplitude
+    double computeMs = 0.0;         // time spent on the model loops
+};
+
+// Marker shape of the file with Design::measured index `index`.
+MarkerShape measuredMarker(int index);
+
+// `model`: the calibrated parameters the model loops come from (null: points only).
+// `amplitudesMm`: the plotted amplitudes; a measured point within 3 % of one takes its
+// colour (as the model curve it is compared with), others are dark grey. On the amplitude
+// plot only points within 10 % of f_qs or f_cal of `c` are shown.
+MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
+                                const core::ModelParameters* model,
+                                const std::vector<double>& amplitudesMm,
+                                const core::CalibrationInputs& c);
+
+}  // namespace bushing::ui

@@ -1,0 +1,391 @@
+#include "bushing/ui/measured_import_dialog.hpp"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "bushing/core/atomic_file.hpp"
+
+namespace bushing::ui {
+
+namespace {
+
+constexpr std::size_t kPreviewRows = 30;
+
+}  // namespace
+
+QString columnRoleLabel(ColumnRole r) {
+    switch (r) {
+        case ColumnRole::Time:
+            return QStringLiteral("Time");
+        case ColumnRole::Displacement:
+            return QStringLiteral("Displacement");
+        case ColumnRole::Force:
+            return QStringLiteral("Force");
+        case ColumnRole::Frequency:
+            return QStringLiteral("Frequency");
+        case ColumnRole::Amplitude:
+            return QStringLiteral("Amplitude");
+        case ColumnRole::Stiffness:
+            return QStringLiteral("Stiffness |K*|");
+        case ColumnRole::LossAngle:
+            return QStringLiteral("Loss angle");
+        case ColumnRole::Test:
+            return QStringLiteral("Test id");
+    }
+    return {};
+}
+
+std::string columnRoleKey(ColumnRole r) {
+    static const char* keys[] = {"time",      "displacement", "force",      "frequency",
+                                 "amplitude", "stiffness",    "loss_angle", "test"};
+    return keys[static_cast<int>(r)];
+}
+
+std::string& mappingField(core::ColumnMapping& m, ColumnRole r) {
+    switch (r) {
+        case ColumnRole::Time:
+            return m.time;
+        case ColumnRole::Displacement:
+            return m.displacement;
+        case ColumnRole::Force:
+            return m.force;
+        case ColumnRole::Frequency:
+            return m.frequency;
+        case ColumnRole::Amplitude:
+            return m.amplitude;
+        case ColumnRole::Stiffness:
+            return m.stiffness;
+        case ColumnRole::LossAngle:
+            return m.lossAngle;
+        case ColumnRole::Test:
+            return m.test;
+    }
+    return m.test;
+}
+
+std::string* unitField(core::ColumnUnits& u, ColumnRole r) {
+    switch (r) {
+        case ColumnRole::Time:
+            return &u.time;
+        case ColumnRole::Displacement:
+            return &u.displacement;
+        case ColumnRole::Force:
+            return &u.force;
+        case ColumnRole::Frequency:
+            return &u.frequency;
+        case ColumnRole::Amplitude:
+            return &u.amplitude;
+        case ColumnRole::Stiffness:
+            return &u.stiffness;
+        case ColumnRole::LossAngle:
+            return &u.lossAngle;
+        case ColumnRole::Test:
+            return nullptr;
+    }
+    return nullptr;
+}
+
+QStringList roleUnits(ColumnRole r) {
+    switch (r) {
+        case ColumnRole::Time:
+            return {QStringLiteral("s"), QStringLiteral("ms"), QStringLiteral("min")};
+        case ColumnRole::Displacement:
+        case ColumnRole::Amplitude:
+            return {QStringLiteral("mm"), QStringLiteral("m"), QStringLiteral("um"),
+                    QStringLiteral("cm"), QStringLiteral("in")};
+        case ColumnRole::Force:
+            return {QStringLiteral("N"), QStringLiteral("kN"), QStringLiteral("lbf")};
+        case ColumnRole::Frequency:
+            return {QStringLiteral("Hz"), QStringLiteral("rad/s")};
+        case ColumnRole::Stiffness:
+            return {QStringLiteral("N/mm"), QStringLiteral("kN/mm"), QStringLiteral("N/m")};
+        case ColumnRole::LossAngle:
+            return {QStringLiteral("deg"), QStringLiteral("rad")};
+        case ColumnRole::Test:
+            return {};
+    }
+    return {};
+}
+
+const std::string& mappingField(const core::ColumnMapping& m, ColumnRole r) {
+    return mappingField(const_cast<core::ColumnMapping&>(m), r);
+}
+
+bool MeasuredImportModel::load(const QString& path) {
+    path_ = path;
+    text_.clear();
+    preview_ = {};
+    data_.reset();
+    try {
+        text_ = core::readTextFile(path.toStdString(), core::ImportOptions{}.maxBytes);
+    } catch (const std::exception& e) {
+        error_ = QString::fromStdString(e.what());
+        return false;
+    }
+    preview_ = core::previewMeasured(text_, kPreviewRows);
+    run();
+    return true;
+}
+
+void MeasuredImportModel::setMapping(const core::ColumnMapping& m) {
+    mapping_ = m;
+    run();
+}
+
+void MeasuredImportModel::setColumn(ColumnRole role, const std::string& header) {
+    mappingField(mapping_, role) = header;
+    run();
+}
+
+void MeasuredImportModel::setUnit(ColumnRole role, const std::string& unit) {
+    if (std::string* f = unitField(units_, role)) *f = unit;
+    run();
+}
+
+void MeasuredImportModel::run() {
+    data_.reset();
+    error_.clear();
+    if (path_.isEmpty()) return;
+    try {
+        core::ImportOptions o;
+        o.mapping = mapping_;
+        o.units = units_;
+        data_ = std::make_shared<const core::MeasuredData>(
+            core::importMeasured(text_, path_.toStdString(), o));
+    } catch (const std::exception& e) {
+        error_ = QString::fromStdString(e.what());
+    }
+}
+
+std::string MeasuredImportModel::detectedColumn(ColumnRole role) const {
+    if (!data_) return {};
+    for (const core::DetectedColumn& c : data_->columns)
+        if (c.role == columnRoleKey(role)) return c.header;
+    return {};
+}
+
+QString MeasuredImportModel::detectedUnit(ColumnRole role) const {
+    if (!data_) return {};
+    static const char* coreUnits[] = {"s", "mm", "N", "Hz", "mm", "N/mm", "deg", ""};
+    const QString coreUnit = QString::fromLatin1(coreUnits[static_cast<int>(role)]);
+    for (const core::DetectedColumn& c : data_->columns) {
+        if (c.role != columnRoleKey(role)) continue;
+        if (role == ColumnRole::Test) return QStringLiteral("text");
+        const QString unit = c.unit.empty() ? coreUnit + QStringLiteral(" (default)")
+                                            : QString::fromStdString(c.unit);
+        if (c.scale == 1.0) return unit;
+        return QStringLiteral("%1 \u2192 \u00d7%2 %3")
+            .arg(unit, QString::number(c.scale, 'g', 6), coreUnit);
+    }
+    return QStringLiteral("\u2014");
+}
+
+QString MeasuredImportModel::detectionText() const {
+    if (!data_) return error_;
+    QStringList lines;
+    const QString delim = data_->delimiter == '\t'
+                              ? QStringLiteral("tab")
+                              : QStringLiteral("'%1'").arg(QLatin1Char(data_->delimiter));
+    lines << QStringLiteral("Delimiter %1%2")
+                 .arg(delim, data_->decimalComma ? QStringLiteral(", decimal comma") : QString());
+    if (data_->kind == core::MeasuredData::Kind::Table) {
+        lines << QStringLiteral("Stiffness table: %1 points").arg(data_->table.size());
+        return lines.join(QLatin1Char('\n'));
+    }
+    lines << QStringLiteral("%1 test%2 (time series)")
+                 .arg(data_->loops.size())
+                 .arg(data_->loops.size() == 1 ? "" : "s");
+    for (const core::MeasuredLoop& l : data_->loops) {
+        QString name = QString::fromStdString(l.name);
+        const qsizetype open = name.lastIndexOf(QLatin1Char('['));
+        if (open >= 0)
+            name = name.mid(open);
+        else
+            name = QFileInfo(name).fileName();
+        lines
+            << QStringLiteral(
+                   "%1: %2, f = %3 Hz, x\u2080 = %4 mm, %5 steady cycle%6 used, %7 run-in skipped")
+                   .arg(name,
+                        l.shape == core::LoopShape::Sine
+                            ? QStringLiteral("sine")
+                            : QStringLiteral("constant speed (triangle)"),
+                        QString::number(l.frequencyHz, 'g', 4),
+                        QString::number(l.amplitudeMm, 'g', 4))
+                   .arg(l.totalCycles - l.skippedCycles)
+                   .arg(l.totalCycles - l.skippedCycles == 1 ? "" : "s")
+                   .arg(l.skippedCycles);
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
+MeasuredImportDialog::MeasuredImportDialog(QWidget* parent)
+    : QDialog(parent),
+      preview_(new QTableWidget),
+      detection_(new QPlainTextEdit),
+      buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel)) {
+    setWindowTitle(QStringLiteral("Import Measured Data"));
+    auto* layout = new QVBoxLayout(this);
+
+    auto* previewBox = new QGroupBox(QStringLiteral("First rows of the file"));
+    auto* previewLayout = new QVBoxLayout(previewBox);
+    preview_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    preview_->verticalHeader()->setDefaultSectionSize(fontMetrics().lineSpacing() + 4);
+    preview_->horizontalHeader()->setStretchLastSection(true);
+    previewLayout->addWidget(preview_);
+
+    auto* mappingBox = new QGroupBox(QStringLiteral("Columns (automatic: found by name)"));
+    auto* form = new QGridLayout(mappingBox);
+    form->setColumnStretch(3, 1);
+    for (int i = 0; i < kColumnRoleCount; ++i) {
+        const auto role = static_cast<ColumnRole>(i);
+        auto* combo = new QComboBox;
+        combo->setObjectName(
+            QStringLiteral("role:%1").arg(QString::fromStdString(columnRoleKey(role))));
+        combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        combo->setMinimumContentsLength(16);
+        auto* unitCombo = new QComboBox;
+        unitCombo->setObjectName(
+            QStringLiteral("unit:%1").arg(QString::fromStdString(columnRoleKey(role))));
+        unitCombo->setToolTip(
+            QStringLiteral("Read the column in this unit instead of the header's"));
+        unitCombo->addItem(QStringLiteral("unit as in header"));
+        unitCombo->addItems(roleUnits(role));
+        unitCombo->setEnabled(role != ColumnRole::Test);  // ids are text
+        unitCombos_[static_cast<std::size_t>(i)] = unitCombo;
+        connect(unitCombo, &QComboBox::currentIndexChanged, this,
+                [this, role, unitCombo](int index) {
+                    if (filling_) return;
+                    model_.setUnit(
+                        role, index <= 0 ? std::string() : unitCombo->currentText().toStdString());
+                    refresh();
+                });
+        auto* unit = new QLabel;
+        unit->setMinimumWidth(
+            fontMetrics().horizontalAdvance(QStringLiteral("m \u2192 \u00d71000 mm (default)")));
+        form->addWidget(new QLabel(columnRoleLabel(role) + QLatin1Char(':')), i, 0);
+        form->addWidget(combo, i, 1);
+        form->addWidget(unitCombo, i, 2);
+        form->addWidget(unit, i, 3);
+        combos_[static_cast<std::size_t>(i)] = combo;
+        units_[static_cast<std::size_t>(i)] = unit;
+        connect(combo, &QComboBox::currentIndexChanged, this, [this, role, combo](int index) {
+            if (filling_) return;
+            model_.setColumn(role, index <= 0 ? std::string() : combo->currentText().toStdString());
+            refresh();
+        });
+    }
+
+    auto* detectBox = new QGroupBox(QStringLiteral("Detected"));
+    auto* detectLayout = new QVBoxLayout(detectBox);
+    detection_->setReadOnly(true);
+    detection_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    detectLayout->addWidget(detection_);
+
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(mappingBox);
+    bottom->addWidget(detectBox, 1);
+    layout->addWidget(previewBox, 1);
+    layout->addLayout(bottom);
+    layout->addWidget(buttons_);
+    buttons_->button(QDialogButtonBox::Ok)->setText(QStringLiteral("Import"));
+    connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    resize(1020, 660);
+}
+
+bool MeasuredImportDialog::load(const QString& path) {
+    const bool read = model_.load(path);
+    setWindowTitle(
+        QStringLiteral("Import Measured Data \u2014 %1").arg(QFileInfo(path).fileName()));
+    fillPreview();
+    fillCombos();
+    refresh();
+    return read;
+}
+
+void MeasuredImportDialog::fillPreview() {
+    const core::CsvPreview& p = model_.preview();
+    std::size_t columns = p.header.size();
+    for (const auto& r : p.rows) columns = std::max(columns, r.size());
+    preview_->clear();
+    preview_->setColumnCount(static_cast<int>(columns));
+    preview_->setRowCount(static_cast<int>(p.rows.size()));
+    QStringList headers;
+    for (std::size_t c = 0; c < columns; ++c)
+        headers << (c < p.header.size() ? QString::fromStdString(p.header[c])
+                                        : QStringLiteral("(extra)"));
+    preview_->setHorizontalHeaderLabels(headers);
+    QStringList lines;
+    for (std::size_t r = 0; r < p.rows.size(); ++r) {
+        lines << QStringLiteral("line %1").arg(p.lines[r]);
+        for (std::size_t c = 0; c < p.rows[r].size(); ++c)
+            preview_->setItem(static_cast<int>(r), static_cast<int>(c),
+                              new QTableWidgetItem(QString::fromStdString(p.rows[r][c])));
+    }
+    preview_->setVerticalHeaderLabels(lines);
+    preview_->resizeColumnsToContents();
+}
+
+void MeasuredImportDialog::fillCombos() {
+    filling_ = true;
+    for (int i = 0; i < kColumnRoleCount; ++i) {
+        QComboBox* combo = combos_[static_cast<std::size_t>(i)];
+        combo->clear();
+        combo->addItem(QStringLiteral("(automatic)"));
+        for (const std::string& h : model_.preview().header)
+            combo->addItem(QString::fromStdString(h));
+        const std::string& chosen = mappingField(model_.mapping(), static_cast<ColumnRole>(i));
+        combo->setCurrentIndex(
+            chosen.empty() ? 0 : std::max(0, combo->findText(QString::fromStdString(chosen))));
+    }
+    filling_ = false;
+}
+
+void MeasuredImportDialog::refresh() {
+    for (int i = 0; i < kColumnRoleCount; ++i) {
+        const auto role = static_cast<ColumnRole>(i);
+        const std::string used = model_.detectedColumn(role);
+        QLabel* unit = units_[static_cast<std::size_t>(i)];
+        const bool automatic = combos_[static_cast<std::size_t>(i)]->currentIndex() <= 0;
+        if (!model_.ok())
+            unit->setText(QString());
+        else if (used.empty())
+            unit->setText(QStringLiteral("not used"));
+        else
+            unit->setText(
+                (automatic ? QStringLiteral("\u201c%1\u201d, ").arg(QString::fromStdString(used))
+                           : QString()) +
+                model_.detectedUnit(role));
+        unit->setStyleSheet(used.empty() ? QStringLiteral("color: gray") : QString());
+    }
+    // the roles' columns highlighted in the preview
+    for (int c = 0; c < preview_->columnCount(); ++c) {
+        QTableWidgetItem* header = preview_->horizontalHeaderItem(c);
+        if (!header) continue;
+        QString role;
+        if (model_.ok() && static_cast<std::size_t>(c) < model_.data()->columns.size())
+            role = QString::fromStdString(model_.data()->columns[static_cast<std::size_t>(c)].role);
+        const QString text =
+            c < static_cast<int>(model_.preview().header.size())
+                ? QString::fromStdString(model_.preview().header[static_cast<std::size_t>(c)])
+                : QStringLiteral("(extra)");
+        header->setText(role.isEmpty() ? text : QStringLiteral("%1\n\u2192 %2").arg(text, role));
+    }
+    detection_->setPlainText(model_.detectionText());
+    detection_->setStyleSheet(model_.ok() ? QString() : QStringLiteral("color: #b00020"));
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(model_.ok());
+}
+
+}  // namespace bushing::ui
