@@ -299,6 +299,48 @@ TEST(MeasuredPersistence, SavedByRelativePathAndReReadOnOpen) {
     EXPECT_EQ(seriesNamed(s.plot("plot:loops"), QStringLiteral("measured: rig")).size(), 6u);
 }
 
+// Save As into another folder: the reference is rewritten relative to the new folder (or
+// absolute), the data is still found on reopening, and undo across the save keeps it.
+TEST(MeasuredPersistence, SaveAsIntoAnotherFolderKeepsTheFilesFound) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(QDir(dir.path()).mkpath(QStringLiteral("a/data")));
+    ASSERT_TRUE(QDir(dir.path()).mkpath(QStringLiteral("b/deep")));
+    const QString csv = dir.filePath(QStringLiteral("a/data/rig.csv"));
+    ASSERT_TRUE(QFile::copy(example("synthetic_loops.csv"), csv));
+    const QString first = dir.filePath(QStringLiteral("a/bushing.json"));
+    const QString second = dir.filePath(QStringLiteral("b/deep/copy.json"));
+    {
+        Window s;
+        QString error;
+        ASSERT_TRUE(s.w.presenter()->saveFile(first, &error)) << error.toStdString();
+        s.measured()->addFile(csv, {}, {});
+        s.settle();
+        ASSERT_TRUE(s.w.presenter()->saveFile(first, &error)) << error.toStdString();
+        ASSERT_TRUE(s.w.presenter()->saveFile(second, &error)) << error.toStdString();
+        s.settle();
+        ASSERT_EQ(s.measured()->files().size(), 1u);
+        EXPECT_TRUE(s.measured()->files()[0].ok()) << s.measured()->files()[0].error.toStdString();
+        s.w.presenter()->undoStack()->undo();  // the add, made before the Save As
+        s.w.presenter()->undoStack()->redo();
+        s.settle();
+        ASSERT_EQ(s.measured()->files().size(), 1u);
+        EXPECT_TRUE(s.measured()->files()[0].ok()) << s.measured()->files()[0].error.toStdString();
+    }
+    for (const auto& [design, expected] : {std::pair{first, QByteArray("\"path\": \"data/rig.csv\"")},
+                                           std::pair{second, QByteArray("\"path\": \"../../a/data/rig.csv\"")}}) {
+        QFile f(design);
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+        const QByteArray json = f.readAll();
+        EXPECT_TRUE(json.contains(expected)) << design.toStdString() << "\n" << json.toStdString();
+        Window s;
+        ASSERT_TRUE(s.w.openFile(design));
+        s.settle();
+        ASSERT_EQ(s.measured()->files().size(), 1u);
+        EXPECT_TRUE(s.measured()->files()[0].ok()) << design.toStdString() << ": "
+                                                   << s.measured()->files()[0].error.toStdString();
+    }
+}
+
 TEST(MeasuredPersistence, MissingOrMalformedFileIsListedNotFatal) {
     QTemporaryDir dir;
     const QString bad = dir.filePath(QStringLiteral("bad.csv"));

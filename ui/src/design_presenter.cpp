@@ -193,7 +193,12 @@ bool DesignPresenter::openFile(const QString& path, QString* error) {
                         .arg(shownPath)
                         .arg(kMaxDesignBytes / (1024 * 1024)));
     try {
-        core::Design d = core::parseDesign(bytes.toStdString(), path.toStdString());
+        // Measured-data references are absolute in memory (relative ones resolved against
+        // this file's folder) and written relative to wherever the design is saved, so a
+        // Save As into another folder, and undo across it, keep pointing at the same files.
+        core::Design d = core::rebaseMeasuredReferences(
+            core::parseDesign(bytes.toStdString(), path.toStdString()),
+            info.absoluteFilePath().toStdString(), std::string());
         replaceDesign(std::move(d), info.absoluteFilePath());
         watch(filePath_, bytes);
         return true;
@@ -216,7 +221,8 @@ bool DesignPresenter::saveFile(const QString& path, QString* error) {
                          .arg(shownPath, file.errorString(), folder);
         return false;
     }
-    const std::string json = core::designToJson(design_);
+    const std::string json = core::designToJson(core::rebaseMeasuredReferences(
+        design_, std::string(), QFileInfo(path).absoluteFilePath().toStdString()));
     const auto size = static_cast<qint64>(json.size());
     if (file.write(json.data(), size) != size || !file.commit()) {
         if (error)

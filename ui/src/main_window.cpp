@@ -513,6 +513,23 @@ void MainWindow::importMeasuredDialog(const QString& given) {
 }
 
 void MainWindow::fitDialog() {
+    // The fit moves a rubber direction's inputs; say why there is nothing to fit otherwise.
+    const QString name = QString::fromStdString(presenter_->directionName());
+    if (presenter_->directionState() == DirectionState::NotModelled) {
+        QMessageBox::information(this, QStringLiteral("Fit to measured data"),
+                                 QStringLiteral("Direction %1 is not modelled: model it first "
+                                                "(the button under the direction tabs).")
+                                     .arg(name));
+        return;
+    }
+    if (presenter_->rubber().type != core::BushingType::Rubber) {
+        QMessageBox::information(
+            this, QStringLiteral("Fit to measured data"),
+            QStringLiteral("Direction %1 is a %2 direction; the fit moves the calibration "
+                           "points of rubber directions. Change its type to rubber to fit it.")
+                .arg(name, QString::fromUtf8(core::bushingTypeName(presenter_->rubber().type).data())));
+        return;
+    }
     FitDialog dialog(measured_, this);
     dialog.exec();
 }

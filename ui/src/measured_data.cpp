@@ -141,8 +141,8 @@ void MeasuredController::addFile(const QString& path, const core::ColumnMapping&
                                  const core::ColumnUnits& units,
                                  std::shared_ptr<const core::MeasuredData> data) {
     core::Design::MeasuredReference ref;
-    ref.path = core::measuredReferencePath(presenter_->filePath().toStdString(),
-                                           QFileInfo(path).absoluteFilePath().toStdString());
+    // absolute in memory; DesignPresenter::saveFile writes it relative to the design's folder
+    ref.path = QDir::cleanPath(QFileInfo(path).absoluteFilePath()).toStdString();
     ref.mapping = mapping;
     ref.units = units;
     ref.direction = presenter_->directionName();
