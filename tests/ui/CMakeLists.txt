@@ -20,6 +20,7 @@ add_executable(ui_tests
   ui_structure_test.cpp
   measured_data_test.cpp
   fit_dialog_test.cpp
+  plot_directions_test.cpp
 )
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_tests PRIVATE bushing_ui bushing_warnings GTest::gtest Qt6::Test)
@@ -28,3 +29,12 @@ target_compile_definitions(ui_tests PRIVATE
   BUSHING_UI_SHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 120
   PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# The read-only-folder save means nothing to root: run it again as nobody when the suite
+# runs as root (tests/hardening/run_unprivileged.sh).
+add_test(NAME ui_permissions_unprivileged
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/hardening/run_unprivileged.sh $<TARGET_FILE:ui_tests>
+          "--gtest_filter=DesignFiles.SavingIntoAReadOnlyFolderFailsAndKeepsThePreviousFile")
+set_tests_properties(ui_permissions_unprivileged PROPERTIES LABELS ui
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=/tmp"
+  FAIL_REGULAR_EXPRESSION "SKIPPED \\]|FAILED")

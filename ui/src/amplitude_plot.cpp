@@ -19,6 +19,11 @@ AmplitudePlot::AmplitudePlot(QWidget* parent)
                 .headroom = 0.5},
                parent) {}
 
+void AmplitudePlot::setTitles(const AxisTitles& titles) {
+    setAxisLabels(QString::fromStdString(titles.amplitude),
+                  QString::fromStdString(titles.stiffness));
+}
+
 void AmplitudePlot::setSweeps(const std::vector<AmplitudeSweep>& sweeps, double amplitudeMm,
                               const std::vector<CalibrationTarget>& targets,
                               std::pair<double, double> rangeMm, const QString& invalidMessage,

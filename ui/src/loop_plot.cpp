@@ -14,9 +14,9 @@ QString routineLabel(core::Routine r) {
     return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
 }
 
-QString loopName(double frequencyHz, double amplitudeMm) {
-    return QStringLiteral("%1 Hz, %2 mm")
-        .arg(QString::number(frequencyHz, 'g', 4), QString::number(amplitudeMm, 'g', 4));
+QString loopName(double frequencyHz, double amplitudeMm, const QString& unit) {
+    return QStringLiteral("%1 Hz, %2 %3")
+        .arg(QString::number(frequencyHz, 'g', 4), QString::number(amplitudeMm, 'g', 4), unit);
 }
 
 void makeStale(PlotContent& c, const QString& message) {
@@ -39,6 +39,12 @@ LoopPlot::LoopPlot(QWidget* parent)
                 .symmetricY = true},
                parent) {}
 
+void LoopPlot::setTitles(const AxisTitles& titles) {
+    setAxisLabels(QString::fromStdString(titles.displacement),
+                  QString::fromStdString(titles.force));
+    unit_ = QString::fromStdString(titles.displacementUnit);
+}
+
 void LoopPlot::setModelLoops(const ModelCurves& curves, const ModelCurves* compare,
                              const core::LoopResult* quasiStatic, std::vector<Series> underlay,
                              const QString& invalidMessage) {
@@ -47,7 +53,7 @@ void LoopPlot::setModelLoops(const ModelCurves& curves, const ModelCurves* compa
     const std::size_t firstModel = c.series.size();
     if (quasiStatic) {
         Series s;
-        s.name = loopName(quasiStatic->frequencyHz, quasiStatic->amplitudeMm) +
+        s.name = loopName(quasiStatic->frequencyHz, quasiStatic->amplitudeMm, unit_) +
                  QStringLiteral(" (quasi-static)");
         s.x = quasiStatic->displacementMm;
         s.y = quasiStatic->forceN;
@@ -60,7 +66,7 @@ void LoopPlot::setModelLoops(const ModelCurves& curves, const ModelCurves* compa
     for (std::size_t i = 0; i < curves.loops.size(); ++i) {
         const core::LoopResult& l = curves.loops[i];
         Series s;
-        s.name = loopName(l.frequencyHz, l.amplitudeMm);
+        s.name = loopName(l.frequencyHz, l.amplitudeMm, unit_);
         s.x = l.displacementMm;
         s.y = l.forceN;
         s.color = amplitudeColor(i);
@@ -85,9 +91,9 @@ void LoopPlot::setModelLoops(const ModelCurves& curves, const ModelCurves* compa
     }
     if (!invalidMessage.isEmpty()) {
         PlotContent model;
-        model.series.assign(std::make_move_iterator(c.series.begin() +
-                                                    static_cast<std::ptrdiff_t>(firstModel)),
-                            std::make_move_iterator(c.series.end()));
+        model.series.assign(
+            std::make_move_iterator(c.series.begin() + static_cast<std::ptrdiff_t>(firstModel)),
+            std::make_move_iterator(c.series.end()));
         makeStale(model, invalidMessage);
         c.series.resize(firstModel);
         c.series.insert(c.series.end(), std::make_move_iterator(model.series.begin()),

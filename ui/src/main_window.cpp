@@ -324,6 +324,7 @@ bool MainWindow::openFile(const QString& path) {
         return false;
     }
     addRecentFile(presenter_->filePath());
+    plots_->resetViews();  // another document: the user's zoom was for the old one
     statusBar()->showMessage(QStringLiteral("Opened %1").arg(QDir::toNativeSeparators(path)), 4000);
     return true;
 }
@@ -387,7 +388,9 @@ bool MainWindow::saveAs() {
 }
 
 void MainWindow::newDesign() {
-    if (maybeSave()) presenter_->newDesign();
+    if (!maybeSave()) return;
+    presenter_->newDesign();
+    plots_->resetViews();
 }
 
 void MainWindow::openDialog() {

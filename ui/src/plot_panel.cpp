@@ -40,11 +40,30 @@ std::vector<PlotView*> PlotPanel::plots() const {
 }
 
 void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid) {
-    const std::vector<CalibrationTarget> targets = calibrationTargets(e.design);
+    // another direction (or direction type) is another view: forget the user's zoom
+    const std::string view = e.direction + '/' + std::to_string(static_cast<int>(e.design.type)) +
+                             (e.modelled ? "" : "/not modelled");
+    if (view != shownView_) resetViews();
+    shownView_ = view;
+    // a direction that is not modelled fits nothing: no calibration inputs to mark
+    const std::vector<CalibrationTarget> targets =
+        e.modelled ? calibrationTargets(e.design) : std::vector<CalibrationTarget>{};
+    loops_->setTitles(e.titles);
+    stiffness_->setTitles(e.titles);
+    phase_->setTitles(e.titles);
+    static_->setTitles(e.titles);
+    amplitude_->setTitles(e.titles);
     static const Evaluation kNone;
     const Evaluation* model = e.ok() ? &e : (lastValid ? lastValid : &kNone);
     const QString message = e.ok() ? QString() : QStringLiteral("no model");
-    const core::CalibrationInputs& c = e.design.calibration;
+    // the measured points are matched to the direction's reference amplitude and the
+    // frequencies of the amplitude plot (linear, hydro: not the hidden rubber inputs)
+    core::CalibrationInputs c = e.design.calibration;
+    c.amplitudeMm = e.referenceAmplitudeMm;
+    if (model->amplitudeSweeps.size() == 2) {
+        c.qsFrequencyHz = model->amplitudeSweeps.front().frequencyHz;
+        c.frequencyHz = model->amplitudeSweeps.back().frequencyHz;
+    }
     const ModelCurves* compare = model->compare ? &*model->compare : nullptr;
     const core::LoopResult* qs =
         model->loops.size() > kQsLoopIndex ? &model->loops[kQsLoopIndex] : nullptr;
@@ -61,13 +80,17 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
                 if (!s.markers) s.stale = true;
     }
     loops_->setModelLoops(model->curves, compare, qs, std::move(overlay.loops), message);
-    stiffness_->setModelSweeps(model->curves, compare, amplitudes, targets, sweepRangeHz(c),
+    stiffness_->setModelSweeps(model->curves, compare, amplitudes, targets, e.frequencyRangeHz,
                                std::move(overlay.stiffness), message);
-    phase_->setModelSweeps(model->curves, compare, amplitudes, targets, sweepRangeHz(c),
+    phase_->setModelSweeps(model->curves, compare, amplitudes, targets, e.frequencyRangeHz,
                            std::move(overlay.lossAngle), message);
     static_->setCurve(e.staticCurve, e.design.elastic, &model->staticCurve, message);
-    amplitude_->setSweeps(model->amplitudeSweeps, c.amplitudeMm, targets, amplitudeRangeMm(c),
-                          message, compare, std::move(overlay.amplitude));
+    amplitude_->setSweeps(model->amplitudeSweeps, e.referenceAmplitudeMm, targets,
+                          e.amplitudeRangeMm, message, compare, std::move(overlay.amplitude));
+}
+
+void PlotPanel::resetViews() {
+    for (PlotView* p : plots()) p->resetView();
 }
 
 void PlotPanel::setMeasured(std::vector<MeasuredFile> files) {

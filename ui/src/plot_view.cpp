@@ -3,12 +3,13 @@
 #include <qcustomplot.h>
 #include <QClipboard>
 #include <QContextMenuEvent>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
-#include <QSvgGenerator>
-#include <QFileDialog>
 #include <QMenu>
 #include <QMessageBox>
+#include <QResizeEvent>
+#include <QSvgGenerator>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -174,9 +175,17 @@ PlotView::PlotView(PlotAxes axes, QWidget* parent)
         plot_->legend->setWrap(axes_.legendColumns);
         plot_->legend->setColumnSpacing(8);
     }
+    legendColumnsInUse_ = std::max(1, axes_.legendColumns);
 
     connect(plot_, &QCustomPlot::afterReplot, this, &PlotView::redrawn);
+    // the legend fits the axis rect just laid out (then the legend is laid out again)
+    connect(plot_, &QCustomPlot::afterLayout, this, [this] { fitFontsToSize(); });
     connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] { resetView(); });
+    // a range change that applyRanges() did not make is the user's zoom or drag
+    for (QCPAxis* a : {plot_->xAxis, plot_->yAxis, plot_->yAxis2})
+        connect(a, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this] {
+            if (!settingRanges_) userView_ = true;
+        });
 }
 
 PlotView::~PlotView() = default;
@@ -184,7 +193,22 @@ PlotView::~PlotView() = default;
 void PlotView::setContent(PlotContent content) {
     content_ = std::move(content);
     rebuild();
-    applyRanges();
+    if (!userView_) applyRanges();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotView::setAxisLabels(const QString& xLabel, const QString& yLabel, const QString& y2Label) {
+    if (xLabel == axes_.xLabel && yLabel == axes_.yLabel &&
+        (axes_.y2Label.isEmpty() || y2Label.isEmpty() || y2Label == axes_.y2Label))
+        return;
+    axes_.xLabel = xLabel;
+    axes_.yLabel = yLabel;
+    plot_->xAxis->setLabel(xLabel);
+    plot_->yAxis->setLabel(yLabel);
+    if (!axes_.y2Label.isEmpty() && !y2Label.isEmpty()) {
+        axes_.y2Label = y2Label;
+        plot_->yAxis2->setLabel(y2Label);
+    }
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -308,13 +332,17 @@ void PlotView::applyRanges() {
         x.add(content_.xSpan->first, axes_.xLog);
         x.add(content_.xSpan->second, axes_.xLog);
     }
+    settingRanges_ = true;
     plot_->xAxis->setRange(padded(x, axes_.xLog, axes_.symmetricX, false));
-    plot_->yAxis->setRange(padded(y, false, axes_.symmetricY, axes_.yFromZero, axes_.headroom));
+    headroomInUse_ = legendHeadroom();
+    plot_->yAxis->setRange(padded(y, false, axes_.symmetricY, axes_.yFromZero, headroomInUse_));
     if (plot_->yAxis2->visible())
-        plot_->yAxis2->setRange(padded(y2, false, false, true, axes_.headroom));
+        plot_->yAxis2->setRange(padded(y2, false, false, true, headroomInUse_));
+    settingRanges_ = false;
 }
 
 void PlotView::resetView() {
+    userView_ = false;
     applyRanges();
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -342,6 +370,70 @@ QString PlotView::curvesCsv() const {
 
 void PlotView::copyCurvesToClipboard() const {
     QGuiApplication::clipboard()->setText(curvesCsv());
+}
+
+void PlotView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    plot_->replot(QCustomPlot::rpQueuedReplot);  // lays out at the new size, fits the legend
+}
+
+// At a high scale factor (or in a small window) the plots get few logical pixels while
+// the fonts keep their point size: the legend shrinks its font (a little), then gives up
+// extra columns, then shrinks down to 6 pt until it fits inside the axis rect, never over
+// the axes, their tick labels or titles.
+void PlotView::fitFontsToSize() {
+    QCPLegend* legend = plot_->legend;
+    const QRect r = plot_->axisRect()->rect();
+    if (legend->itemCount() == 0 || r.width() < 40 || r.height() < 40) return;  // not laid out
+    const double base = std::max(7.0, font().pointSizeF() - 1.0);
+    const double maxHeight = 0.62 * r.height();      // the curves keep the rest
+    std::vector<std::pair<int, double>> candidates;  // (columns, font size [pt]), best first
+    const int columns = std::max(1, axes_.legendColumns);
+    for (double pt = base; pt >= base - 1.5 && pt >= 6.0; pt -= 0.5)
+        candidates.emplace_back(columns, pt);
+    for (int c = columns - 1; c >= 1; --c)
+        for (double pt = base; pt >= 6.0; pt -= 0.5) candidates.emplace_back(c, pt);
+    for (double pt = base - 2.0; pt >= 6.0; pt -= 0.5) candidates.emplace_back(columns, pt);
+    const double beforePt = fontScale_;
+    const int beforeColumns = legendColumnsInUse_;
+    for (const auto& [c, pt] : candidates) {
+        if (pt != fontScale_) {
+            QFont f = font();
+            f.setPointSizeF(pt);
+            legend->setFont(f);
+            const double scale = pt / base;
+            legend->setIconSize(static_cast<int>(std::lround(22 * scale)),
+                                static_cast<int>(std::lround(10 * scale)));
+            fontScale_ = pt;
+        }
+        if (c != legendColumnsInUse_) {
+            legend->setWrap(c > 1 ? c : 0);  // before the rearranging fill order
+            legend->setFillOrder(c > 1 ? QCPLayoutGrid::foColumnsFirst
+                                       : QCPLayoutGrid::foRowsFirst);
+            legendColumnsInUse_ = c;
+        }
+        const QSize hint = legend->minimumOuterSizeHint();
+        if (hint.width() <= r.width() - 8 && hint.height() <= maxHeight) break;
+    }
+    if (fontScale_ != beforePt || legendColumnsInUse_ != beforeColumns)
+        plot_->axisRect()->insetLayout()->update(QCPLayoutElement::upLayout);
+    // the room above the data follows the legend's height: redo the ranges once
+    if (!userView_ && std::abs(legendHeadroom() - headroomInUse_) > 0.02) {
+        applyRanges();
+        plot_->replot(QCustomPlot::rpQueuedReplot);
+    }
+}
+
+double PlotView::legendHeadroom() const {
+    const QCPLegend* legend = plot_->legend;
+    const QRect r = plot_->axisRect()->rect();
+    if (axes_.headroom <= 0.0 || !(axes_.legendCorner & Qt::AlignTop) || !legend->visible() ||
+        r.height() < 40)
+        return axes_.headroom;
+    // top fraction f of the axis rect under the legend (and its inset margin); the data
+    // (span s) is padded 6 % below and above, so the free top is (0.06 + h) / (1.12 + h)
+    const double f = std::min(0.7, (legend->minimumOuterSizeHint().height() + 14.0) / r.height());
+    return std::max(axes_.headroom, (1.12 * f - 0.06) / (1.0 - f));
 }
 
 void PlotView::contextMenuEvent(QContextMenuEvent* event) {

@@ -16,6 +16,10 @@ StaticCurvePlot::StaticCurvePlot(QWidget* parent)
                 .legendCorner = Qt::AlignBottom | Qt::AlignRight},
                parent) {}
 
+void StaticCurvePlot::setTitles(const AxisTitles& titles) {
+    setAxisLabels(QString::fromStdString(titles.deflection), QString::fromStdString(titles.force));
+}
+
 void StaticCurvePlot::setCurve(const StaticCurveData& curve, const core::ElasticParameters& p,
                                const StaticCurveData* backbone, const QString& invalidMessage) {
     PlotContent c;

@@ -26,6 +26,12 @@ PlotAxes sweepAxes(SweepPlot::Quantity q) {
 
 SweepPlot::SweepPlot(Quantity q, QWidget* parent) : PlotView(sweepAxes(q), parent), quantity_(q) {}
 
+void SweepPlot::setTitles(const AxisTitles& titles) {
+    if (quantity_ == Quantity::DynamicStiffness)
+        setAxisLabels(axes().xLabel, QString::fromStdString(titles.stiffness));
+    unit_ = QString::fromStdString(titles.displacementUnit);
+}
+
 void SweepPlot::setModelSweeps(const ModelCurves& curves, const ModelCurves* compare,
                                const std::vector<double>& amplitudesMm,
                                const std::vector<CalibrationTarget>& targets,
@@ -39,8 +45,9 @@ void SweepPlot::setModelSweeps(const ModelCurves& curves, const ModelCurves* com
         for (std::size_t i = 0; i < m.sweeps.size(); ++i) {
             const double a = i < amplitudesMm.size() ? amplitudesMm[i] : 0.0;
             Series s;
-            s.name = dashed ? QStringLiteral("dashed: %1").arg(routineLabel(m.routine))
-                            : QStringLiteral("x₀ = %1 mm").arg(QString::number(a, 'g', 4));
+            s.name = dashed
+                         ? QStringLiteral("dashed: %1").arg(routineLabel(m.routine))
+                         : QStringLiteral("x\u2080 = %1 %2").arg(QString::number(a, 'g', 4), unit_);
             s.color = amplitudeColor(index++);
             s.line = dashed ? LineStyle::Dashed : LineStyle::Solid;
             s.widthPx = dashed ? 1.6 : 2.0;

@@ -12,6 +12,8 @@ class AmplitudePlot : public PlotView {
     Q_OBJECT
   public:
     explicit AmplitudePlot(QWidget* parent = nullptr);
+    // Axis titles of the shown direction (amplitude, |K*|; the loss angle stays).
+    void setTitles(const AxisTitles& titles);
     // Sweeps at f_qs then f_cal (Evaluation::amplitudeSweeps) and the targets at the
     // calibration amplitude x0 [mm], over at least `rangeMm`. A non-empty
     // `invalidMessage` means the sweeps are the last valid model's: drawn grey under it,

@@ -2,6 +2,7 @@
 // The five plots of the designer in one grid: hysteresis loops (large), |K*| and loss
 // angle against frequency, the static curve, and the amplitude dependence.
 #include <QWidget>
+#include <string>
 #include <vector>
 
 #include "bushing/ui/evaluation.hpp"
@@ -25,6 +26,10 @@ class PlotPanel : public QWidget {
     // under a message; the elastic curve and the calibration targets stay current.
     void showEvaluation(const Evaluation& e, const Evaluation* lastValid);
 
+    // Autoscales every plot again, dropping the user's zoom (a direction or direction type
+    // change does this by itself; connect a document change here).
+    void resetViews();
+
     // All plots in display order (for exports and tests).
     std::vector<PlotView*> plots() const;
 
@@ -43,6 +48,7 @@ class PlotPanel : public QWidget {
     AmplitudePlot* amplitude_;
     std::vector<MeasuredFile> measured_;
     double measuredComputeMs_ = 0.0;
+    std::string shownView_;  // direction and type of the last evaluation shown
 };
 
 }  // namespace bushing::ui

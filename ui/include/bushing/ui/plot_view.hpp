@@ -12,6 +12,7 @@
 class QCustomPlot;
 class QCPTextElement;
 class QContextMenuEvent;
+class QResizeEvent;
 
 namespace bushing::ui {
 
@@ -81,8 +82,12 @@ class PlotView : public QWidget {
 
     const PlotAxes& axes() const { return axes_; }
     const PlotContent& content() const { return content_; }
-    // Replaces what is drawn, rescales to the data and queues one replot.
+    // Replaces what is drawn and queues one replot. Rescales to the data unless the user
+    // has zoomed or dragged the view (userView()): that view is kept until resetView().
     void setContent(PlotContent content);
+    // Replaces the axis titles (with units) after construction: the plot, its CSV export
+    // and its image follow. `y2Label` only applies to a plot that has a right axis.
+    void setAxisLabels(const QString& xLabel, const QString& yLabel, const QString& y2Label = {});
     // Number of curves currently drawn (series with data).
     int drawnCurveCount() const;
     // Current axis ranges [lower, upper] in axis units (for tests and exports).
@@ -96,7 +101,10 @@ class PlotView : public QWidget {
     // context menu's "Copy data as CSV".
     QString curvesCsv() const;
     void copyCurvesToClipboard() const;
-    // Restores the ranges that fit the data (after zooming / dragging).
+    // True once the user zoomed or dragged the view; autoscaling is off until resetView().
+    bool userView() const { return userView_; }
+    // Restores the ranges that fit the data (after zooming / dragging; double-click) and
+    // autoscales again from then on.
     void resetView();
 
   signals:
@@ -104,15 +112,23 @@ class PlotView : public QWidget {
 
   protected:
     void contextMenuEvent(QContextMenuEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
   private:
     void rebuild();
     void applyRanges();
+    void fitFontsToSize();
+    double legendHeadroom() const;  // headroom that keeps the data under a top legend
 
     PlotAxes axes_;
     PlotContent content_;
     QCustomPlot* plot_;
     QCPTextElement* title_;
+    bool userView_ = false;       // the user zoomed or dragged: keep the ranges
+    bool settingRanges_ = false;  // applyRanges() is changing them (not the user)
+    double fontScale_ = 0.0;      // legend font size [pt] in use (fitFontsToSize)
+    double headroomInUse_ = 0.0;  // headroom of the last applyRanges()
+    int legendColumnsInUse_ = 0;  // legend columns in use (fitFontsToSize; 0: as constructed)
 };
 
 }  // namespace bushing::ui

@@ -12,6 +12,8 @@ class StaticCurvePlot : public PlotView {
     Q_OBJECT
   public:
     explicit StaticCurvePlot(QWidget* parent = nullptr);
+    // Axis titles of the shown direction (deflection, force).
+    void setTitles(const AxisTitles& titles);
     // `curve` gives the elastic part; `backbone` (may be null) gives the friction backbone,
     // drawn grey under `invalidMessage` when that is not empty (the last valid model's).
     void setCurve(const StaticCurveData& curve, const core::ElasticParameters& p,

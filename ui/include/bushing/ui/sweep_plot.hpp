@@ -17,6 +17,8 @@ class SweepPlot : public PlotView {
 
     explicit SweepPlot(Quantity q, QWidget* parent = nullptr);
     Quantity quantity() const { return quantity_; }
+    // Axis titles and the legend's amplitude unit of the shown direction.
+    void setTitles(const AxisTitles& titles);
 
     // One sweep per plotted amplitude (colours as the loops), the compare routine's dashed
     // (may be null), `overlay` (measured points) on top, and the calibration targets.
@@ -28,6 +30,7 @@ class SweepPlot : public PlotView {
 
   private:
     Quantity quantity_;
+    QString unit_ = QStringLiteral("mm");
 };
 
 }  // namespace bushing::ui
