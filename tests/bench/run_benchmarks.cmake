@@ -3,6 +3,12 @@
 #   cmake -DBENCHES="name=path|..." -DREPORT=path -DOUT_DIR=dir -P run_benchmarks.cmake
 file(MAKE_DIRECTORY "${OUT_DIR}")
 string(REPLACE "|" ";" BENCHES "${BENCHES}")
+# Brief by default (CI); the README's figures use BUSHING_BENCH_MIN_TIME=0.5: the first
+# 50 ms of a run still carry the CPU's warm-up and read up to 1.5x slower.
+set(min_time 0.05)
+if(DEFINED ENV{BUSHING_BENCH_MIN_TIME})
+  set(min_time $ENV{BUSHING_BENCH_MIN_TIME})
+endif()
 set(outputs)
 set(failed)
 foreach(entry IN LISTS BENCHES)
@@ -12,7 +18,7 @@ foreach(entry IN LISTS BENCHES)
   set(out "${OUT_DIR}/${name}.json")
   set(args --benchmark_out=${out} --benchmark_out_format=json)
   if(NOT name STREQUAL "measured" AND NOT name STREQUAL "ui")
-    list(APPEND args --benchmark_min_time=0.05)
+    list(APPEND args --benchmark_min_time=${min_time})
   endif()
   execute_process(COMMAND "${exe}" ${args} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)

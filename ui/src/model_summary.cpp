@@ -88,12 +88,13 @@ QString modelParametersHtml(const Evaluation& e) {
                         num(p.friction.x2Mm) + " " + unitHtml(e.units.displacement));
     html += row.arg(QStringLiteral("Viscous law &alpha;, b"),
                     num(p.viscousLaw.alpha) + QStringLiteral(", ") + num(p.viscousLaw.bNPerMm) +
-                        QStringLiteral(" N&middot;s<sup>&alpha;</sup>/mm"));
+                        (e.units.rotational ? QStringLiteral(" N&middot;mm&middot;s<sup>&alpha;</sup>/deg")
+                                            : QStringLiteral(" N&middot;s<sup>&alpha;</sup>/mm")));
     html += row.arg(QStringLiteral("Maxwell branches"),
-                    QStringLiteral("%1 active of %2, c<sub>v</sub> = %3 N&middot;s/mm")
+                    QStringLiteral("%1 active of %2, c<sub>v</sub> = %3 %4")
                         .arg(active)
                         .arg(p.realization.branchCount)
-                        .arg(num(p.viscous.cvNsPerMm, 3)));
+                        .arg(num(p.viscous.cvNsPerMm, 3), unitHtml(e.units.damping)));
     html += QStringLiteral("</table>");
     return html;
 }
