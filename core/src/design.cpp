@@ -308,10 +308,13 @@ Design parseDesign(const std::string& text, const std::string& src) {
             const json& t = it.value()["same_as"];
             if (!t.is_string()) r.fail(path + ".same_as", "must be a direction name such as \"x\"");
             d.sameAs[it.key()] = t.get<std::string>();
+            if (auto c = it.value().find("comment"); c != it.value().end()) d.commentsJson[it.key()] = c->dump();
             continue;
         }
         d.directions[it.key()] = readDirection(r, it.value(), path);
+        if (auto c = it.value().find("comment"); c != it.value().end()) d.commentsJson[it.key()] = c->dump();
     }
+    if (auto c = j.find("comment"); c != j.end()) d.commentsJson[""] = c->dump();
     for (const auto& [dir, target] : d.sameAs) {
         const std::string key = "directions." + dir + ".same_as";
         if (target == dir) r.fail(key, "a direction cannot be the same as itself");
@@ -364,7 +367,14 @@ std::string designToJson(const Design& d) {
         dirs[name] = {{"type", "rubber"}, {"routine", std::string(routineName(r.routine))},
                       {"calibration", cal}, {"elastic", el}, {"viscous", {{"branches", r.viscousBranches}}}};
     }
-    ojson j = {{"format", "bushing-design"}, {"version", 1}, {"name", d.name}, {"directions", dirs}};
+    // comments back where they were, as written
+    for (const auto& [where, text] : d.commentsJson) {
+        if (where.empty() || !dirs.contains(where)) continue;
+        dirs[where]["comment"] = ojson::parse(text);
+    }
+    ojson j = {{"format", "bushing-design"}, {"version", 1}, {"name", d.name}};
+    if (const auto c = d.commentsJson.find(""); c != d.commentsJson.end()) j["comment"] = ojson::parse(c->second);
+    j["directions"] = dirs;
     if (!d.measured.empty()) {
         ojson list = ojson::array();
         for (const auto& m : d.measured) {

@@ -1,6 +1,8 @@
 // Design file: round trip, defaults, and errors that name the key path or line.
 #include "bushing/core/design.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -57,6 +59,22 @@ TEST(DesignFile, RoundTripKeepsEveryInput) {
     EXPECT_EQ(y.elastic.c2NPerMm3, x.elastic.c2NPerMm3);
     EXPECT_EQ(y.viscousBranches, 20);
     EXPECT_EQ(designToJson(r), designToJson(d));
+}
+
+// A user's comments survive a load and a save, where they were and as they were written
+// (a string, or any other JSON value).
+TEST(DesignFile, CommentsAreKeptThroughASave) {
+    const std::string text = R"({"format": "bushing-design", "version": 1, "name": "c",
+        "comment": "supplier data of 2026-11",
+        "directions": {"x": {"comment": ["rig A", 2], "calibration": {"k_qs": 900}},
+                       "y": {"same_as": "x", "comment": "radial symmetry"}}})";
+    const Design d = parseDesign(text, "comments.json");
+    const std::string saved = designToJson(d);
+    const auto j = nlohmann::json::parse(saved);
+    EXPECT_EQ(j["comment"], "supplier data of 2026-11");
+    EXPECT_EQ(j["directions"]["x"]["comment"], nlohmann::json::parse(R"(["rig A", 2])"));
+    EXPECT_EQ(j["directions"]["y"]["comment"], "radial symmetry");
+    EXPECT_EQ(designToJson(parseDesign(saved, "again.json")), saved);
 }
 
 TEST(DesignFile, MissingOptionalKeysTakeTheDocumentedDefaults) {

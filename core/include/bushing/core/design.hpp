@@ -39,6 +39,9 @@ struct Design {
         std::string direction = "x";
     };
     std::vector<MeasuredReference> measured;
+    // The `comment` values of the file (top level: key ""; a direction: its name), kept as
+    // JSON text so that saving writes back what the user wrote, whatever its type.
+    std::map<std::string, std::string> commentsJson;
 };
 
 // The path of a measured-data reference as seen from the working directory.
