@@ -341,6 +341,38 @@ TEST(MeasuredPersistence, SaveAsIntoAnotherFolderKeepsTheFilesFound) {
     }
 }
 
+// A measured file changed on disk while the designer shows it is re-read: broken, then
+// deleted, then restored (each noticed without a click, never fatal).
+TEST(MeasuredPersistence, AFileChangedOnDiskIsReRead) {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("rig.csv"));
+    ASSERT_TRUE(QFile::copy(example("synthetic_loops.csv"), csv));
+    QFile::setPermissions(csv, QFile::ReadOwner | QFile::WriteOwner);
+    QFile original(csv);
+    ASSERT_TRUE(original.open(QIODevice::ReadOnly));
+    const QByteArray good = original.readAll();
+    original.close();
+    Window s;
+    s.measured()->addFile(csv, {}, {});
+    s.settle();
+    ASSERT_EQ(s.measured()->files().size(), 1u);
+    ASSERT_TRUE(s.measured()->files()[0].ok());
+    const auto write = [&](const QByteArray& bytes) {
+        QFile f(csv);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(bytes);
+    };
+    write("time,displacement,force\n0,0,0\n0.1,abc,1\n");
+    EXPECT_TRUE(waitUntil([&] { return !s.measured()->files()[0].ok(); }, 5000)) << "a broken file not noticed";
+    EXPECT_TRUE(s.measured()->files()[0].error.contains(QStringLiteral("rig.csv:3:2")))
+        << s.measured()->files()[0].error.toStdString();
+    write(good);
+    EXPECT_TRUE(waitUntil([&] { return s.measured()->files()[0].ok(); }, 5000)) << "the fixed file not re-read";
+    ASSERT_TRUE(QFile::remove(csv));
+    EXPECT_TRUE(waitUntil([&] { return !s.measured()->files()[0].ok(); }, 5000)) << "a deleted file not noticed";
+    EXPECT_EQ(s.measured()->files().size(), 1u);  // still listed, with the reason
+}
+
 TEST(MeasuredPersistence, MissingOrMalformedFileIsListedNotFatal) {
     QTemporaryDir dir;
     const QString bad = dir.filePath(QStringLiteral("bad.csv"));

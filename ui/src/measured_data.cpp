@@ -1,6 +1,8 @@
 #include "bushing/ui/measured_data.hpp"
 
 #include <QDir>
+#include <QFileSystemWatcher>
+#include <QTimer>
 #include <QFileInfo>
 #include <QUndoStack>
 
@@ -77,7 +79,15 @@ QString measuredTestLabel(const core::MeasuredLoop& loop) {
 }
 
 MeasuredController::MeasuredController(DesignPresenter* presenter, QObject* parent)
-    : QObject(parent), presenter_(presenter) {
+    : QObject(parent),
+      presenter_(presenter),
+      watcher_(new QFileSystemWatcher(this)),
+      changedOnDisk_(new QTimer(this)) {
+    changedOnDisk_->setSingleShot(true);
+    changedOnDisk_->setInterval(300);
+    connect(watcher_, &QFileSystemWatcher::fileChanged, changedOnDisk_,
+            qOverload<>(&QTimer::start));
+    connect(changedOnDisk_, &QTimer::timeout, this, [this] { sync(true); });
     connect(presenter_, &DesignPresenter::designChanged, this, [this] { sync(false); });
     connect(presenter_, &DesignPresenter::directionChanged, this, [this] { sync(false); });
     // A design opened (or saved elsewhere): relative paths resolve against the new folder.
@@ -114,7 +124,18 @@ void MeasuredController::sync(bool rereadAll) {
     direction_ = presenter_->directionName();
     designPath_ = path;
     files_ = std::move(next);
+    watchFiles();
     if (changed || rereadAll) emit filesChanged();
+}
+
+void MeasuredController::watchFiles() {
+    // Re-armed after every sync: a file replaced by rename (as most tools save) drops out
+    // of the watch, and a file that reappears must be watched again.
+    if (!watcher_->files().isEmpty()) watcher_->removePaths(watcher_->files());
+    QStringList paths;
+    for (const MeasuredFile& f : files_)
+        if (QFileInfo::exists(f.resolvedPath) && !paths.contains(f.resolvedPath)) paths << f.resolvedPath;
+    if (!paths.isEmpty()) watcher_->addPaths(paths);
 }
 
 std::vector<MeasuredFile> MeasuredController::activeFiles() const {

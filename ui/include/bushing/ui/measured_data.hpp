@@ -2,10 +2,14 @@
 // The measured-data files of the design (Design::measured), read and kept in memory.
 // The references live in the design (saved by path, every change an undo step through
 // DesignPresenter::setDesign); this controller re-reads a file when its reference
-// appears, when the design is opened, or on reload(). A file that cannot be read is
-// listed with the importer's message, never fatal.
+// appears, when the design is opened, on reload(), and when a file changes on disk (a
+// rig export overwritten, a file deleted: watched, re-read 300 ms after the last change).
+// A file that cannot be read is listed with the importer's message, never fatal.
 #include <QObject>
 #include <QString>
+
+class QFileSystemWatcher;
+class QTimer;
 #include <memory>
 #include <vector>
 
@@ -62,9 +66,12 @@ class MeasuredController : public QObject {
 
   private:
     void sync(bool rereadAll);
+    void watchFiles();
     void changeReferences(std::vector<core::Design::MeasuredReference> refs, const QString& text);
 
     DesignPresenter* presenter_;
+    QFileSystemWatcher* watcher_;
+    QTimer* changedOnDisk_;  // coalesces the bursts of change signals one save makes
     std::vector<MeasuredFile> files_;
     std::string direction_;
     QString designPath_;
