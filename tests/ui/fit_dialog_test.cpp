@@ -20,13 +20,9 @@
 namespace bushing::ui {
 namespace {
 
+using test::example;
 using test::waitForEvaluation;
 using test::waitUntil;
-
-QString example(const char* name) {
-    return QDir(QStringLiteral(BUSHING_UI_SOURCE_DIR "/resources/examples"))
-        .filePath(QString::fromLatin1(name));
-}
 
 struct Window {
     MainWindow w;

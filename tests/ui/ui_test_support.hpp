@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the UI tests.
 #include <QCoreApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QThread>
@@ -26,6 +27,12 @@ inline bool waitUntil(const std::function<bool()>& done, int timeoutMs = 5000) {
 // Waits until the presenter's current design has been evaluated and delivered.
 inline bool waitForEvaluation(const DesignPresenter& p, int timeoutMs = 5000) {
     return waitUntil([&] { return !p.evaluationPending(); }, timeoutMs);
+}
+
+// A file of the shipped (synthetic) example set, resources/examples/.
+inline QString example(const char* name) {
+    return QDir(QStringLiteral(BUSHING_UI_SOURCE_DIR "/resources/examples"))
+        .filePath(QString::fromLatin1(name));
 }
 
 inline double relativeError(double actual, double expected) {
