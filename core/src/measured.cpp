@@ -486,7 +486,10 @@ MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o)
 DeviationTable compareWithMeasured(const RubberDesign& design, const std::vector<MeasuredData>& data) {
     const CalibrationResult c = calibrate(design);
     if (!c.ok()) throw InputError("", 0, 0, "", "the design has errors and cannot be compared");
-    const Model m(c.parameters);
+    return compareWithMeasured(Model(c.parameters), design.calibration.amplitudeMm, data);
+}
+
+DeviationTable compareWithMeasured(const Model& m, double defaultAmplitudeMm, const std::vector<MeasuredData>& data) {
     DeviationTable t;
     for (const MeasuredData& d : data) {
         for (const MeasuredLoop& l : d.loops) {
@@ -511,7 +514,7 @@ DeviationTable compareWithMeasured(const RubberDesign& design, const std::vector
             DeviationRow r;
             r.test = d.source + ":" + std::to_string(p.line);
             r.timeSeries = false;
-            r.amplitudeMm = p.amplitudeMm > 0.0 ? p.amplitudeMm : design.calibration.amplitudeMm;
+            r.amplitudeMm = p.amplitudeMm > 0.0 ? p.amplitudeMm : defaultAmplitudeMm;
             r.frequencyHz = p.frequencyHz;
             const auto k = m.equivalentStiffnessNPerMm(hzToRadPerS(p.frequencyHz), r.amplitudeMm);
             r.measuredKDyn = p.kDynNPerMm;

@@ -14,7 +14,9 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "bushing/core/model.hpp"
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/measured_data.hpp"
 
 namespace bushing::ui {
@@ -237,7 +239,14 @@ void DeviationTableWindow::refresh() {
         return;
     }
     try {
-        view_->setTable(core::compareWithMeasured(controller_->presenter()->rubber(), measured));
+        // The current evaluation's calibrated model when it is up to date: no second
+        // calibration on the GUI thread per slider move.
+        const DesignPresenter* p = controller_->presenter();
+        const std::shared_ptr<const Evaluation> e = p->latest();
+        view_->setTable(e && e->ok() && !p->evaluationPending()
+                            ? core::compareWithMeasured(core::Model(e->calibration.parameters),
+                                                        e->design.calibration.amplitudeMm, measured)
+                            : core::compareWithMeasured(p->rubber(), measured));
         status_->setText(
             QStringLiteral("Direction %1, %2 file%3. Deviation = model \u2212 measured.")
                 .arg(QString::fromStdString(controller_->presenter()->directionName()))

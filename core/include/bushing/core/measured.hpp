@@ -155,6 +155,9 @@ struct DeviationTable {
 // equivalent-linear model at the point's frequency and amplitude (the design's x0 when
 // the table has no amplitude). Throws InputError if the design cannot be calibrated.
 DeviationTable compareWithMeasured(const RubberDesign& d, const std::vector<MeasuredData>& data);
+// The same for a model already calibrated (the designer's current evaluation); table
+// points without an amplitude are taken at `defaultAmplitudeMm` (the design's x0).
+DeviationTable compareWithMeasured(const Model& m, double defaultAmplitudeMm, const std::vector<MeasuredData>& data);
 std::string formatDeviationTable(const DeviationTable& t);
 
 }  // namespace bushing::core
