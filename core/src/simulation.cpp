@@ -62,6 +62,16 @@ void addHydroPeriodic(const Model& model, const std::vector<double>& t, const st
     double yN, vN;
     run(y0, v0, true, yN, vN);
 }
+// The step of uniformly sampled times (at least 2); the Grunwald-Letnikov sum needs it.
+double uniformStepS(const std::vector<double>& t) {
+    const std::size_t m = t.size() - 1;
+    const double h = (t[m] - t[0]) / static_cast<double>(m);
+    for (std::size_t k = 1; k <= m; ++k)
+        if (std::abs((t[k] - t[k - 1]) - h) > 1e-6 * h)
+            throw std::invalid_argument("the fractional spring-pot needs uniformly sampled time");
+    return h;
+}
+
 // Spring-pot at the periodic steady state of the Grunwald-Letnikov operator (infinite
 // memory): each harmonic q of the period's m uniform samples is multiplied by the
 // operator's transfer b h^-alpha (1 - e^{-i 2 pi q / m})^alpha, the same transfer the
@@ -70,10 +80,7 @@ void addSpringPotPeriodic(const SpringPotParameters& sp, const std::vector<doubl
                           std::vector<double>& f) {
     if (!(sp.bNPerMm > 0.0)) return;
     const std::size_t m = t.size() - 1;
-    const double h = (t[m] - t[0]) / static_cast<double>(m);
-    for (std::size_t k = 1; k <= m; ++k)
-        if (std::abs((t[k] - t[k - 1]) - h) > 1e-6 * h)
-            throw std::invalid_argument("the fractional spring-pot needs uniformly sampled time");
+    const double h = uniformStepS(t);
     Eigen::FFT<double> fft;
     const std::vector<double> period(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m));
     std::vector<std::complex<double>> spectrum;
@@ -187,11 +194,7 @@ std::vector<double> simulateHistory(const Model& model, const std::vector<double
 
     const SpringPotParameters& sp = model.parameters().springPot;
     if (sp.bNPerMm > 0.0 && n > 1) {
-        const double h = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
-        for (std::size_t k = 1; k < n; ++k)
-            if (std::abs((t[k] - t[k - 1]) - h) > 1e-6 * h)
-                throw std::invalid_argument("the fractional spring-pot needs uniformly sampled time");
-        GrunwaldLetnikov gl(sp, h, n);
+        GrunwaldLetnikov gl(sp, uniformStepS(t), n);
         for (std::size_t k = 0; k < n; ++k) f[k] += gl.step(x[k] - x[0]);
     }
     return f;
