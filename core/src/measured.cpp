@@ -486,10 +486,12 @@ MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o)
 DeviationTable compareWithMeasured(const RubberDesign& design, const std::vector<MeasuredData>& data) {
     const CalibrationResult c = calibrate(design);
     if (!c.ok()) throw InputError("", 0, 0, "", "the design has errors and cannot be compared");
-    return compareWithMeasured(Model(c.parameters), design.calibration.amplitudeMm, data);
+    return compareWithMeasured(c.parameters, design.calibration.amplitudeMm, data);
 }
 
-DeviationTable compareWithMeasured(const Model& m, double defaultAmplitudeMm, const std::vector<MeasuredData>& data) {
+DeviationTable compareWithMeasured(const ModelParameters& calibrated, double defaultAmplitudeMm,
+                                   const std::vector<MeasuredData>& data) {
+    const Model m(calibrated);
     DeviationTable t;
     for (const MeasuredData& d : data) {
         for (const MeasuredLoop& l : d.loops) {

@@ -14,7 +14,6 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "bushing/core/model.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/measured_data.hpp"
@@ -244,7 +243,7 @@ void DeviationTableWindow::refresh() {
         const DesignPresenter* p = controller_->presenter();
         const std::shared_ptr<const Evaluation> e = p->latest();
         view_->setTable(e && e->ok() && !p->evaluationPending()
-                            ? core::compareWithMeasured(core::Model(e->calibration.parameters),
+                            ? core::compareWithMeasured(e->calibration.parameters,
                                                         e->design.calibration.amplitudeMm, measured)
                             : core::compareWithMeasured(p->rubber(), measured));
         status_->setText(

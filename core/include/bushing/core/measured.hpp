@@ -157,7 +157,8 @@ struct DeviationTable {
 DeviationTable compareWithMeasured(const RubberDesign& d, const std::vector<MeasuredData>& data);
 // The same for a model already calibrated (the designer's current evaluation); table
 // points without an amplitude are taken at `defaultAmplitudeMm` (the design's x0).
-DeviationTable compareWithMeasured(const Model& m, double defaultAmplitudeMm, const std::vector<MeasuredData>& data);
+DeviationTable compareWithMeasured(const ModelParameters& calibrated, double defaultAmplitudeMm,
+                                   const std::vector<MeasuredData>& data);
 std::string formatDeviationTable(const DeviationTable& t);
 
 }  // namespace bushing::core
