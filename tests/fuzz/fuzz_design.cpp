@@ -26,7 +26,7 @@ void checkRanges(const Design& d) {
             if (!(std::isfinite(v) && v >= 0.0)) violated("fuzz_design", name + ": accepted a negative value");
         for (double v : {c.phaseQsDeg, c.phaseDynDeg})
             if (!(v > 0.0 && v < 90.0)) violated("fuzz_design", name + ": accepted a phase outside (0, 90)");
-        if (r.viscousBranches < 4 || r.viscousBranches > 40)
+        if (r.viscousBranches < 2 || r.viscousBranches > 40)  // the documented 2..40
             violated("fuzz_design", name + ": accepted branches " + std::to_string(r.viscousBranches));
     }
 }
