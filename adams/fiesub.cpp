@@ -41,11 +41,13 @@ thread_local unsigned tGeneration = 0;
 unsigned gGeneration = 1;
 
 bool samePar(const Slot& s, const double* par, int npar) {
-    return static_cast<int>(s.par.size()) == npar && (npar == 0 || std::memcmp(s.par.data(), par, sizeof(double) * npar) == 0);
+    return static_cast<int>(s.par.size()) == npar &&
+           (npar == 0 || std::memcmp(s.par.data(), par, sizeof(double) * npar) == 0);
 }
 
 Slot& slotFor(int id, const double* par, int npar) {
-    if (tCachedSlot && tCachedId == id && tCachedPar == par && tCachedNpar == npar && tGeneration == gGeneration)
+    if (tCachedSlot && tCachedId == id && tCachedPar == par && tCachedNpar == npar &&
+        tGeneration == gGeneration)
         return *tCachedSlot;
     std::lock_guard<std::mutex> lock(gMutex);
     auto& r = registry();
@@ -57,7 +59,8 @@ Slot& slotFor(int id, const double* par, int npar) {
             slot->instance.emplace(par, npar);
         } catch (const std::exception& e) {
             slot->error = "FIELD/" + std::to_string(id) + ": " + e.what();
-            std::fprintf(stderr, "bushing_fiesub: %s (the field returns zero force)\n", slot->error.c_str());
+            std::fprintf(stderr, "bushing_fiesub: %s (the field returns zero force)\n",
+                         slot->error.c_str());
         }
     }
     tCachedId = id;
@@ -68,8 +71,9 @@ Slot& slotFor(int id, const double* par, int npar) {
     return *slot;
 }
 
-void evaluate(int id, double time, const double* par, int npar, const double* disp, const double* velo, int dflag,
-              int iflag, double* field, double* dfddis, double* dfdvel) {
+void evaluate(int id, double time, const double* par, int npar, const double* disp,
+              const double* velo, int dflag, int iflag, double* field, double* dfddis,
+              double* dfdvel) {
     Slot& s = slotFor(id, par, npar);
     if (!s.instance) {
         for (int i = 0; i < 6; ++i) field[i] = 0.0;
@@ -84,20 +88,20 @@ void evaluate(int id, double time, const double* par, int npar, const double* di
 
 extern "C" {
 
-BUSHING_API void Fiesub(const struct sAdamsField* fie, double time, double* disp, double* velo, int dflag, int iflag,
-                        double* field, double* dfddis, double* dfdvel) {
+BUSHING_API void Fiesub(const struct sAdamsField* fie, double time, double* disp, double* velo,
+                        int dflag, int iflag, double* field, double* dfddis, double* dfdvel) {
     evaluate(fie->ID, time, fie->PAR, fie->NPAR, disp, velo, dflag, iflag, field, dfddis, dfdvel);
 }
 
-BUSHING_API void fiesub_(const int* id, const double* time, const double* par, const int* npar, const double* disp,
-                         const double* velo, const int* dflag, const int* iflag, double* field, double* dfddis,
-                         double* dfdvel) {
+BUSHING_API void fiesub_(const int* id, const double* time, const double* par, const int* npar,
+                         const double* disp, const double* velo, const int* dflag, const int* iflag,
+                         double* field, double* dfddis, double* dfdvel) {
     evaluate(*id, *time, par, *npar, disp, velo, *dflag, *iflag, field, dfddis, dfdvel);
 }
 
-BUSHING_API void FIESUB(const int* id, const double* time, const double* par, const int* npar, const double* disp,
-                        const double* velo, const int* dflag, const int* iflag, double* field, double* dfddis,
-                        double* dfdvel) {
+BUSHING_API void FIESUB(const int* id, const double* time, const double* par, const int* npar,
+                        const double* disp, const double* velo, const int* dflag, const int* iflag,
+                        double* field, double* dfddis, double* dfdvel) {
     evaluate(*id, *time, par, *npar, disp, velo, *dflag, *iflag, field, dfddis, dfdvel);
 }
 

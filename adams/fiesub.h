@@ -17,16 +17,16 @@ struct sAdamsField {
 };
 
 /* Adams C user-routine entry: ROUTINE = bushing_fiesub::Fiesub */
-void Fiesub(const struct sAdamsField* fie, double time, double* disp, double* velo, int dflag, int iflag,
-            double* field, double* dfddis, double* dfdvel);
+void Fiesub(const struct sAdamsField* fie, double time, double* disp, double* velo, int dflag,
+            int iflag, double* field, double* dfddis, double* dfdvel);
 
 /* FORTRAN-style entry, every argument by pointer (gfortran name fiesub_, and FIESUB). */
-void fiesub_(const int* id, const double* time, const double* par, const int* npar, const double* disp,
-             const double* velo, const int* dflag, const int* iflag, double* field, double* dfddis,
-             double* dfdvel);
-void FIESUB(const int* id, const double* time, const double* par, const int* npar, const double* disp,
-            const double* velo, const int* dflag, const int* iflag, double* field, double* dfddis,
-            double* dfdvel);
+void fiesub_(const int* id, const double* time, const double* par, const int* npar,
+             const double* disp, const double* velo, const int* dflag, const int* iflag,
+             double* field, double* dfddis, double* dfdvel);
+void FIESUB(const int* id, const double* time, const double* par, const int* npar,
+            const double* disp, const double* velo, const int* dflag, const int* iflag,
+            double* field, double* dfddis, double* dfdvel);
 
 /* Diagnostics for harnesses: the last par-list error of a FIELD id ("" if none), and a
  * reset that forgets every FIELD's state. */

@@ -17,7 +17,9 @@ namespace bushing::core {
 
 namespace {
 
-bool rotational(int direction) { return direction >= 3; }
+bool rotational(int direction) {
+    return direction >= 3;
+}
 
 // Scales from design units (mm or deg; N or N*mm) to the export's model units.
 struct Scales {
@@ -26,7 +28,8 @@ struct Scales {
 };
 
 Scales scalesFor(int direction, UnitSystem u) {
-    if (rotational(direction)) return {kPi / 180.0, u == UnitSystem::MNS ? 1e-3 : 1.0};  // deg->rad, N*mm->N*m
+    if (rotational(direction))
+        return {kPi / 180.0, u == UnitSystem::MNS ? 1e-3 : 1.0};  // deg->rad, N*mm->N*m
     return {u == UnitSystem::MNS ? 1e-3 : 1.0, 1.0};
 }
 
@@ -41,7 +44,10 @@ std::string nowIso() {
 
 // Fortran-readable shortest round-trip form: digits, '.', 'E'.
 std::string fortranNumber(double v) {
-    if (!std::isfinite(v)) throw InputError("", 0, 0, "", "a model constant is not a finite number: the design cannot be exported (check its inputs)");
+    if (!std::isfinite(v))
+        throw InputError("", 0, 0, "",
+                         "a model constant is not a finite number: the design cannot be exported "
+                         "(check its inputs)");
     std::string s = formatNumber(v);
     for (char& c : s)
         if (c == 'e') c = 'E';
@@ -77,7 +83,8 @@ std::string calibrationErrors(const Design& d) {
     for (const auto& [name, r] : modelledDirections(d)) {
         const CalibrationResult c = calibrate(r);
         for (const auto& i : c.issues)
-            if (i.severity == Severity::Error) msg += (msg.empty() ? "" : "; ") + ("directions." + name + ": ") + formatIssue(i);
+            if (i.severity == Severity::Error)
+                msg += (msg.empty() ? "" : "; ") + ("directions." + name + ": ") + formatIssue(i);
     }
     return msg;
 }
@@ -89,35 +96,63 @@ std::optional<UnitSystem> unitSystemFromName(const std::string& s) {
     if (s == "m-N-s") return UnitSystem::MNS;
     return std::nullopt;
 }
-std::string unitSystemName(UnitSystem u) { return u == UnitSystem::MNS ? "m-N-s" : "mm-N-s"; }
-double lengthUnitInMm(UnitSystem u) { return u == UnitSystem::MNS ? 1000.0 : 1.0; }
+std::string unitSystemName(UnitSystem u) {
+    return u == UnitSystem::MNS ? "m-N-s" : "mm-N-s";
+}
+double lengthUnitInMm(UnitSystem u) {
+    return u == UnitSystem::MNS ? 1000.0 : 1.0;
+}
 
-std::vector<double> encodeParList(const ModelParameters& p, Routine routine, int direction, UnitSystem units,
-                                  BushingType type) {
+std::vector<double> encodeParList(const ModelParameters& p, Routine routine, int direction,
+                                  UnitSystem units, BushingType type) {
     const Scales s = scalesFor(direction, units);
     const double k = s.f / s.x, c3 = s.f / (s.x * s.x * s.x);
-    const double head[] = {static_cast<double>(kParListVersion), 0.0, 0.0, static_cast<double>(direction + 1),
+    const double head[] = {static_cast<double>(kParListVersion), 0.0, 0.0,
+                           static_cast<double>(direction + 1),
                            static_cast<double>(static_cast<int>(units))};
     if (type == BushingType::Linear)
-        return {head[0], 2.0, 0.0, head[3], head[4], p.elastic.kNPerMm * k, p.viscous.cvNsPerMm * k};
+        return {
+            head[0], 2.0, 0.0, head[3], head[4], p.elastic.kNPerMm * k, p.viscous.cvNsPerMm * k};
     if (type == BushingType::Hydro)
-        return {head[0], 3.0, 0.0, head[3], head[4], p.elastic.kNPerMm * k, p.hydro.kBulgeNPerMm * k,
-                p.hydro.massNs2PerMm * k, p.hydro.dampingNsPerMm * k};
+        return {head[0],
+                3.0,
+                0.0,
+                head[3],
+                head[4],
+                p.elastic.kNPerMm * k,
+                p.hydro.kBulgeNPerMm * k,
+                p.hydro.massNs2PerMm * k,
+                p.hydro.dampingNsPerMm * k};
     const double routineCode = static_cast<double>(static_cast<int>(routine) + 1);
-    return {static_cast<double>(kParListVersion), 1.0, routineCode, static_cast<double>(direction + 1),
+    return {static_cast<double>(kParListVersion),
+            1.0,
+            routineCode,
+            static_cast<double>(direction + 1),
             static_cast<double>(static_cast<int>(units)),
-            p.elastic.kNPerMm * k, p.elastic.x1Mm * s.x, p.elastic.x2Mm * s.x, p.elastic.c1NPerMm3 * c3,
-            p.elastic.c2NPerMm3 * c3, p.elastic.kmaxNPerMm * k,
-            p.friction.ffmaxN * s.f, p.friction.x2Mm * s.x,
-            p.viscousLaw.alpha, p.viscousLaw.bNPerMm * k, p.realization.fLowHz, p.realization.fHighHz,
-            p.realization.anchorHz, static_cast<double>(p.realization.branchCount), p.realization.tauMargin};
+            p.elastic.kNPerMm * k,
+            p.elastic.x1Mm * s.x,
+            p.elastic.x2Mm * s.x,
+            p.elastic.c1NPerMm3 * c3,
+            p.elastic.c2NPerMm3 * c3,
+            p.elastic.kmaxNPerMm * k,
+            p.friction.ffmaxN * s.f,
+            p.friction.x2Mm * s.x,
+            p.viscousLaw.alpha,
+            p.viscousLaw.bNPerMm * k,
+            p.realization.fLowHz,
+            p.realization.fHighHz,
+            p.realization.anchorHz,
+            static_cast<double>(p.realization.branchCount),
+            p.realization.tauMargin};
 }
 
 ParList decodeParList(const double* par, int npar) {
     auto fail = [](int index, const std::string& msg) -> void {
         throw InputError("", 0, 0, "USER(" + std::to_string(index) + ")", msg);
     };
-    if (npar < 5) fail(0, "expected " + std::to_string(kParListLength) + " constants (layout version 1), got " + std::to_string(npar));
+    if (npar < 5)
+        fail(0, "expected " + std::to_string(kParListLength) +
+                    " constants (layout version 1), got " + std::to_string(npar));
     for (int i = 0; i < npar; ++i)
         if (!std::isfinite(par[i])) fail(i + 1, "not a finite number");
     // magnitudes the model evaluates without overflow (tangents such as Ffmax/x2, cubic
@@ -126,20 +161,33 @@ ParList decodeParList(const double* par, int npar) {
         if (par[i] != 0.0 && !(std::abs(par[i]) >= 1e-30 && std::abs(par[i]) <= 1e30))
             fail(i + 1, "magnitude outside 1e-30 .. 1e30");
     const int model = par[1] == 2.0 ? 2 : par[1] == 3.0 ? 3 : 1;
-    const int expected = model == 2 ? kParListLengthLinear : model == 3 ? kParListLengthHydro : kParListLength;
-    if (npar != expected) fail(0, "expected " + std::to_string(expected) + " constants for model code " + std::to_string(model) + " (layout version 1), got " + std::to_string(npar));
+    const int expected = model == 2   ? kParListLengthLinear
+                         : model == 3 ? kParListLengthHydro
+                                      : kParListLength;
+    if (npar != expected)
+        fail(0, "expected " + std::to_string(expected) + " constants for model code " +
+                    std::to_string(model) + " (layout version 1), got " + std::to_string(npar));
     auto integer = [&](int i, int lo, int hi) {
         const double v = par[i - 1];
-        if (v != std::floor(v) || v < lo || v > hi) fail(i, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+        if (v != std::floor(v) || v < lo || v > hi)
+            fail(i, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
         return static_cast<int>(v);
     };
-    if (integer(1, 1, 1000) != kParListVersion) fail(1, "layout version " + fortranNumber(par[0]) + " is not readable by this library (it reads 1)");
+    if (integer(1, 1, 1000) != kParListVersion)
+        fail(1, "layout version " + fortranNumber(par[0]) +
+                    " is not readable by this library (it reads 1)");
     integer(2, 1, 3);
     ParList out;
     out.direction = integer(4, 1, 6) - 1;
     out.units = static_cast<UnitSystem>(integer(5, 1, 2));
-    auto positive = [&](int i) { if (!(par[i - 1] > 0.0)) fail(i, "must be positive"); return par[i - 1]; };
-    auto nonNegative = [&](int i) { if (par[i - 1] < 0.0) fail(i, "must not be negative"); return par[i - 1]; };
+    auto positive = [&](int i) {
+        if (!(par[i - 1] > 0.0)) fail(i, "must be positive");
+        return par[i - 1];
+    };
+    auto nonNegative = [&](int i) {
+        if (par[i - 1] < 0.0) fail(i, "must not be negative");
+        return par[i - 1];
+    };
     ModelParameters& p = out.parameters;
     if (model != 1) {
         integer(3, 0, 0);
@@ -162,7 +210,8 @@ ParList decodeParList(const double* par, int npar) {
         return out;
     }
     out.routine = static_cast<Routine>(integer(3, 1, 6) - 1);
-    p.elastic = {positive(6), nonNegative(7), positive(8), nonNegative(9), nonNegative(10), positive(11)};
+    p.elastic = {positive(6),    nonNegative(7),  positive(8),
+                 nonNegative(9), nonNegative(10), positive(11)};
     if (!(p.elastic.x1Mm < p.elastic.x2Mm)) fail(7, "x1 must be below x2");
     if (p.elastic.kmaxNPerMm < p.elastic.kNPerMm) fail(11, "Kmax must not be below K");
     p.friction = {positive(12), positive(13)};
@@ -171,7 +220,9 @@ ParList decodeParList(const double* par, int npar) {
     p.realization.fLowHz = positive(16);
     p.realization.fHighHz = positive(17);
     p.realization.anchorHz = positive(18);
-    if (!(p.realization.fLowHz < p.realization.anchorHz && p.realization.anchorHz < p.realization.fHighHz)) fail(18, "band must satisfy low < anchor < high");
+    if (!(p.realization.fLowHz < p.realization.anchorHz &&
+          p.realization.anchorHz < p.realization.fHighHz))
+        fail(18, "band must satisfy low < anchor < high");
     p.realization.branchCount = integer(19, 1, 40);
     p.realization.tauMargin = positive(20);
     if (out.routine == Routine::VariableFrequency) {
@@ -188,20 +239,27 @@ ParList decodeParList(const double* par, int npar) {
 std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) {
     if (const std::string errs = calibrationErrors(d); !errs.empty())
         throw InputError("", 0, 0, "", "the design has errors, export refused: " + errs);
-    if (o.library.empty() || o.routine.empty() || o.library.find_first_of(" ,:!\\") != std::string::npos ||
+    if (o.library.empty() || o.routine.empty() ||
+        o.library.find_first_of(" ,:!\\") != std::string::npos ||
         o.routine.find_first_of(" ,:!\\") != std::string::npos)
-        throw InputError("", 0, 0, "", "library and routine names must be non-empty words without spaces, commas, colons or backslashes");
+        throw InputError("", 0, 0, "",
+                         "library and routine names must be non-empty words without spaces, "
+                         "commas, colons or backslashes");
     std::ostringstream out;
     const std::string stamp = o.timestamp.empty() ? nowIso() : o.timestamp;
-    out << commentBlock(std::string("Bushing Designer ") + BUSHING_VERSION + ": FIELD statements for bushing '" + d.name + "'");
+    out << commentBlock(std::string("Bushing Designer ") + BUSHING_VERSION +
+                        ": FIELD statements for bushing '" + d.name + "'");
     out << commentBlock("exported " + stamp + "; units " + unitSystemName(o.units) +
-                        (o.units == UnitSystem::MNS ? " (length m, force N, torque N*m, time s, angle rad)"
-                                                    : " (length mm, force N, torque N*mm, time s, angle rad)"));
-    out << commentBlock("One FIELD per modelled direction between markers I = " + std::to_string(o.iMarker) + " and J = " +
-                        std::to_string(o.jMarker) + "; each returns only its own component.");
-    out << commentBlock("USER par-list layout v" + std::to_string(kParListVersion) +
-                        ": version, model, routine, direction, units, K, x1, x2, c1, c2, Kmax, Ffmax, friction x2, "
-                        "alpha, b, band low, band high, anchor, branches, tau margin");
+                        (o.units == UnitSystem::MNS
+                             ? " (length m, force N, torque N*m, time s, angle rad)"
+                             : " (length mm, force N, torque N*mm, time s, angle rad)"));
+    out << commentBlock(
+        "One FIELD per modelled direction between markers I = " + std::to_string(o.iMarker) +
+        " and J = " + std::to_string(o.jMarker) + "; each returns only its own component.");
+    out << commentBlock(
+        "USER par-list layout v" + std::to_string(kParListVersion) +
+        ": version, model, routine, direction, units, K, x1, x2, c1, c2, Kmax, Ffmax, friction x2, "
+        "alpha, b, band low, band high, anchor, branches, tau margin");
     int id = o.fieldId;
     for (const auto& [name, r] : modelledDirections(d)) {
         const int dir = directionIndex(name);
@@ -210,25 +268,37 @@ std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) 
         const std::string xu = rotational(dir) ? "deg" : "mm", fu = rotational(dir) ? "N*mm" : "N";
         const std::string same = d.sameAs.count(name) ? " (same as " + d.sameAs.at(name) + ")" : "";
         if (r.type != BushingType::Rubber) {
-            out << "!\n" << commentBlock("direction " + name + same + ": " + std::string(bushingTypeName(r.type)));
+            out << "!\n"
+                << commentBlock("direction " + name + same + ": " +
+                                std::string(bushingTypeName(r.type)));
             if (r.type == BushingType::Linear)
-                out << commentBlock("k = " + formatNumber(r.linear.kNPerMm) + " " + fu + "/" + xu + ", c = " +
-                                    formatNumber(r.linear.dampingNsPerMm()) + " " + fu + "*s/" + xu);
+                out << commentBlock("k = " + formatNumber(r.linear.kNPerMm) + " " + fu + "/" + xu +
+                                    ", c = " + formatNumber(r.linear.dampingNsPerMm()) + " " + fu +
+                                    "*s/" + xu);
             else
-                out << commentBlock("k_static = " + formatNumber(r.hydro.kStaticNPerMm) + ", k_high = " + formatNumber(r.hydro.kHighNPerMm) + " " +
-                                    fu + "/" + xu + ", loss-angle peak " + formatNumber(r.hydro.peakLossAngleDeg) + " deg at " +
+                out << commentBlock("k_static = " + formatNumber(r.hydro.kStaticNPerMm) +
+                                    ", k_high = " + formatNumber(r.hydro.kHighNPerMm) + " " + fu +
+                                    "/" + xu + ", loss-angle peak " +
+                                    formatNumber(r.hydro.peakLossAngleDeg) + " deg at " +
                                     formatNumber(r.hydro.peakFrequencyHz) + " Hz");
         } else {
-        out << "!\n" << commentBlock("direction " + name + same + ": rubber, routine " + std::string(routineName(r.routine)));
-        out << commentBlock("calibration: f_cal = " + formatNumber(c.frequencyHz) + " Hz, f_qs = " + formatNumber(c.qsFrequencyHz) +
-                            " Hz, x0 = " + formatNumber(c.amplitudeMm) + " " + xu + ", K_qs = " + formatNumber(c.kQsNPerMm) + " " +
-                            fu + "/" + xu + ", phi_qs = " + formatNumber(c.phaseQsDeg) + " deg, K_dyn = " +
-                            formatNumber(c.kDynNPerMm) + " " + fu + "/" + xu + ", phi_dyn = " + formatNumber(c.phaseDynDeg) + " deg");
-        if (r.routine == Routine::Kmax || r.routine == Routine::Original)
-            out << commentBlock("Ffmax = " + formatNumber(c.ffmaxN) + " " + fu + ", friction Kmax = " +
-                                formatNumber(c.kmaxFrictionNPerMm) + " " + fu + "/" + xu);
+            out << "!\n"
+                << commentBlock("direction " + name + same + ": rubber, routine " +
+                                std::string(routineName(r.routine)));
+            out << commentBlock("calibration: f_cal = " + formatNumber(c.frequencyHz) +
+                                " Hz, f_qs = " + formatNumber(c.qsFrequencyHz) +
+                                " Hz, x0 = " + formatNumber(c.amplitudeMm) + " " + xu +
+                                ", K_qs = " + formatNumber(c.kQsNPerMm) + " " + fu + "/" + xu +
+                                ", phi_qs = " + formatNumber(c.phaseQsDeg) +
+                                " deg, K_dyn = " + formatNumber(c.kDynNPerMm) + " " + fu + "/" +
+                                xu + ", phi_dyn = " + formatNumber(c.phaseDynDeg) + " deg");
+            if (r.routine == Routine::Kmax || r.routine == Routine::Original)
+                out << commentBlock("Ffmax = " + formatNumber(c.ffmaxN) + " " + fu +
+                                    ", friction Kmax = " + formatNumber(c.kmaxFrictionNPerMm) +
+                                    " " + fu + "/" + xu);
         }
-        const std::vector<double> par = encodeParList(cal.parameters, r.routine, dir, o.units, r.type);
+        const std::vector<double> par =
+            encodeParList(cal.parameters, r.routine, dir, o.units, r.type);
         out << "FIELD/" << id++ << "\n, I = " << o.iMarker << "\n, J = " << o.jMarker << "\n";
         std::string line = ", FUNCTION = USER(";
         for (std::size_t i = 0; i < par.size(); ++i) {
@@ -253,16 +323,22 @@ std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& s
     std::string raw;
     int lineNo = 0;
     // Join each statement's lines, remembering where each character came from.
-    struct Piece { std::string text; int line; };
+    struct Piece {
+        std::string text;
+        int line;
+    };
     std::vector<std::vector<Piece>> statements;
     while (std::getline(in, raw)) {
         ++lineNo;
         if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-        if (raw.size() > 80) throw InputError(src, lineNo, 81, "", "line longer than 80 characters");
+        if (raw.size() > 80)
+            throw InputError(src, lineNo, 81, "", "line longer than 80 characters");
         const auto first = raw.find_first_not_of(" \t");
         if (first == std::string::npos || raw[first] == '!') continue;
         if (raw[first] == ',') {
-            if (statements.empty()) throw InputError(src, lineNo, static_cast<int>(first) + 1, "", "continuation line without a statement");
+            if (statements.empty())
+                throw InputError(src, lineNo, static_cast<int>(first) + 1, "",
+                                 "continuation line without a statement");
             statements.back().push_back({raw.substr(first), lineNo});
         } else {
             statements.push_back({{raw.substr(first), lineNo}});
@@ -274,21 +350,28 @@ std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& s
         AdmStatement st;
         st.line = pieces.front().line;
         const auto slash = s.find('/');
-        if (slash == std::string::npos) throw InputError(src, st.line, 0, "", "statement without NAME/id");
-        for (char c : s.substr(0, slash)) st.name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        if (slash == std::string::npos)
+            throw InputError(src, st.line, 0, "", "statement without NAME/id");
+        for (char c : s.substr(0, slash))
+            st.name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
         st.name.erase(st.name.find_last_not_of(" \t") + 1);
         // a statement name is a word: "/1" or "FI>LD/1" is not a statement
-        const bool word = !st.name.empty() && std::isalpha(static_cast<unsigned char>(st.name[0])) &&
+        const bool word = !st.name.empty() &&
+                          std::isalpha(static_cast<unsigned char>(st.name[0])) &&
                           std::all_of(st.name.begin(), st.name.end(), [](char c) {
                               return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
                           });
-        if (!word) throw InputError(src, st.line, 0, "", "statement name '" + st.name + "' is not a word (expected NAME/id)");
+        if (!word)
+            throw InputError(src, st.line, 0, "",
+                             "statement name '" + st.name + "' is not a word (expected NAME/id)");
         std::size_t pos = slash + 1;
         const auto idEnd = s.find_first_of(", ", pos);
         const std::string idText = s.substr(pos, idEnd - pos);
         auto r = std::from_chars(idText.data(), idText.data() + idText.size(), st.id);
-        if (idText.empty() || r.ec != std::errc() || r.ptr != idText.data() + idText.size() || st.id <= 0)
-            throw InputError(src, st.line, 0, st.name, "identifier '" + idText + "' is not a positive integer");
+        if (idText.empty() || r.ec != std::errc() || r.ptr != idText.data() + idText.size() ||
+            st.id <= 0)
+            throw InputError(src, st.line, 0, st.name,
+                             "identifier '" + idText + "' is not a positive integer");
         pos = idEnd;
         // arguments: ", KEY = value" separated by commas outside parentheses
         while (pos != std::string::npos && pos < s.size()) {
@@ -304,7 +387,8 @@ std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& s
             std::string arg = s.substr(pos, end - pos);
             while (!arg.empty() && (arg.back() == ' ' || arg.back() == '\\')) arg.pop_back();
             const auto eq = arg.find('=');
-            std::string key = arg.substr(0, eq), value = eq == std::string::npos ? "" : arg.substr(eq + 1);
+            std::string key = arg.substr(0, eq),
+                        value = eq == std::string::npos ? "" : arg.substr(eq + 1);
             auto trim = [](std::string& t) {
                 t.erase(0, t.find_first_not_of(' '));
                 t.erase(t.find_last_not_of(' ') + 1);
@@ -312,36 +396,49 @@ std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& s
             trim(key);
             trim(value);
             for (char& c : key) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-            if (st.arguments.count(key)) throw InputError(src, st.line, 0, key, "argument given twice in " + st.name + "/" + std::to_string(st.id));
+            if (st.arguments.count(key))
+                throw InputError(
+                    src, st.line, 0, key,
+                    "argument given twice in " + st.name + "/" + std::to_string(st.id));
             st.arguments[key] = value;
             if (key == "FUNCTION") {
                 std::string v = value;
                 std::string upper;
-                for (char c : v) upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+                for (char c : v)
+                    upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
                 if (upper.rfind("USER(", 0) != 0 || v.back() != ')')
                     throw InputError(src, st.line, 0, "FUNCTION", "expected USER(r1, ..., rN)");
                 std::string list = v.substr(5, v.size() - 6);
                 std::size_t p = 0;
                 while (p <= list.size()) {
                     const auto comma = list.find(',', p);
-                    std::string tok = list.substr(p, comma == std::string::npos ? std::string::npos : comma - p);
+                    std::string tok =
+                        list.substr(p, comma == std::string::npos ? std::string::npos : comma - p);
                     trim(tok);
-                    for (char& c : tok) if (c == 'D' || c == 'd') c = 'E';  // Fortran double exponent
+                    for (char& c : tok)
+                        if (c == 'D' || c == 'd') c = 'E';  // Fortran double exponent
                     double x = 0.0;
                     auto rr = std::from_chars(tok.data(), tok.data() + tok.size(), x);
-                    if (tok.empty() || rr.ec != std::errc() || rr.ptr != tok.data() + tok.size() || !std::isfinite(x))
-                        throw InputError(src, st.line, 0, "FUNCTION", "USER constant " + std::to_string(st.userConstants.size() + 1) + " is not a number: '" + tok + "'");
+                    if (tok.empty() || rr.ec != std::errc() || rr.ptr != tok.data() + tok.size() ||
+                        !std::isfinite(x))
+                        throw InputError(src, st.line, 0, "FUNCTION",
+                                         "USER constant " +
+                                             std::to_string(st.userConstants.size() + 1) +
+                                             " is not a number: '" + tok + "'");
                     st.userConstants.push_back(x);
                     if (comma == std::string::npos) break;
                     p = comma + 1;
                 }
                 if (st.userConstants.size() > static_cast<std::size_t>(kMaxUserConstants))
-                    throw InputError(src, st.line, 0, "FUNCTION", "more than 30 constants in USER()");
+                    throw InputError(src, st.line, 0, "FUNCTION",
+                                     "more than 30 constants in USER()");
                 // FUNCTION = USER(...) must be the last argument or be followed by a backslash
                 const bool last = s.find_first_not_of(" ", end) == std::string::npos;
                 const std::string tail = s.substr(pos, end - pos);
                 if (!last && tail.find('\\') == std::string::npos)
-                    throw InputError(src, st.line, 0, "FUNCTION", "USER(...) must be the last argument or be followed by a backslash");
+                    throw InputError(
+                        src, st.line, 0, "FUNCTION",
+                        "USER(...) must be the last argument or be followed by a backslash");
             }
             pos = end;
         }
@@ -357,14 +454,22 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
     std::ostringstream out;
     const std::string stamp = o.timestamp.empty() ? nowIso() : o.timestamp;
     out << "$---------------------------------------------------------------------MDI_HEADER\n"
-        << "[MDI_HEADER]\n FILE_TYPE     =  'bus'\n FILE_VERSION  =  2.0\n FILE_FORMAT   =  'ASCII'\n"
+        << "[MDI_HEADER]\n FILE_TYPE     =  'bus'\n FILE_VERSION  =  2.0\n FILE_FORMAT   =  "
+           "'ASCII'\n"
         << "(COMMENTS)\n{comment_string}\n'" << d.name << "'\n"
         << "'Bushing Designer " << BUSHING_VERSION << ", exported " << stamp << "'\n"
         << "$ Static curves: elastic element plus friction backbone (virgin curve from 0).\n"
-        << "$ Damping: equivalent linear c = Im K*(w_cal, x0) / w_cal of the dynamic calibration point.\n"
+        << "$ Damping: equivalent linear c = Im K*(w_cal, x0) / w_cal of the dynamic calibration "
+           "point.\n"
         << "$--------------------------------------------------------------------------UNITS\n"
-        << "[UNITS]\n LENGTH = 'mm'\n FORCE  = 'newton'\n ANGLE  = 'degrees'\n MASS   = 'kg'\n TIME   = 'second'\n";
-    struct Dir { bool modelled = false; ModelParameters p; double damping = 0.0; double travel = 0.0; };
+        << "[UNITS]\n LENGTH = 'mm'\n FORCE  = 'newton'\n ANGLE  = 'degrees'\n MASS   = 'kg'\n "
+           "TIME   = 'second'\n";
+    struct Dir {
+        bool modelled = false;
+        ModelParameters p;
+        double damping = 0.0;
+        double travel = 0.0;
+    };
     Dir dirs[6];
     for (const auto& [name, r] : modelledDirections(d)) {
         const int i = directionIndex(name);
@@ -375,15 +480,20 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
         const Model m(c.parameters);
         // equivalent linear damping at the design's characteristic point: f_cal and x0
         // (rubber), the loss-angle peak (hydro); a linear bushing's own c
-        const double f = r.type == BushingType::Hydro ? r.hydro.peakFrequencyHz : r.type == BushingType::Linear ? 1.0 : r.calibration.frequencyHz;
+        const double f = r.type == BushingType::Hydro    ? r.hydro.peakFrequencyHz
+                         : r.type == BushingType::Linear ? 1.0
+                                                         : r.calibration.frequencyHz;
         const double w = hzToRadPerS(f);
-        dd.damping = r.type == BushingType::Linear ? r.linear.dampingNsPerMm()
-                                                   : m.equivalentStiffnessNPerMm(w, r.calibration.amplitudeMm).imag() / w;
+        dd.damping = r.type == BushingType::Linear
+                         ? r.linear.dampingNsPerMm()
+                         : m.equivalentStiffnessNPerMm(w, r.calibration.amplitudeMm).imag() / w;
         dd.travel = o.travelMm > 0.0 ? o.travelMm
-                    : r.type == BushingType::Rubber ? 1.25 * std::max({3.0, r.elastic.x2Mm, r.calibration.amplitudeMm})
-                                                    : 5.0;
+                    : r.type == BushingType::Rubber
+                        ? 1.25 * std::max({3.0, r.elastic.x2Mm, r.calibration.amplitudeMm})
+                        : 5.0;
     }
-    out << "$------------------------------------------------------------------------DAMPING\n[DAMPING]\n";
+    out << "$------------------------------------------------------------------------DAMPING\n["
+           "DAMPING]\n";
     for (int i = 0; i < 6; ++i) {
         out << " " << kCurveNames[i] << "_DAMPING = " << fortranNumber(dirs[i].damping);
         if (!dirs[i].modelled) out << "   $ not modelled";
@@ -391,13 +501,18 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
     }
     for (int i = 0; i < 6; ++i) {
         const std::string n = kCurveNames[i];
-        out << "$" << std::string(std::max<std::size_t>(1, 79 - (n.size() + 6)), '-') << n << "_CURVE\n[" << n << "_CURVE]\n";
+        out << "$" << std::string(std::max<std::size_t>(1, 79 - (n.size() + 6)), '-') << n
+            << "_CURVE\n[" << n << "_CURVE]\n";
         const bool rot = i >= 3;
-        const std::string xcol = rot ? std::string("a") + static_cast<char>('x' + (i - 3)) : std::string(1, static_cast<char>('x' + i));
-        out << " { " << xcol << "  " << static_cast<char>(std::tolower(n[0])) << static_cast<char>(std::tolower(n[1])) << " }\n";
+        const std::string xcol = rot ? std::string("a") + static_cast<char>('x' + (i - 3))
+                                     : std::string(1, static_cast<char>('x' + i));
+        out << " { " << xcol << "  " << static_cast<char>(std::tolower(n[0]))
+            << static_cast<char>(std::tolower(n[1])) << " }\n";
         if (!dirs[i].modelled) {
-            out << "$ WARNING: direction " << kDirectionNames[i] << " is not modelled: zero stiffness\n";
-            for (double x : {-1.0, 0.0, 1.0}) out << " " << fortranNumber(x * (rot ? 10.0 : 5.0)) << "  0.0\n";
+            out << "$ WARNING: direction " << kDirectionNames[i]
+                << " is not modelled: zero stiffness\n";
+            for (double x : {-1.0, 0.0, 1.0})
+                out << " " << fortranNumber(x * (rot ? 10.0 : 5.0)) << "  0.0\n";
             continue;
         }
         const ElasticCurve e(dirs[i].p.elastic);

@@ -36,7 +36,8 @@ InputError::InputError(std::string f, int l, int c, std::string k, const std::st
 void writeFileAtomically(const std::string& path, const std::string& content) {
     const fs::path target(path);
     std::error_code ec;
-    if (fs::is_directory(target, ec)) throw InputError(path, 0, 0, "", "is a directory, not a file");
+    if (fs::is_directory(target, ec))
+        throw InputError(path, 0, 0, "", "is a directory, not a file");
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::random_device rd;
     const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
@@ -48,7 +49,8 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     if (!(wrote && flushed && closed)) {
         const int e = errno;
         fs::remove(tmp, ec);
-        throw InputError(path, 0, 0, "", std::string("writing failed, previous file kept: ") + std::strerror(e));
+        throw InputError(path, 0, 0, "",
+                         std::string("writing failed, previous file kept: ") + std::strerror(e));
     }
     // keep the permissions of an existing file
     struct stat st {};
@@ -56,7 +58,9 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         const int e = errno;
         fs::remove(tmp, ec);
-        throw InputError(path, 0, 0, "", std::string("cannot replace the file, previous file kept: ") + std::strerror(e));
+        throw InputError(
+            path, 0, 0, "",
+            std::string("cannot replace the file, previous file kept: ") + std::strerror(e));
     }
 }
 
@@ -67,15 +71,17 @@ std::string readTextFile(const std::string& path, std::size_t maxBytes) {
     if (fs::is_directory(p, ec)) throw InputError(path, 0, 0, "", "is a directory, not a file");
     const auto size = fs::file_size(p, ec);
     if (!ec && size > maxBytes)
-        throw InputError(path, 0, 0, "", "file is " + std::to_string(size) + " bytes, more than the " +
-                                             std::to_string(maxBytes) + " this reader accepts");
+        throw InputError(path, 0, 0, "",
+                         "file is " + std::to_string(size) + " bytes, more than the " +
+                             std::to_string(maxBytes) + " this reader accepts");
     std::ifstream in(p, std::ios::binary);
     if (!in) throw InputError(path, 0, 0, "", std::string("cannot read: ") + std::strerror(errno));
     std::ostringstream ss;
     ss << in.rdbuf();
     if (in.bad()) throw InputError(path, 0, 0, "", "read error");
     std::string s = ss.str();
-    if (s.find('\0') != std::string::npos) throw InputError(path, 0, 0, "", "binary content (NUL bytes): not a text file");
+    if (s.find('\0') != std::string::npos)
+        throw InputError(path, 0, 0, "", "binary content (NUL bytes): not a text file");
     return s;
 }
 

@@ -41,7 +41,7 @@ double bergForceN(const FrictionParameters& p, double xsMm, double ffsN, double 
     if (!(fmax > 0.0)) return 0.0;
     const double alpha = std::clamp(ffsN / fmax, -1.0, 1.0);
     const double d = xMm - xsMm;
-    if (d == 0.0) return ffsN;  // eq 4.1
+    if (d == 0.0) return ffsN;                                                    // eq 4.1
     if (d > 0.0) return ffsN + d / (p.x2Mm * (1.0 - alpha) + d) * (fmax - ffsN);  // eq 4.2
     return ffsN + d / (p.x2Mm * (1.0 + alpha) - d) * (fmax + ffsN);               // eq 4.3
 }

@@ -9,14 +9,14 @@
 
 #include "bushing/core/adams.hpp"
 #include "bushing/core/atomic_file.hpp"
-#include "bushing/core/curves.hpp"
 #include "bushing/core/calibration.hpp"
 #include "bushing/core/csv.hpp"
+#include "bushing/core/curves.hpp"
 #include "bushing/core/design.hpp"
 #include "bushing/core/fit.hpp"
 #include "bushing/core/measured.hpp"
-#include "bushing/core/synthetic.hpp"
 #include "bushing/core/simulation.hpp"
+#include "bushing/core/synthetic.hpp"
 #include "bushing/core/units.hpp"
 #include "bushing/core/validity.hpp"
 
@@ -39,12 +39,14 @@ const char* kUsage =
     "  export DESIGN --format adams-field|adams-bus|csv --out FILE [--field-id N] [--i-marker N]\n"
     "              [--j-marker N] [--library NAME] [--routine NAME] [--units mm-N-s|m-N-s]\n"
     "              (--routine here is the Adams routine name, default Fiesub)\n"
-    "  compare DESIGN MEASURED.csv... [--json] [--out FILE]   deviation table, model vs measurement\n"
+    "  compare DESIGN MEASURED.csv... [--json] [--out FILE]   deviation table, model vs "
+    "measurement\n"
     "  fit MEASURED.csv... [--design START.json] [--free KEY[=LO:HI],...] [--routine R]\n"
     "              [--objective stiffness|force|kv] [--amplitude MM] [--out DESIGN.json]\n"
     "              (kv: fractional Kelvin-Voigt law by eq 4.9 with friction, applied as routine\n"
     "              fractional-kv; the stiffness points at one amplitude, --amplitude picks it)\n"
-    "  compare-routines DESIGN [--json]   K_dyn and loss angle of every routine on the thesis grid\n"
+    "  compare-routines DESIGN [--json]   K_dyn and loss angle of every routine on the thesis "
+    "grid\n"
     "  synthesize DESIGN --kind loops|triangle|table --out FILE [--noise F] [--seed N]\n"
     "              (SYNTHETIC example data from the model plus noise)\n"
     "Common: --direction x|y|z|rx|ry|rz (default: x, or the first direction in the file)\n"
@@ -89,7 +91,8 @@ struct Args {
         if (v->empty() || r.ec != std::errc() || r.ptr != b + v->size())
             throw UsageError("--" + k + ": not an integer: '" + *v + "'");
         if (x < lo || x > hi)
-            throw UsageError("--" + k + ": must lie between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + *v);
+            throw UsageError("--" + k + ": must lie between " + std::to_string(lo) + " and " +
+                             std::to_string(hi) + ", got " + *v);
         return x;
     }
 };
@@ -134,19 +137,24 @@ Args parseArgs(const std::vector<std::string>& a, const std::vector<std::string>
 struct Loaded {
     Design design;
     std::string direction;
-    RubberDesign rubber;
+    DirectionDesign rubber;
 };
 
 Loaded loadFor(const Args& args) {
     if (args.positional.size() != 1)
-        throw UsageError(args.positional.empty() ? "missing DESIGN file" : "expected one DESIGN file, got " + std::to_string(args.positional.size()) + " arguments");
+        throw UsageError(args.positional.empty()
+                             ? "missing DESIGN file"
+                             : "expected one DESIGN file, got " +
+                                   std::to_string(args.positional.size()) + " arguments");
     Loaded l;
     l.design = loadDesign(args.positional[0]);
     const auto modelled = modelledDirections(l.design);
     if (auto d = args.opt("direction")) {
         bool known = false;
         for (const char* n : kDirectionNames) known = known || *d == n;
-        if (!known) throw UsageError("--direction: unknown direction '" + *d + "' (expected x, y, z, rx, ry or rz)");
+        if (!known)
+            throw UsageError("--direction: unknown direction '" + *d +
+                             "' (expected x, y, z, rx, ry or rz)");
         l.direction = *d;
     } else {
         l.direction = modelled.front().first;
@@ -157,10 +165,14 @@ Loaded loadFor(const Args& args) {
             l.rubber = r;
             found = true;
         }
-    if (!found) throw InputError(args.positional[0], 0, 0, "directions." + l.direction, "direction is not modelled in this design");
+    if (!found)
+        throw InputError(args.positional[0], 0, 0, "directions." + l.direction,
+                         "direction is not modelled in this design");
     if (auto r = args.opt("routine")) {
         auto routine = routineFromName(*r);
-        if (!routine) throw UsageError("--routine: unknown routine '" + *r + "' (expected exact, qs-phase, kmax or original)");
+        if (!routine)
+            throw UsageError("--routine: unknown routine '" + *r +
+                             "' (expected exact, qs-phase, kmax or original)");
         l.rubber.routine = *routine;
     }
     return l;
@@ -170,7 +182,8 @@ Loaded loadFor(const Args& args) {
 ModelParameters calibrated(const Loaded& l, const std::string& file) {
     CalibrationResult c = calibrate(l.rubber);
     if (!c.ok()) {
-        std::string msg = "design cannot be calibrated with routine '" + std::string(routineName(l.rubber.routine)) + "'";
+        std::string msg = "design cannot be calibrated with routine '" +
+                          std::string(routineName(l.rubber.routine)) + "'";
         for (const auto& i : c.issues)
             if (i.severity == Severity::Error) msg += "; " + formatIssue(i);
         throw InputError(file, 0, 0, "directions." + l.direction, msg);
@@ -178,12 +191,17 @@ ModelParameters calibrated(const Loaded& l, const std::string& file) {
     return c.parameters;
 }
 
-void writeOutput(const std::optional<std::string>& path, const std::string& text, std::ostream& out) {
-    if (path) writeFileAtomically(*path, text);
-    else out << text;
+void writeOutput(const std::optional<std::string>& path, const std::string& text,
+                 std::ostream& out) {
+    if (path)
+        writeFileAtomically(*path, text);
+    else
+        out << text;
 }
 
-std::string n(double v) { return formatNumber(v); }
+std::string n(double v) {
+    return formatNumber(v);
+}
 
 std::string fixed(double v, int prec) {
     std::ostringstream s;
@@ -205,8 +223,12 @@ int cmdCheck(const Args& a, std::ostream& out) {
         const auto issues = validate(l.rubber);
         for (const auto& i : issues) out << formatIssue(i) << "\n";
         if (issues.empty())
-            out << "ok: direction " << l.direction << " passes every check (" << bushingTypeName(l.rubber.type)
-                << (l.rubber.type == BushingType::Rubber ? ", routine " + std::string(routineName(l.rubber.routine)) : std::string()) << ")\n";
+            out << "ok: direction " << l.direction << " passes every check ("
+                << bushingTypeName(l.rubber.type)
+                << (l.rubber.type == BushingType::Rubber
+                        ? ", routine " + std::string(routineName(l.rubber.routine))
+                        : std::string())
+                << ")\n";
         return hasErrors(issues) ? 1 : 0;
     }
     // the whole design: every direction, and the ones not modelled
@@ -214,22 +236,37 @@ int cmdCheck(const Args& a, std::ostream& out) {
     for (const auto& i : issues) out << formatIssue(i) << "\n";
     if (!hasErrors(issues)) {
         std::string dirs;
-        for (const auto& [name, r] : modelledDirections(l.design)) dirs += (dirs.empty() ? "" : ", ") + name;
-        out << "ok: the design " << (issues.empty() ? "passes every check" : "has no errors") << " (modelled directions: " << dirs << ")\n";
+        for (const auto& [name, r] : modelledDirections(l.design))
+            dirs += (dirs.empty() ? "" : ", ") + name;
+        out << "ok: the design " << (issues.empty() ? "passes every check" : "has no errors")
+            << " (modelled directions: " << dirs << ")\n";
     }
     return hasErrors(issues) ? 1 : 0;
 }
 
 ojson parametersJson(const ModelParameters& p) {
     ojson branches = ojson::array();
-    for (const auto& b : p.viscous.branches) branches.push_back({{"k_n_per_mm", b.kNPerMm}, {"c_ns_per_mm", b.cNsPerMm}, {"tau_s", b.tauS()}});
+    for (const auto& b : p.viscous.branches)
+        branches.push_back(
+            {{"k_n_per_mm", b.kNPerMm}, {"c_ns_per_mm", b.cNsPerMm}, {"tau_s", b.tauS()}});
     return {
-        {"elastic", {{"k", p.elastic.kNPerMm}, {"x1", p.elastic.x1Mm}, {"x2", p.elastic.x2Mm}, {"c1", p.elastic.c1NPerMm3}, {"c2", p.elastic.c2NPerMm3}, {"kmax", p.elastic.kmaxNPerMm}}},
+        {"elastic",
+         {{"k", p.elastic.kNPerMm},
+          {"x1", p.elastic.x1Mm},
+          {"x2", p.elastic.x2Mm},
+          {"c1", p.elastic.c1NPerMm3},
+          {"c2", p.elastic.c2NPerMm3},
+          {"kmax", p.elastic.kmaxNPerMm}}},
         {"friction", {{"ffmax_n", p.friction.ffmaxN}, {"x2_mm", p.friction.x2Mm}}},
-        {"viscous", {{"alpha", p.viscousLaw.alpha}, {"b_n_s_alpha_per_mm", p.viscousLaw.bNPerMm},
-                     {"band_low_hz", p.realization.fLowHz}, {"band_high_hz", p.realization.fHighHz},
-                     {"anchor_hz", p.realization.anchorHz}, {"branch_count", p.realization.branchCount},
-                     {"cv_ns_per_mm", p.viscous.cvNsPerMm}, {"branches", branches}}},
+        {"viscous",
+         {{"alpha", p.viscousLaw.alpha},
+          {"b_n_s_alpha_per_mm", p.viscousLaw.bNPerMm},
+          {"band_low_hz", p.realization.fLowHz},
+          {"band_high_hz", p.realization.fHighHz},
+          {"anchor_hz", p.realization.anchorHz},
+          {"branch_count", p.realization.branchCount},
+          {"cv_ns_per_mm", p.viscous.cvNsPerMm},
+          {"branches", branches}}},
     };
 }
 
@@ -244,12 +281,14 @@ int cmdCalibrate(const Args& a, std::ostream& out) {
     const LoopResult qs = simulateSteadyLoop(m, in.amplitudeMm, in.qsFrequencyHz);
     const LoopResult dy = simulateSteadyLoop(m, in.amplitudeMm, in.frequencyHz);
     if (a.flag("json")) {
-        ojson j = {{"direction", l.direction}, {"routine", std::string(routineName(l.rubber.routine))}};
+        ojson j = {{"direction", l.direction},
+                   {"routine", std::string(routineName(l.rubber.routine))}};
         j["parameters"] = parametersJson(p);
         j["elastic_stiffness_at_amplitude_n_per_mm"] = c.elasticStiffnessNPerMm;
-        j["reproduced"] = {
-            {"k_qs", qs.harmonic.kDynNPerMm}, {"phase_qs_deg", qs.harmonic.lossAngleDeg},
-            {"k_dyn", dy.harmonic.kDynNPerMm}, {"phase_dyn_deg", dy.harmonic.lossAngleDeg}};
+        j["reproduced"] = {{"k_qs", qs.harmonic.kDynNPerMm},
+                           {"phase_qs_deg", qs.harmonic.lossAngleDeg},
+                           {"k_dyn", dy.harmonic.kDynNPerMm},
+                           {"phase_dyn_deg", dy.harmonic.lossAngleDeg}};
         ojson warnings = ojson::array();
         for (const auto& i : c.issues) warnings.push_back(formatIssue(i));
         j["warnings"] = warnings;
@@ -257,24 +296,31 @@ int cmdCalibrate(const Args& a, std::ostream& out) {
         return 0;
     }
     out << "direction " << l.direction << ", routine " << routineName(l.rubber.routine) << "\n";
-    out << "elastic:  K = " << n(p.elastic.kNPerMm) << " N/mm, x1 = " << n(p.elastic.x1Mm) << " mm, x2 = " << n(p.elastic.x2Mm)
-        << " mm, c1 = " << n(p.elastic.c1NPerMm3) << " N/mm^3, c2 = " << n(p.elastic.c2NPerMm3) << " N/mm^3, Kmax = " << n(p.elastic.kmaxNPerMm) << " N/mm\n";
+    out << "elastic:  K = " << n(p.elastic.kNPerMm) << " N/mm, x1 = " << n(p.elastic.x1Mm)
+        << " mm, x2 = " << n(p.elastic.x2Mm) << " mm, c1 = " << n(p.elastic.c1NPerMm3)
+        << " N/mm^3, c2 = " << n(p.elastic.c2NPerMm3)
+        << " N/mm^3, Kmax = " << n(p.elastic.kmaxNPerMm) << " N/mm\n";
     out << "          Ke at x0 = " << fixed(c.elasticStiffnessNPerMm, 3) << " N/mm\n";
-    out << "friction: Ffmax = " << fixed(p.friction.ffmaxN, 4) << " N, x2 = " << fixed(p.friction.x2Mm, 6) << " mm\n";
-    out << "viscous:  K_v(w) = b (i w)^alpha with alpha = " << fixed(p.viscousLaw.alpha, 6) << ", b = " << fixed(p.viscousLaw.bNPerMm, 6)
-        << " N s^alpha/mm\n";
-    out << "          realised by " << p.viscous.branches.size() << " Maxwell branches over " << n(p.realization.fLowHz) << "-"
-        << n(p.realization.fHighHz) << " Hz (exact at " << n(p.realization.anchorHz) << " Hz), cv = " << n(p.viscous.cvNsPerMm) << " N s/mm\n";
+    out << "friction: Ffmax = " << fixed(p.friction.ffmaxN, 4)
+        << " N, x2 = " << fixed(p.friction.x2Mm, 6) << " mm\n";
+    out << "viscous:  K_v(w) = b (i w)^alpha with alpha = " << fixed(p.viscousLaw.alpha, 6)
+        << ", b = " << fixed(p.viscousLaw.bNPerMm, 6) << " N s^alpha/mm\n";
+    out << "          realised by " << p.viscous.branches.size() << " Maxwell branches over "
+        << n(p.realization.fLowHz) << "-" << n(p.realization.fHighHz) << " Hz (exact at "
+        << n(p.realization.anchorHz) << " Hz), cv = " << n(p.viscous.cvNsPerMm) << " N s/mm\n";
     out << "          i     k [N/mm]          c [N s/mm]        tau [s]\n";
     for (std::size_t i = 0; i < p.viscous.branches.size(); ++i) {
         const auto& b = p.viscous.branches[i];
         char buf[160];
-        std::snprintf(buf, sizeof buf, "          %-4zu  %-16.9g  %-16.9g  %.6g\n", i + 1, b.kNPerMm, b.cNsPerMm, b.tauS());
+        std::snprintf(buf, sizeof buf, "          %-4zu  %-16.9g  %-16.9g  %.6g\n", i + 1,
+                      b.kNPerMm, b.cNsPerMm, b.tauS());
         out << buf;
     }
     out << "reproduced by time-domain loops at x0 = " << n(in.amplitudeMm) << " mm:\n";
-    out << "  f_qs  = " << n(in.qsFrequencyHz) << " Hz: K = " << fixed(qs.harmonic.kDynNPerMm, 3) << " N/mm, loss angle = " << fixed(qs.harmonic.lossAngleDeg, 4) << " deg\n";
-    out << "  f_cal = " << n(in.frequencyHz) << " Hz: K = " << fixed(dy.harmonic.kDynNPerMm, 3) << " N/mm, loss angle = " << fixed(dy.harmonic.lossAngleDeg, 4) << " deg\n";
+    out << "  f_qs  = " << n(in.qsFrequencyHz) << " Hz: K = " << fixed(qs.harmonic.kDynNPerMm, 3)
+        << " N/mm, loss angle = " << fixed(qs.harmonic.lossAngleDeg, 4) << " deg\n";
+    out << "  f_cal = " << n(in.frequencyHz) << " Hz: K = " << fixed(dy.harmonic.kDynNPerMm, 3)
+        << " N/mm, loss angle = " << fixed(dy.harmonic.lossAngleDeg, 4) << " deg\n";
     for (const auto& i : c.issues) out << formatIssue(i) << "\n";
     return 0;
 }
@@ -291,22 +337,31 @@ int cmdLoop(const Args& a, std::ostream& out, std::ostream& err) {
     const std::size_t np = r.timeS.size() - 1;
     for (int c = 0; c < cycles; ++c) {
         for (std::size_t k = (c == 0 ? 0 : 1); k <= np; ++k)
-            csv += n(r.timeS[k] + c / freq) + "," + n(r.displacementMm[k]) + "," + n(r.forceN[k]) + "\n";
+            csv += n(r.timeS[k] + c / freq) + "," + n(r.displacementMm[k]) + "," + n(r.forceN[k]) +
+                   "\n";
     }
     const auto outPath = a.opt("out");
     if (outPath) writeFileAtomically(*outPath, csv);
     if (a.flag("json")) {
-        ojson j = {{"amplitude", amp}, {"frequency_hz", freq}, {"k_dyn", r.harmonic.kDynNPerMm},
-                   {"loss_angle_deg", r.harmonic.lossAngleDeg}, {"energy", r.harmonic.energyNmm},
-                   {"k_storage", r.harmonic.kStarNPerMm.real()}, {"k_loss", r.harmonic.kStarNPerMm.imag()},
-                   {"peak_force", r.peakForceN}, {"closure_error", r.closureErrorN},
-                   {"points", static_cast<int>(np)}, {"units", "mm, N, s, N/mm, deg, N*mm"}};
+        ojson j = {{"amplitude", amp},
+                   {"frequency_hz", freq},
+                   {"k_dyn", r.harmonic.kDynNPerMm},
+                   {"loss_angle_deg", r.harmonic.lossAngleDeg},
+                   {"energy", r.harmonic.energyNmm},
+                   {"k_storage", r.harmonic.kStarNPerMm.real()},
+                   {"k_loss", r.harmonic.kStarNPerMm.imag()},
+                   {"peak_force", r.peakForceN},
+                   {"closure_error", r.closureErrorN},
+                   {"points", static_cast<int>(np)},
+                   {"units", "mm, N, s, N/mm, deg, N*mm"}};
         out << j.dump(2) << "\n";
     } else {
         if (!outPath) out << csv;
-        (outPath ? out : err) << "# loop at x0 = " << n(amp) << " mm, f = " << n(freq) << " Hz: K_dyn = " << fixed(r.harmonic.kDynNPerMm, 3)
-            << " N/mm, loss angle = " << fixed(r.harmonic.lossAngleDeg, 4) << " deg, energy = " << fixed(r.harmonic.energyNmm, 4)
-            << " N*mm, peak force = " << fixed(r.peakForceN, 3) << " N\n";
+        (outPath ? out : err) << "# loop at x0 = " << n(amp) << " mm, f = " << n(freq)
+                              << " Hz: K_dyn = " << fixed(r.harmonic.kDynNPerMm, 3)
+                              << " N/mm, loss angle = " << fixed(r.harmonic.lossAngleDeg, 4)
+                              << " deg, energy = " << fixed(r.harmonic.energyNmm, 4)
+                              << " N*mm, peak force = " << fixed(r.peakForceN, 3) << " N\n";
     }
     return 0;
 }
@@ -319,12 +374,15 @@ int cmdSweep(const Args& a, std::ostream& out) {
     if (!(fmax > fmin)) throw UsageError("--fmax must exceed --fmin");
     const int points = a.integer("points", 50, 2, 100000);
     const std::string method = a.opt("method").value_or("frequency");
-    if (method != "frequency" && method != "time") throw UsageError("--method: expected 'frequency' or 'time', got '" + method + "'");
+    if (method != "frequency" && method != "time")
+        throw UsageError("--method: expected 'frequency' or 'time', got '" + method + "'");
     const Model m(calibrated(l, a.positional[0]));
     const auto freqs = logSpace(fmin, fmax, points);
-    const auto pts = method == "time" ? frequencySweepTimeDomain(m, amp, freqs) : frequencySweep(m, amp, freqs);
+    const auto pts =
+        method == "time" ? frequencySweepTimeDomain(m, amp, freqs) : frequencySweep(m, amp, freqs);
     std::string csv = "frequency_hz,k_dyn,loss_angle_deg\n";
-    for (const auto& p : pts) csv += n(p.frequencyHz) + "," + n(p.kDynNPerMm) + "," + n(p.lossAngleDeg) + "\n";
+    for (const auto& p : pts)
+        csv += n(p.frequencyHz) + "," + n(p.kDynNPerMm) + "," + n(p.lossAngleDeg) + "\n";
     writeOutput(a.opt("out"), csv, out);
     return 0;
 }
@@ -337,7 +395,8 @@ int cmdSimulate(const Args& a, std::ostream& out) {
     const Model m(calibrated(l, a.positional[0]));
     const auto f = simulateHistory(m, h.timeS, h.displacementMm);
     std::string csv = "time_s,displacement,force\n";
-    for (std::size_t k = 0; k < f.size(); ++k) csv += n(h.timeS[k]) + "," + n(h.displacementMm[k]) + "," + n(f[k]) + "\n";
+    for (std::size_t k = 0; k < f.size(); ++k)
+        csv += n(h.timeS[k]) + "," + n(h.displacementMm[k]) + "," + n(f[k]) + "\n";
     writeOutput(a.opt("out"), csv, out);
     return 0;
 }
@@ -366,14 +425,18 @@ int cmdExport(const Args& a, std::ostream& out) {
         } else if (*format == "adams-bus") {
             text = exportBusFile(d, BusExportOptions{});
         } else if (*format == "csv") {
-            std::string direction = a.opt("direction").value_or(d.directions.count("x") ? "x" : d.directions.begin()->first);
-            if (!d.directions.count(direction)) throw UsageError("--direction: '" + direction + "' is not modelled in this design");
+            std::string direction =
+                a.opt("direction")
+                    .value_or(d.directions.count("x") ? "x" : d.directions.begin()->first);
+            if (!d.directions.count(direction))
+                throw UsageError("--direction: '" + direction + "' is not modelled in this design");
             const auto& r = d.directions.at(direction);
             const CalibrationResult c = calibrate(r);
             if (!c.ok()) throw InputError("", 0, 0, "", "the design has errors, export refused");
             text = curvesToCsv(designCurves(r));
         } else {
-            throw UsageError("--format: expected adams-field, adams-bus or csv, got '" + *format + "'");
+            throw UsageError("--format: expected adams-field, adams-bus or csv, got '" + *format +
+                             "'");
         }
     } catch (const InputError& e) {
         throw InputError(a.positional[0], 0, 0, e.key, e.detail);
@@ -386,10 +449,17 @@ int cmdExport(const Args& a, std::ostream& out) {
 ojson deviationJson(const DeviationTable& t) {
     ojson rows = ojson::array();
     for (const auto& r : t.rows) {
-        ojson j = {{"test", r.test}, {"kind", !r.timeSeries ? "table" : r.shape == LoopShape::Sine ? "sine" : "triangle"},
-                   {"amplitude", r.amplitudeMm}, {"frequency_hz", r.frequencyHz},
-                   {"k_dyn_measured", r.measuredKDyn}, {"k_dyn_model", r.modelKDyn}, {"k_dyn_deviation_pct", r.kDynDeviationPct},
-                   {"loss_angle_measured_deg", r.measuredLossDeg}, {"loss_angle_model_deg", r.modelLossDeg},
+        ojson j = {{"test", r.test},
+                   {"kind", !r.timeSeries                ? "table"
+                            : r.shape == LoopShape::Sine ? "sine"
+                                                         : "triangle"},
+                   {"amplitude", r.amplitudeMm},
+                   {"frequency_hz", r.frequencyHz},
+                   {"k_dyn_measured", r.measuredKDyn},
+                   {"k_dyn_model", r.modelKDyn},
+                   {"k_dyn_deviation_pct", r.kDynDeviationPct},
+                   {"loss_angle_measured_deg", r.measuredLossDeg},
+                   {"loss_angle_model_deg", r.modelLossDeg},
                    {"loss_angle_difference_deg", r.lossDifferenceDeg}};
         if (r.timeSeries) {
             j["energy_measured"] = r.measuredEnergyNmm;
@@ -403,7 +473,9 @@ ojson deviationJson(const DeviationTable& t) {
     }
     ojson avg = ojson::array();
     for (const auto& a : t.byAmplitude)
-        avg.push_back({{"amplitude", a.amplitudeMm}, {"tests", a.count}, {"mean_abs_k_dyn_deviation_pct", a.meanAbsKDynDeviationPct},
+        avg.push_back({{"amplitude", a.amplitudeMm},
+                       {"tests", a.count},
+                       {"mean_abs_k_dyn_deviation_pct", a.meanAbsKDynDeviationPct},
                        {"mean_abs_loss_angle_difference_deg", a.meanAbsLossDifferenceDeg}});
     return {{"rows", rows}, {"by_amplitude", avg}};
 }
@@ -421,9 +493,11 @@ void describeImports(const std::vector<MeasuredData>& data, std::ostream& out) {
             continue;
         }
         for (const auto& l : d.loops)
-            out << "# " << l.name << ": " << (l.shape == LoopShape::Sine ? "sine" : "constant-speed (triangle)") << ", f = "
-                << fixed(l.frequencyHz, 4) << " Hz, x0 = " << fixed(l.amplitudeMm, 4) << " mm, " << l.totalCycles - l.skippedCycles
-                << " steady cycles (" << l.skippedCycles << " run-in skipped)\n";
+            out << "# " << l.name << ": "
+                << (l.shape == LoopShape::Sine ? "sine" : "constant-speed (triangle)")
+                << ", f = " << fixed(l.frequencyHz, 4) << " Hz, x0 = " << fixed(l.amplitudeMm, 4)
+                << " mm, " << l.totalCycles - l.skippedCycles << " steady cycles ("
+                << l.skippedCycles << " run-in skipped)\n";
     }
 }
 
@@ -451,7 +525,8 @@ std::vector<FreeInput> parseFree(const std::string& list) {
     std::size_t p = 0;
     while (p <= list.size()) {
         const auto comma = list.find(',', p);
-        std::string item = list.substr(p, comma == std::string::npos ? std::string::npos : comma - p);
+        std::string item =
+            list.substr(p, comma == std::string::npos ? std::string::npos : comma - p);
         p = comma == std::string::npos ? list.size() + 1 : comma + 1;
         if (item.empty()) continue;
         FreeInput f;
@@ -461,17 +536,21 @@ std::vector<FreeInput> parseFree(const std::string& list) {
         if (eq != std::string::npos) {
             const std::string range = item.substr(eq + 1);
             const auto colon = range.find(':');
-            if (colon == std::string::npos) throw UsageError("--free: bounds of '" + f.key + "' must read LO:HI");
+            if (colon == std::string::npos)
+                throw UsageError("--free: bounds of '" + f.key + "' must read LO:HI");
             try {
                 std::size_t used = 0;
                 f.lower = std::stod(range.substr(0, colon), &used);
                 f.upper = std::stod(range.substr(colon + 1), &used);
             } catch (const std::exception&) {
-                throw UsageError("--free: bounds of '" + f.key + "' are not numbers: '" + range + "'");
+                throw UsageError("--free: bounds of '" + f.key + "' are not numbers: '" + range +
+                                 "'");
             }
         }
-        RubberDesign probe;
-        if (!designInput(probe, f.key)) throw UsageError("--free: '" + f.key + "' is not a design input (e.g. k_qs, phase_dyn_deg, elastic.k)");
+        DirectionDesign probe;
+        if (!designInput(probe, f.key))
+            throw UsageError("--free: '" + f.key +
+                             "' is not a design input (e.g. k_qs, phase_dyn_deg, elastic.k)");
         out.push_back(f);
     }
     return out;
@@ -491,9 +570,10 @@ struct StderrProgress : ProgressSink {
 
 // fit --objective kv: eq 4.9 with the friction element's rate-independent loss, applied
 // as a fractional-kv direction (fit.hpp applyKelvinVoigtFit).
-int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName, const std::string& direction,
-                   const RubberDesign& start, std::ostream& out) {
-    if (a.opt("free")) throw UsageError("--free does not apply to --objective kv (it fits K, K'', b and alpha)");
+int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
+                   const std::string& direction, const DirectionDesign& start, std::ostream& out) {
+    if (a.opt("free"))
+        throw UsageError("--free does not apply to --objective kv (it fits K, K'', b and alpha)");
     const auto data = importAll(a.positional);
     describeImports(data, out);
     std::vector<StiffnessPoint> all = stiffnessPoints(data), points;
@@ -501,18 +581,21 @@ int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
         const double x0 = a.number("amplitude", std::nullopt);
         for (const StiffnessPoint& p : all)
             if (std::abs(p.amplitudeMm - x0) <= 0.05 * x0) points.push_back(p);
-        if (points.empty()) throw UsageError("--amplitude: no stiffness point within 5 % of " + *am + " mm");
+        if (points.empty())
+            throw UsageError("--amplitude: no stiffness point within 5 % of " + *am + " mm");
     } else {
         points = all;
     }
     const KelvinVoigtFit fit = fitFractionalKelvinVoigt(points, KelvinVoigtForm::WithFriction);
     out << "start design: " << designName << ", direction " << direction << "\n";
-    out << "fractional Kelvin-Voigt fit (eq 4.9, K complex) to " << fit.points << " points at " << formatNumber(fit.amplitudeMm)
-        << " mm:\n  K' = " << formatNumber(fit.kNPerMm) << " N/mm, K'' = " << formatNumber(fit.lossNPerMm)
-        << " N/mm, b = " << formatNumber(fit.bNPerMm) << " N*s^alpha/mm, alpha = " << formatNumber(fit.alpha)
-        << ", residual " << formatNumber(fit.residual) << "\n";
+    out << "fractional Kelvin-Voigt fit (eq 4.9, K complex) to " << fit.points << " points at "
+        << formatNumber(fit.amplitudeMm) << " mm:\n  K' = " << formatNumber(fit.kNPerMm)
+        << " N/mm, K'' = " << formatNumber(fit.lossNPerMm)
+        << " N/mm, b = " << formatNumber(fit.bNPerMm)
+        << " N*s^alpha/mm, alpha = " << formatNumber(fit.alpha) << ", residual "
+        << formatNumber(fit.residual) << "\n";
     std::string note;
-    const RubberDesign fitted = applyKelvinVoigtFit(start, fit, &note);
+    const DirectionDesign fitted = applyKelvinVoigtFit(start, fit, &note);
     if (!note.empty()) out << "note: " << note << "\n";
     const std::vector<MeasuredData> used{[&] {
         MeasuredData m;
@@ -521,12 +604,14 @@ int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
         m.table = points;
         return m;
     }()};
-    out << "\nbefore (" << routineName(start.routine) << "):\n" << formatDeviationTable(compareWithMeasured(start, used));
+    out << "\nbefore (" << routineName(start.routine) << "):\n"
+        << formatDeviationTable(compareWithMeasured(start, used));
     out << "\nafter (fractional-kv):\n" << formatDeviationTable(compareWithMeasured(fitted, used));
     const CalibrationInputs& c = fitted.calibration;
-    out << "\ncalibration points of the fitted law: x0 " << formatNumber(c.amplitudeMm) << " mm, K_qs "
-        << formatNumber(c.kQsNPerMm) << " N/mm, phi_qs " << formatNumber(c.phaseQsDeg) << " deg at "
-        << formatNumber(c.qsFrequencyHz) << " Hz, K_dyn " << formatNumber(c.kDynNPerMm) << " N/mm, phi_dyn "
+    out << "\ncalibration points of the fitted law: x0 " << formatNumber(c.amplitudeMm)
+        << " mm, K_qs " << formatNumber(c.kQsNPerMm) << " N/mm, phi_qs "
+        << formatNumber(c.phaseQsDeg) << " deg at " << formatNumber(c.qsFrequencyHz)
+        << " Hz, K_dyn " << formatNumber(c.kDynNPerMm) << " N/mm, phi_dyn "
         << formatNumber(c.phaseDynDeg) << " deg at " << formatNumber(c.frequencyHz) << " Hz\n";
     if (auto o = a.opt("out")) {
         design.directions[direction] = fitted;
@@ -545,8 +630,11 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         design = loadDesign(*p);
         designName = *p;
     }
-    std::string direction = a.opt("direction").value_or(design.directions.count("x") ? "x" : design.directions.begin()->first);
-    if (!design.directions.count(direction)) throw UsageError("--direction: '" + direction + "' is not modelled in the start design");
+    std::string direction =
+        a.opt("direction")
+            .value_or(design.directions.count("x") ? "x" : design.directions.begin()->first);
+    if (!design.directions.count(direction))
+        throw UsageError("--direction: '" + direction + "' is not modelled in the start design");
     FitProblem prob;
     prob.start = design.directions.at(direction);
     if (auto r = a.opt("routine")) {
@@ -557,21 +645,26 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     if (auto f = a.opt("free")) prob.free = parseFree(*f);
     const std::string objective = a.opt("objective").value_or("stiffness");
     if (objective == "kv") return fitKelvinVoigt(a, design, designName, direction, prob.start, out);
-    if (objective != "stiffness" && objective != "force") throw UsageError("--objective: expected stiffness, force or kv");
-    prob.objective = objective == "force" ? FitObjective::LoopForce : FitObjective::ComplexStiffness;
+    if (objective != "stiffness" && objective != "force")
+        throw UsageError("--objective: expected stiffness, force or kv");
+    prob.objective =
+        objective == "force" ? FitObjective::LoopForce : FitObjective::ComplexStiffness;
     const auto data = importAll(a.positional);
     describeImports(data, out);
     StderrProgress progress(err);
     const FitResult r = fitDesign(prob, data, &progress);
-    out << "start design: " << designName << ", direction " << direction << ", routine " << routineName(prob.start.routine) << "\n";
+    out << "start design: " << designName << ", direction " << direction << ", routine "
+        << routineName(prob.start.routine) << "\n";
     out << "\nbefore:\n" << formatDeviationTable(r.before);
     out << "\nafter:\n" << formatDeviationTable(r.after);
-    out << "\nfit " << r.status << " after " << r.evaluations << " evaluations; objective " << r.objectiveStart << " -> " << r.objectiveEnd << "\n";
-    RubberDesign start = prob.start;
-    RubberDesign fitted = r.design;
+    out << "\nfit " << r.status << " after " << r.evaluations << " evaluations; objective "
+        << r.objectiveStart << " -> " << r.objectiveEnd << "\n";
+    DirectionDesign start = prob.start;
+    DirectionDesign fitted = r.design;
     for (const FreeInput& f : r.free)
-        out << "  " << f.key << ": " << formatNumber(*designInput(start, f.key)) << " -> " << formatNumber(*designInput(fitted, f.key))
-            << "   (bounds " << formatNumber(f.lower) << " .. " << formatNumber(f.upper) << ")\n";
+        out << "  " << f.key << ": " << formatNumber(*designInput(start, f.key)) << " -> "
+            << formatNumber(*designInput(fitted, f.key)) << "   (bounds " << formatNumber(f.lower)
+            << " .. " << formatNumber(f.upper) << ")\n";
     if (!r.ok) throw InputError("", 0, 0, "", "the fit found no valid design");
     if (auto o = a.opt("out")) {
         design.directions[direction] = r.design;
@@ -584,14 +677,16 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
 
 int cmdCompareRoutines(const Args& a, std::ostream& out) {
     const Loaded l = loadFor(a);
-    if (l.rubber.type != BushingType::Rubber) throw UsageError("compare-routines needs a rubber direction");
+    if (l.rubber.type != BushingType::Rubber)
+        throw UsageError("compare-routines needs a rubber direction");
     const double amps[] = {0.2, 0.5, 1.0, 1.5, 2.0};
     const double freqs[] = {0.03, 5.0, 15.0, 51.0};
     ojson j = ojson::object();
     std::ostringstream text;
-    text << "direction " << l.direction << ": K_dyn [N/mm] / loss angle [deg] from steady time-domain loops\n";
+    text << "direction " << l.direction
+         << ": K_dyn [N/mm] / loss angle [deg] from steady time-domain loops\n";
     for (Routine r : allRoutines()) {
-        RubberDesign d = l.rubber;
+        DirectionDesign d = l.rubber;
         d.routine = r;
         const CalibrationResult c = calibrate(d);
         const std::string name(routineName(r));
@@ -616,9 +711,13 @@ int cmdCompareRoutines(const Args& a, std::ostream& out) {
             text << buf;
             for (double f : freqs) {
                 const LoopResult lr = simulateSteadyLoop(m, a0, f, 1024);
-                std::snprintf(buf, sizeof buf, " | %8.1f / %5.2f", lr.harmonic.kDynNPerMm, lr.harmonic.lossAngleDeg);
+                std::snprintf(buf, sizeof buf, " | %8.1f / %5.2f", lr.harmonic.kDynNPerMm,
+                              lr.harmonic.lossAngleDeg);
                 text << buf;
-                rows.push_back({{"amplitude", a0}, {"frequency_hz", f}, {"k_dyn", lr.harmonic.kDynNPerMm}, {"loss_angle_deg", lr.harmonic.lossAngleDeg}});
+                rows.push_back({{"amplitude", a0},
+                                {"frequency_hz", f},
+                                {"k_dyn", lr.harmonic.kDynNPerMm},
+                                {"loss_angle_deg", lr.harmonic.lossAngleDeg}});
             }
             text << "\n";
         }
@@ -647,7 +746,8 @@ int cmdSynthesize(const Args& a, std::ostream& out) {
     } else if (*kind == "triangle") {
         text = synthesizeTriangleCsv(l.rubber, 3.5, 10.0, 2, 5.0, noise, seed);
     } else if (*kind == "table") {
-        text = synthesizeStiffnessTableCsv(l.rubber, {0.2, 0.5, 1.0, 1.5, 2.0}, logSpace(0.1, 100.0, 13), noise, seed);
+        text = synthesizeStiffnessTableCsv(l.rubber, {0.2, 0.5, 1.0, 1.5, 2.0},
+                                           logSpace(0.1, 100.0, 13), noise, seed);
     } else {
         throw UsageError("--kind: expected loops, triangle or table");
     }
@@ -670,22 +770,46 @@ int runCli(const std::vector<std::string>& argv, std::ostream& out, std::ostream
         }
         const std::string& cmd = argv[0];
         const std::vector<std::string> common{"direction", "routine"};
-        auto with = [&](std::vector<std::string> v) { v.insert(v.end(), common.begin(), common.end()); return v; };
+        auto with = [&](std::vector<std::string> v) {
+            v.insert(v.end(), common.begin(), common.end());
+            return v;
+        };
         if (cmd == "new") return cmdNew(parseArgs(argv, {}, {}), out);
         if (cmd == "check") return cmdCheck(parseArgs(argv, with({}), {}), out);
         if (cmd == "calibrate") return cmdCalibrate(parseArgs(argv, with({}), {"json"}), out);
-        if (cmd == "loop") return cmdLoop(parseArgs(argv, with({"amplitude", "frequency", "cycles", "points", "out"}), {"json"}), out, err);
-        if (cmd == "sweep") return cmdSweep(parseArgs(argv, with({"amplitude", "fmin", "fmax", "points", "method", "out"}), {}), out);
+        if (cmd == "loop")
+            return cmdLoop(
+                parseArgs(argv, with({"amplitude", "frequency", "cycles", "points", "out"}),
+                          {"json"}),
+                out, err);
+        if (cmd == "sweep")
+            return cmdSweep(
+                parseArgs(argv, with({"amplitude", "fmin", "fmax", "points", "method", "out"}), {}),
+                out);
         if (cmd == "export")
-            return cmdExport(parseArgs(argv, {"format", "out", "field-id", "i-marker", "j-marker", "library", "routine", "units", "direction"}, {}), out);
+            return cmdExport(parseArgs(argv,
+                                       {"format", "out", "field-id", "i-marker", "j-marker",
+                                        "library", "routine", "units", "direction"},
+                                       {}),
+                             out);
         if (cmd == "compare") return cmdCompare(parseArgs(argv, with({"out"}), {"json"}), out);
-        if (cmd == "fit") return cmdFit(parseArgs(argv, {"design", "free", "routine", "out", "objective", "direction", "amplitude"}, {}), out, err);
-        if (cmd == "compare-routines") return cmdCompareRoutines(parseArgs(argv, {"direction"}, {"json"}), out);
-        if (cmd == "synthesize") return cmdSynthesize(parseArgs(argv, with({"kind", "out", "noise", "seed"}), {}), out);
+        if (cmd == "fit")
+            return cmdFit(parseArgs(argv,
+                                    {"design", "free", "routine", "out", "objective", "direction",
+                                     "amplitude"},
+                                    {}),
+                          out, err);
+        if (cmd == "compare-routines")
+            return cmdCompareRoutines(parseArgs(argv, {"direction"}, {"json"}), out);
+        if (cmd == "synthesize")
+            return cmdSynthesize(parseArgs(argv, with({"kind", "out", "noise", "seed"}), {}), out);
         if (cmd == "simulate") return cmdSimulate(parseArgs(argv, with({"input", "out"}), {}), out);
-        throw UsageError("unknown command '" + cmd + "' (expected new, check, calibrate, loop, sweep, simulate, export, compare, compare-routines, fit or synthesize)");
+        throw UsageError("unknown command '" + cmd +
+                         "' (expected new, check, calibrate, loop, sweep, simulate, export, "
+                         "compare, compare-routines, fit or synthesize)");
     } catch (const UsageError& e) {
-        err << "bushing-cli: " << e.what() << "\n" << "run 'bushing-cli --help' for usage\n";
+        err << "bushing-cli: " << e.what() << "\n"
+            << "run 'bushing-cli --help' for usage\n";
         return 2;
     } catch (const InputError& e) {
         err << "bushing-cli: " << e.what() << "\n";

@@ -5,8 +5,8 @@
 #include <cstdlib>
 
 #include "bushing/core/atomic_file.hpp"
-#include "text.hpp"
 #include "bushing/core/errors.hpp"
+#include "text.hpp"
 
 namespace bushing::core {
 
@@ -27,7 +27,8 @@ const auto split = detail::splitCells;
 DisplacementHistory parseDisplacementCsv(const std::string& textIn, const std::string& src) {
     std::string text = textIn;
     if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
-    if (text.find('\0') != std::string::npos) throw InputError(src, 0, 0, "", "binary content: not a CSV file");
+    if (text.find('\0') != std::string::npos)
+        throw InputError(src, 0, 0, "", "binary content: not a CSV file");
     DisplacementHistory h;
     int lineNo = 0;
     std::size_t pos = 0;
@@ -47,21 +48,31 @@ DisplacementHistory parseDisplacementCsv(const std::string& textIn, const std::s
             continue;
         }
         if (!header) {
-            delim = t.find(';') != std::string::npos ? ';' : t.find('\t') != std::string::npos ? '\t' : ',';
+            delim = t.find(';') != std::string::npos    ? ';'
+                    : t.find('\t') != std::string::npos ? '\t'
+                                                        : ',';
             const auto cols = split(t, delim);
             ncols = cols.size();
             for (std::size_t i = 0; i < cols.size(); ++i) {
                 const std::string c = lower(cols[i]);
                 if (c == "time_s" || c == "time" || c == "t") timeCol = static_cast<int>(i);
-                if (c == "displacement" || c == "displacement_mm" || c == "disp" || c == "x") dispCol = static_cast<int>(i);
+                if (c == "displacement" || c == "displacement_mm" || c == "disp" || c == "x")
+                    dispCol = static_cast<int>(i);
             }
-            if (timeCol < 0) throw InputError(src, lineNo, 0, "time_s", "header has no time column (expected 'time_s')");
-            if (dispCol < 0) throw InputError(src, lineNo, 0, "displacement", "header has no displacement column (expected 'displacement' in mm)");
+            if (timeCol < 0)
+                throw InputError(src, lineNo, 0, "time_s",
+                                 "header has no time column (expected 'time_s')");
+            if (dispCol < 0)
+                throw InputError(
+                    src, lineNo, 0, "displacement",
+                    "header has no displacement column (expected 'displacement' in mm)");
             header = true;
         } else {
             const auto cells = split(t, delim);
             if (cells.size() != ncols)
-                throw InputError(src, lineNo, 0, "", "ragged row: " + std::to_string(cells.size()) + " cells, the header has " + std::to_string(ncols));
+                throw InputError(src, lineNo, 0, "",
+                                 "ragged row: " + std::to_string(cells.size()) +
+                                     " cells, the header has " + std::to_string(ncols));
             double vals[2];
             const int cols[2] = {timeCol, dispCol};
             for (int k = 0; k < 2; ++k) {
@@ -71,20 +82,28 @@ DisplacementHistory parseDisplacementCsv(const std::string& textIn, const std::s
                 double v = 0.0;
                 auto r = std::from_chars(b, e, v);
                 if (cell.empty() || r.ec != std::errc() || r.ptr != e)
-                    throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement", "not a number: '" + cell + "'");
+                    throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement",
+                                     "not a number: '" + cell + "'");
                 if (!std::isfinite(v))
-                    throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement", "NaN or infinite value");
+                    throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement",
+                                     "NaN or infinite value");
                 vals[k] = v;
             }
             if (!h.timeS.empty() && !(vals[0] > h.timeS.back()))
-                throw InputError(src, lineNo, timeCol + 1, "time_s", "time does not increase (" + formatNumber(vals[0]) + " after " + formatNumber(h.timeS.back()) + ")");
+                throw InputError(src, lineNo, timeCol + 1, "time_s",
+                                 "time does not increase (" + formatNumber(vals[0]) + " after " +
+                                     formatNumber(h.timeS.back()) + ")");
             h.timeS.push_back(vals[0]);
             h.displacementMm.push_back(vals[1]);
         }
         if (nl >= text.size()) break;
     }
-    if (!header) throw InputError(src, 0, 0, "", "empty file: expected a header 'time_s,displacement' and rows");
-    if (h.timeS.size() < 2) throw InputError(src, 0, 0, "", "needs at least 2 data rows, found " + std::to_string(h.timeS.size()));
+    if (!header)
+        throw InputError(src, 0, 0, "",
+                         "empty file: expected a header 'time_s,displacement' and rows");
+    if (h.timeS.size() < 2)
+        throw InputError(src, 0, 0, "",
+                         "needs at least 2 data rows, found " + std::to_string(h.timeS.size()));
     return h;
 }
 

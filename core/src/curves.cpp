@@ -9,7 +9,7 @@
 
 namespace bushing::core {
 
-std::vector<Curve> designCurves(const RubberDesign& d, const CurveOptions& o) {
+std::vector<Curve> designCurves(const DirectionDesign& d, const CurveOptions& o) {
     std::vector<Curve> out;
     const CalibrationResult c = calibrate(d);
     if (!c.ok()) return out;
@@ -17,13 +17,21 @@ std::vector<Curve> designCurves(const RubberDesign& d, const CurveOptions& o) {
     const double floop = o.loopFrequencyHz > 0.0 ? o.loopFrequencyHz : d.calibration.frequencyHz;
     for (double a : o.amplitudesMm) {
         const LoopResult l = simulateSteadyLoop(m, a, floop, o.loopPoints);
-        out.push_back({"loop x0=" + formatNumber(a) + "mm f=" + formatNumber(floop) + "Hz", "displacement [mm]", "force [N]",
-                       l.displacementMm, l.forceN});
+        out.push_back({"loop x0=" + formatNumber(a) + "mm f=" + formatNumber(floop) + "Hz",
+                       "displacement [mm]", "force [N]", l.displacementMm, l.forceN});
     }
     const auto freqs = logSpace(o.fMinHz, o.fMaxHz, o.sweepPoints);
     for (double a : o.amplitudesMm) {
-        Curve k{"k_dyn x0=" + formatNumber(a) + "mm", "frequency [Hz]", "dynamic stiffness [N/mm]", {}, {}};
-        Curve p{"loss_angle x0=" + formatNumber(a) + "mm", "frequency [Hz]", "loss angle [deg]", {}, {}};
+        Curve k{"k_dyn x0=" + formatNumber(a) + "mm",
+                "frequency [Hz]",
+                "dynamic stiffness [N/mm]",
+                {},
+                {}};
+        Curve p{"loss_angle x0=" + formatNumber(a) + "mm",
+                "frequency [Hz]",
+                "loss angle [deg]",
+                {},
+                {}};
         for (const SweepPoint& s : frequencySweep(m, a, freqs)) {
             k.x.push_back(s.frequencyHz);
             k.y.push_back(s.kDynNPerMm);
@@ -45,8 +53,16 @@ std::vector<Curve> designCurves(const RubberDesign& d, const CurveOptions& o) {
     }
     out.push_back(std::move(el));
     out.push_back(std::move(bb));
-    Curve ka{"k_dyn vs amplitude f=" + formatNumber(d.calibration.frequencyHz) + "Hz", "amplitude [mm]", "dynamic stiffness [N/mm]", {}, {}};
-    Curve pa{"loss_angle vs amplitude f=" + formatNumber(d.calibration.frequencyHz) + "Hz", "amplitude [mm]", "loss angle [deg]", {}, {}};
+    Curve ka{"k_dyn vs amplitude f=" + formatNumber(d.calibration.frequencyHz) + "Hz",
+             "amplitude [mm]",
+             "dynamic stiffness [N/mm]",
+             {},
+             {}};
+    Curve pa{"loss_angle vs amplitude f=" + formatNumber(d.calibration.frequencyHz) + "Hz",
+             "amplitude [mm]",
+             "loss angle [deg]",
+             {},
+             {}};
     const double w = hzToRadPerS(d.calibration.frequencyHz);
     for (double a : logSpace(0.02, 3.0, 100)) {
         const auto k = m.equivalentStiffnessNPerMm(w, a);
@@ -77,8 +93,10 @@ std::string csvField(const std::string& v) {
 std::string curvesToCsv(const std::vector<Curve>& curves) {
     std::string s = "curve,x_label,y_label,x,y\n";
     for (const Curve& c : curves) {
-        const std::string head = csvField(c.name) + "," + csvField(c.xLabel) + "," + csvField(c.yLabel) + ",";
-        for (std::size_t i = 0; i < c.x.size(); ++i) s += head + formatNumber(c.x[i]) + "," + formatNumber(c.y[i]) + "\n";
+        const std::string head =
+            csvField(c.name) + "," + csvField(c.xLabel) + "," + csvField(c.yLabel) + ",";
+        for (std::size_t i = 0; i < c.x.size(); ++i)
+            s += head + formatNumber(c.x[i]) + "," + formatNumber(c.y[i]) + "\n";
     }
     return s;
 }

@@ -29,20 +29,23 @@ struct Reader {
         return j;
     }
 
-    void allowOnly(const json& j, const std::string& path, std::initializer_list<const char*> keys) const {
+    void allowOnly(const json& j, const std::string& path,
+                   std::initializer_list<const char*> keys) const {
         for (auto it = j.begin(); it != j.end(); ++it) {
             bool known = false;
             for (const char* k : keys) known = known || it.key() == k;
             if (!known) {
                 std::string list;
                 for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-                fail(path.empty() ? it.key() : path + "." + it.key(), "unknown key (expected one of: " + list + ")");
+                fail(path.empty() ? it.key() : path + "." + it.key(),
+                     "unknown key (expected one of: " + list + ")");
             }
         }
     }
 
     // Reads j[name] into v if present. Range: "pos" > 0, "nonneg" >= 0, "phase" (0, 90).
-    void number(const json& j, const std::string& path, const char* name, double& v, const char* range) const {
+    void number(const json& j, const std::string& path, const char* name, double& v,
+                const char* range) const {
         const auto it = j.find(name);
         if (it == j.end()) return;
         const std::string key = path + "." + name;
@@ -52,7 +55,8 @@ struct Reader {
         const std::string r = range;
         if (r == "pos" && !(x > 0.0)) fail(key, "must be positive, found " + it->dump());
         if (r == "nonneg" && x < 0.0) fail(key, "must not be negative, found " + it->dump());
-        if (r == "phase" && !(x > 0.0 && x < 90.0)) fail(key, "must lie between 0 and 90 degrees, found " + it->dump());
+        if (r == "phase" && !(x > 0.0 && x < 90.0))
+            fail(key, "must lie between 0 and 90 degrees, found " + it->dump());
         v = x;
     }
 };
@@ -82,9 +86,14 @@ struct DuplicateKeyCheck {
                 }
                 break;
             }
-            case json::parse_event_t::array_start: path.push_back(pendingKey); break;
-            case json::parse_event_t::array_end: if (!path.empty()) path.pop_back(); break;
-            default: break;
+            case json::parse_event_t::array_start:
+                path.push_back(pendingKey);
+                break;
+            case json::parse_event_t::array_end:
+                if (!path.empty()) path.pop_back();
+                break;
+            default:
+                break;
         }
         return true;
     }
@@ -103,17 +112,24 @@ void lineColumn(const std::string& text, std::size_t byte, int& line, int& col) 
     }
 }
 
-RubberDesign readDirection(const Reader& r, const json& j, const std::string& path) {
+DirectionDesign readDirection(const Reader& r, const json& j, const std::string& path) {
     r.object(j, path);
-    r.allowOnly(j, path, {"type", "routine", "calibration", "elastic", "viscous", "linear", "hydro", "comment"});
-    RubberDesign d;
+    r.allowOnly(
+        j, path,
+        {"type", "routine", "calibration", "elastic", "viscous", "linear", "hydro", "comment"});
+    DirectionDesign d;
     if (auto it = j.find("type"); it != j.end()) {
         if (!it->is_string()) r.fail(path + ".type", "must be a string");
         const std::string t = it->get<std::string>();
-        if (t == "rubber") d.type = BushingType::Rubber;
-        else if (t == "linear") d.type = BushingType::Linear;
-        else if (t == "hydro") d.type = BushingType::Hydro;
-        else r.fail(path + ".type", "unknown bushing type '" + t + "' (expected rubber, linear or hydro)");
+        if (t == "rubber")
+            d.type = BushingType::Rubber;
+        else if (t == "linear")
+            d.type = BushingType::Linear;
+        else if (t == "hydro")
+            d.type = BushingType::Hydro;
+        else
+            r.fail(path + ".type",
+                   "unknown bushing type '" + t + "' (expected rubber, linear or hydro)");
     }
     if (auto it = j.find("linear"); it != j.end()) {
         const std::string p = path + ".linear";
@@ -122,8 +138,10 @@ RubberDesign readDirection(const Reader& r, const json& j, const std::string& pa
         LinearInputs& l = d.linear;
         r.number(*it, p, "k", l.kNPerMm, "pos");
         const bool hasC = it->contains("c"), hasLoss = it->contains("loss_angle_deg");
-        if (hasC && hasLoss) r.fail(p, "give either c or loss_angle_deg (with frequency_hz), not both");
-        if (it->contains("frequency_hz") && !hasLoss) r.fail(p + ".frequency_hz", "only meaningful with loss_angle_deg");
+        if (hasC && hasLoss)
+            r.fail(p, "give either c or loss_angle_deg (with frequency_hz), not both");
+        if (it->contains("frequency_hz") && !hasLoss)
+            r.fail(p + ".frequency_hz", "only meaningful with loss_angle_deg");
         r.number(*it, p, "c", l.cNsPerMm, "nonneg");
         if (hasLoss) {
             l.byLossAngle = true;
@@ -133,7 +151,9 @@ RubberDesign readDirection(const Reader& r, const json& j, const std::string& pa
         }
         if (d.type != BushingType::Linear) r.fail(p, "a 'linear' block needs \"type\": \"linear\"");
     } else if (d.type == BushingType::Linear) {
-        r.fail(path + ".linear", "missing: a linear direction needs {\"k\", \"c\"} or {\"k\", \"loss_angle_deg\", \"frequency_hz\"}");
+        r.fail(path + ".linear",
+               "missing: a linear direction needs {\"k\", \"c\"} or {\"k\", \"loss_angle_deg\", "
+               "\"frequency_hz\"}");
     }
     if (auto it = j.find("hydro"); it != j.end()) {
         const std::string p = path + ".hydro";
@@ -146,19 +166,24 @@ RubberDesign readDirection(const Reader& r, const json& j, const std::string& pa
         r.number(*it, p, "k_high", h.kHighNPerMm, "pos");
         if (d.type != BushingType::Hydro) r.fail(p, "a 'hydro' block needs \"type\": \"hydro\"");
     } else if (d.type == BushingType::Hydro) {
-        r.fail(path + ".hydro", "missing: a hydro direction needs {\"k_static\", \"peak_frequency_hz\", \"peak_loss_angle_deg\", \"k_high\"}");
+        r.fail(path + ".hydro",
+               "missing: a hydro direction needs {\"k_static\", \"peak_frequency_hz\", "
+               "\"peak_loss_angle_deg\", \"k_high\"}");
     }
     if (auto it = j.find("routine"); it != j.end()) {
         if (!it->is_string()) r.fail(path + ".routine", "must be a string");
         const auto routine = routineFromName(it->get<std::string>());
-        if (!routine) r.fail(path + ".routine", "unknown routine '" + it->get<std::string>() + "' (expected exact, qs-phase, kmax or original)");
+        if (!routine)
+            r.fail(path + ".routine", "unknown routine '" + it->get<std::string>() +
+                                          "' (expected exact, qs-phase, kmax or original)");
         d.routine = *routine;
     }
     if (auto it = j.find("calibration"); it != j.end()) {
         const std::string p = path + ".calibration";
         r.object(*it, p);
-        r.allowOnly(*it, p, {"frequency_hz", "qs_frequency_hz", "amplitude", "k_qs", "phase_qs_deg", "k_dyn",
-                             "phase_dyn_deg", "ffmax", "kmax_friction"});
+        r.allowOnly(*it, p,
+                    {"frequency_hz", "qs_frequency_hz", "amplitude", "k_qs", "phase_qs_deg",
+                     "k_dyn", "phase_dyn_deg", "ffmax", "kmax_friction"});
         CalibrationInputs& c = d.calibration;
         r.number(*it, p, "frequency_hz", c.frequencyHz, "pos");
         r.number(*it, p, "qs_frequency_hz", c.qsFrequencyHz, "pos");
@@ -189,7 +214,8 @@ RubberDesign readDirection(const Reader& r, const json& j, const std::string& pa
         if (auto b = it->find("branches"); b != it->end()) {
             if (!b->is_number_integer()) r.fail(p + ".branches", "must be an integer");
             const auto n = b->get<long long>();
-            if (n < 2 || n > 40) r.fail(p + ".branches", "must lie between 2 and 40, found " + b->dump());
+            if (n < 2 || n > 40)
+                r.fail(p + ".branches", "must lie between 2 and 40, found " + b->dump());
             d.viscousBranches = static_cast<int>(n);
         }
     }
@@ -199,7 +225,8 @@ RubberDesign readDirection(const Reader& r, const json& j, const std::string& pa
 }  // namespace
 
 Design parseDesign(const std::string& text, const std::string& src) {
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(src, 0, 0, "", "empty file: expected a bushing-design JSON object");
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw InputError(src, 0, 0, "", "empty file: expected a bushing-design JSON object");
     DuplicateKeyCheck dup;
     json j;
     try {
@@ -213,14 +240,16 @@ Design parseDesign(const std::string& text, const std::string& src) {
             const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
             if (at != std::string::npos) lineColumn(text, at, line, col);
         }
-        throw InputError(src, line, col, "", "invalid JSON: number out of range (" +
-                                                 (q1 != std::string::npos ? what.substr(q1) : what) + ")");
+        throw InputError(src, line, col, "",
+                         "invalid JSON: number out of range (" +
+                             (q1 != std::string::npos ? what.substr(q1) : what) + ")");
     } catch (const json::parse_error& e) {
         int line = 0, col = 0;
         lineColumn(text, e.byte > 0 ? e.byte - 1 : 0, line, col);
         std::string msg = e.what();
         // strip nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: "
-        if (auto p = msg.find(": "); p != std::string::npos && msg.rfind("[json.exception", 0) == 0) {
+        if (auto p = msg.find(": ");
+            p != std::string::npos && msg.rfind("[json.exception", 0) == 0) {
             const auto q = msg.find(": ", p + 2);
             msg = q != std::string::npos ? msg.substr(q + 2) : msg.substr(p + 2);
         }
@@ -228,15 +257,19 @@ Design parseDesign(const std::string& text, const std::string& src) {
     }
     const Reader r{src};
     if (!dup.duplicate.empty()) r.fail(dup.duplicate, "duplicate key (each key may appear once)");
-    if (!j.is_object()) r.fail("", std::string("the design must be a JSON object, found ") + j.type_name());
+    if (!j.is_object())
+        r.fail("", std::string("the design must be a JSON object, found ") + j.type_name());
     r.allowOnly(j, "", {"format", "version", "name", "directions", "measured", "comment"});
     const auto fmt = j.find("format");
     if (fmt == j.end()) r.fail("format", "missing (expected \"bushing-design\")");
-    if (!fmt->is_string() || fmt->get<std::string>() != "bushing-design") r.fail("format", "must be \"bushing-design\", found " + fmt->dump());
+    if (!fmt->is_string() || fmt->get<std::string>() != "bushing-design")
+        r.fail("format", "must be \"bushing-design\", found " + fmt->dump());
     const auto ver = j.find("version");
     if (ver == j.end()) r.fail("version", "missing (expected 1)");
     if (!ver->is_number_integer()) r.fail("version", "must be the integer 1, found " + ver->dump());
-    if (ver->get<long long>() != 1) r.fail("version", "version " + ver->dump() + " is not readable by this tool (it reads version 1)");
+    if (ver->get<long long>() != 1)
+        r.fail("version",
+               "version " + ver->dump() + " is not readable by this tool (it reads version 1)");
     Design d;
     if (auto it = j.find("name"); it != j.end()) {
         if (!it->is_string()) r.fail("name", "must be a string");
@@ -250,7 +283,8 @@ Design parseDesign(const std::string& text, const std::string& src) {
             r.object(e, p);
             r.allowOnly(e, p, {"path", "visible", "mapping", "units", "direction"});
             Design::MeasuredReference m;
-            if (!e.contains("path") || !e["path"].is_string() || e["path"].get<std::string>().empty())
+            if (!e.contains("path") || !e["path"].is_string() ||
+                e["path"].get<std::string>().empty())
                 r.fail(p + ".path", "must be a non-empty file path");
             m.path = e["path"].get<std::string>();
             if (e.contains("visible")) {
@@ -260,33 +294,48 @@ Design parseDesign(const std::string& text, const std::string& src) {
             if (e.contains("units")) {
                 const json& un = e["units"];
                 r.object(un, p + ".units");
-                r.allowOnly(un, p + ".units", {"time", "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle"});
+                r.allowOnly(un, p + ".units",
+                            {"time", "displacement", "force", "frequency", "amplitude", "stiffness",
+                             "loss_angle"});
                 std::pair<const char*, std::string*> fields[] = {
-                    {"time", &m.units.time}, {"displacement", &m.units.displacement}, {"force", &m.units.force},
-                    {"frequency", &m.units.frequency}, {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
+                    {"time", &m.units.time},           {"displacement", &m.units.displacement},
+                    {"force", &m.units.force},         {"frequency", &m.units.frequency},
+                    {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
                     {"loss_angle", &m.units.lossAngle}};
                 for (auto& [k, dst] : fields) {
                     if (!un.contains(k)) continue;
-                    if (!un[k].is_string()) r.fail(p + ".units." + k, "must be a unit such as \"kN\"");
+                    if (!un[k].is_string())
+                        r.fail(p + ".units." + k, "must be a unit such as \"kN\"");
                     *dst = un[k].get<std::string>();
                 }
             }
             if (e.contains("direction")) {
                 const json& dn = e["direction"];
-                const bool known = dn.is_string() && std::find_if(std::begin(kDirectionNames), std::end(kDirectionNames),
-                                                                  [&](const char* n) { return dn.get<std::string>() == n; }) !=
-                                                         std::end(kDirectionNames);
-                if (!known) r.fail(p + ".direction", "must be one of \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\"");
+                const bool known =
+                    dn.is_string() && std::find_if(std::begin(kDirectionNames),
+                                                   std::end(kDirectionNames), [&](const char* n) {
+                                                       return dn.get<std::string>() == n;
+                                                   }) != std::end(kDirectionNames);
+                if (!known)
+                    r.fail(p + ".direction",
+                           "must be one of \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\"");
                 m.direction = dn.get<std::string>();
             }
             if (e.contains("mapping")) {
                 const json& mp = e["mapping"];
                 r.object(mp, p + ".mapping");
-                r.allowOnly(mp, p + ".mapping", {"time", "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle", "test"});
+                r.allowOnly(mp, p + ".mapping",
+                            {"time", "displacement", "force", "frequency", "amplitude", "stiffness",
+                             "loss_angle", "test"});
                 std::pair<const char*, std::string*> fields[] = {
-                    {"time", &m.mapping.time}, {"displacement", &m.mapping.displacement}, {"force", &m.mapping.force},
-                    {"frequency", &m.mapping.frequency}, {"amplitude", &m.mapping.amplitude}, {"stiffness", &m.mapping.stiffness},
-                    {"loss_angle", &m.mapping.lossAngle}, {"test", &m.mapping.test}};
+                    {"time", &m.mapping.time},
+                    {"displacement", &m.mapping.displacement},
+                    {"force", &m.mapping.force},
+                    {"frequency", &m.mapping.frequency},
+                    {"amplitude", &m.mapping.amplitude},
+                    {"stiffness", &m.mapping.stiffness},
+                    {"loss_angle", &m.mapping.lossAngle},
+                    {"test", &m.mapping.test}};
                 for (auto& [k, dst] : fields) {
                     if (!mp.contains(k)) continue;
                     if (!mp[k].is_string()) r.fail(p + ".mapping." + k, "must be a column name");
@@ -297,7 +346,8 @@ Design parseDesign(const std::string& text, const std::string& src) {
         }
     }
     const auto dirs = j.find("directions");
-    if (dirs == j.end()) r.fail("directions", "missing: a design needs at least one direction (\"x\")");
+    if (dirs == j.end())
+        r.fail("directions", "missing: a design needs at least one direction (\"x\")");
     r.object(*dirs, "directions");
     r.allowOnly(*dirs, "directions", {"x", "y", "z", "rx", "ry", "rz"});
     if (dirs->empty()) r.fail("directions", "empty: a design needs at least one direction (\"x\")");
@@ -308,25 +358,32 @@ Design parseDesign(const std::string& text, const std::string& src) {
             const json& t = it.value()["same_as"];
             if (!t.is_string()) r.fail(path + ".same_as", "must be a direction name such as \"x\"");
             d.sameAs[it.key()] = t.get<std::string>();
-            if (auto c = it.value().find("comment"); c != it.value().end()) d.commentsJson[it.key()] = c->dump();
+            if (auto c = it.value().find("comment"); c != it.value().end())
+                d.commentsJson[it.key()] = c->dump();
             continue;
         }
         d.directions[it.key()] = readDirection(r, it.value(), path);
-        if (auto c = it.value().find("comment"); c != it.value().end()) d.commentsJson[it.key()] = c->dump();
+        if (auto c = it.value().find("comment"); c != it.value().end())
+            d.commentsJson[it.key()] = c->dump();
     }
     if (auto c = j.find("comment"); c != j.end()) d.commentsJson[""] = c->dump();
     for (const auto& [dir, target] : d.sameAs) {
         const std::string key = "directions." + dir + ".same_as";
         if (target == dir) r.fail(key, "a direction cannot be the same as itself");
         if (!d.directions.count(target))
-            r.fail(key, "'" + target + "' is not a direction defined in this file (same_as must name a direction with its own inputs)");
+            r.fail(key, "'" + target +
+                            "' is not a direction defined in this file (same_as must name a "
+                            "direction with its own inputs)");
         if (isRotational(dir) != isRotational(target))
-            r.fail(key, "'" + dir + "' and '" + target + "' differ in kind (translational vs rotational): their units differ");
+            r.fail(key, "'" + dir + "' and '" + target +
+                            "' differ in kind (translational vs rotational): their units differ");
     }
     return d;
 }
 
-Design loadDesign(const std::string& path) { return parseDesign(readTextFile(path, 16u << 20), path); }
+Design loadDesign(const std::string& path) {
+    return parseDesign(readTextFile(path, 16u << 20), path);
+}
 
 std::string designToJson(const Design& d) {
     using ojson = nlohmann::ordered_json;
@@ -338,7 +395,7 @@ std::string designToJson(const Design& d) {
         }
         const auto it = d.directions.find(name);
         if (it == d.directions.end()) continue;
-        const RubberDesign& r = it->second;
+        const DirectionDesign& r = it->second;
         if (r.type == BushingType::Linear) {
             ojson lin = {{"k", r.linear.kNPerMm}};
             if (r.linear.byLossAngle) {
@@ -352,20 +409,27 @@ std::string designToJson(const Design& d) {
         }
         if (r.type == BushingType::Hydro) {
             dirs[name] = {{"type", "hydro"},
-                          {"hydro", {{"k_static", r.hydro.kStaticNPerMm}, {"peak_frequency_hz", r.hydro.peakFrequencyHz},
-                                     {"peak_loss_angle_deg", r.hydro.peakLossAngleDeg}, {"k_high", r.hydro.kHighNPerMm}}}};
+                          {"hydro",
+                           {{"k_static", r.hydro.kStaticNPerMm},
+                            {"peak_frequency_hz", r.hydro.peakFrequencyHz},
+                            {"peak_loss_angle_deg", r.hydro.peakLossAngleDeg},
+                            {"k_high", r.hydro.kHighNPerMm}}}};
             continue;
         }
         const CalibrationInputs& c = r.calibration;
         const ElasticParameters& e = r.elastic;
-        ojson cal = {{"frequency_hz", c.frequencyHz}, {"qs_frequency_hz", c.qsFrequencyHz},
-                    {"amplitude", c.amplitudeMm},    {"k_qs", c.kQsNPerMm},
-                    {"phase_qs_deg", c.phaseQsDeg},  {"k_dyn", c.kDynNPerMm},
-                    {"phase_dyn_deg", c.phaseDynDeg}, {"ffmax", c.ffmaxN},
-                    {"kmax_friction", c.kmaxFrictionNPerMm}};
-        ojson el = {{"k", e.kNPerMm}, {"x1", e.x1Mm}, {"x2", e.x2Mm}, {"c1", e.c1NPerMm3}, {"c2", e.c2NPerMm3}, {"kmax", e.kmaxNPerMm}};
-        dirs[name] = {{"type", "rubber"}, {"routine", std::string(routineName(r.routine))},
-                      {"calibration", cal}, {"elastic", el}, {"viscous", {{"branches", r.viscousBranches}}}};
+        ojson cal = {{"frequency_hz", c.frequencyHz},        {"qs_frequency_hz", c.qsFrequencyHz},
+                     {"amplitude", c.amplitudeMm},           {"k_qs", c.kQsNPerMm},
+                     {"phase_qs_deg", c.phaseQsDeg},         {"k_dyn", c.kDynNPerMm},
+                     {"phase_dyn_deg", c.phaseDynDeg},       {"ffmax", c.ffmaxN},
+                     {"kmax_friction", c.kmaxFrictionNPerMm}};
+        ojson el = {{"k", e.kNPerMm},    {"x1", e.x1Mm},      {"x2", e.x2Mm},
+                    {"c1", e.c1NPerMm3}, {"c2", e.c2NPerMm3}, {"kmax", e.kmaxNPerMm}};
+        dirs[name] = {{"type", "rubber"},
+                      {"routine", std::string(routineName(r.routine))},
+                      {"calibration", cal},
+                      {"elastic", el},
+                      {"viscous", {{"branches", r.viscousBranches}}}};
     }
     // comments back where they were, as written
     for (const auto& [where, text] : d.commentsJson) {
@@ -373,7 +437,8 @@ std::string designToJson(const Design& d) {
         dirs[where]["comment"] = ojson::parse(text);
     }
     ojson j = {{"format", "bushing-design"}, {"version", 1}, {"name", d.name}};
-    if (const auto c = d.commentsJson.find(""); c != d.commentsJson.end()) j["comment"] = ojson::parse(c->second);
+    if (const auto c = d.commentsJson.find(""); c != d.commentsJson.end())
+        j["comment"] = ojson::parse(c->second);
     j["directions"] = dirs;
     if (!d.measured.empty()) {
         ojson list = ojson::array();
@@ -382,16 +447,22 @@ std::string designToJson(const Design& d) {
             if (m.direction != "x") e["direction"] = m.direction;
             ojson mp = ojson::object();
             const std::pair<const char*, const std::string*> fields[] = {
-                {"time", &m.mapping.time}, {"displacement", &m.mapping.displacement}, {"force", &m.mapping.force},
-                {"frequency", &m.mapping.frequency}, {"amplitude", &m.mapping.amplitude}, {"stiffness", &m.mapping.stiffness},
-                {"loss_angle", &m.mapping.lossAngle}, {"test", &m.mapping.test}};
+                {"time", &m.mapping.time},
+                {"displacement", &m.mapping.displacement},
+                {"force", &m.mapping.force},
+                {"frequency", &m.mapping.frequency},
+                {"amplitude", &m.mapping.amplitude},
+                {"stiffness", &m.mapping.stiffness},
+                {"loss_angle", &m.mapping.lossAngle},
+                {"test", &m.mapping.test}};
             for (const auto& [k, v] : fields)
                 if (!v->empty()) mp[k] = *v;
             if (!mp.empty()) e["mapping"] = mp;
             ojson un = ojson::object();
             const std::pair<const char*, const std::string*> units[] = {
-                {"time", &m.units.time}, {"displacement", &m.units.displacement}, {"force", &m.units.force},
-                {"frequency", &m.units.frequency}, {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
+                {"time", &m.units.time},           {"displacement", &m.units.displacement},
+                {"force", &m.units.force},         {"frequency", &m.units.frequency},
+                {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
                 {"loss_angle", &m.units.lossAngle}};
             for (const auto& [k, v] : units)
                 if (!v->empty()) un[k] = *v;
@@ -425,22 +496,27 @@ std::string measuredReferencePath(const std::string& designPath, const std::stri
     return up >= depth ? file.string() : rel.string();
 }
 
-Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath, const std::string& toDesignPath) {
+Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath,
+                                const std::string& toDesignPath) {
     for (Design::MeasuredReference& m : d.measured)
         m.path = measuredReferencePath(toDesignPath, resolveMeasuredPath(fromDesignPath, m.path));
     return d;
 }
 
-bool isRotational(const std::string& direction) { return direction.size() == 2 && direction[0] == 'r'; }
+bool isRotational(const std::string& direction) {
+    return direction.size() == 2 && direction[0] == 'r';
+}
 
-std::vector<std::pair<std::string, RubberDesign>> modelledDirections(const Design& d) {
-    std::vector<std::pair<std::string, RubberDesign>> out;
+std::vector<std::pair<std::string, DirectionDesign>> modelledDirections(const Design& d) {
+    std::vector<std::pair<std::string, DirectionDesign>> out;
     for (const char* name : kDirectionNames) {
         if (const auto s = d.sameAs.find(name); s != d.sameAs.end()) {
-            if (const auto t = d.directions.find(s->second); t != d.directions.end()) out.emplace_back(name, t->second);
+            if (const auto t = d.directions.find(s->second); t != d.directions.end())
+                out.emplace_back(name, t->second);
             continue;
         }
-        if (const auto it = d.directions.find(name); it != d.directions.end()) out.emplace_back(name, it->second);
+        if (const auto it = d.directions.find(name); it != d.directions.end())
+            out.emplace_back(name, it->second);
     }
     return out;
 }
@@ -451,8 +527,10 @@ std::vector<Issue> validateDesign(const Design& d) {
         const auto it = d.directions.find(name);
         if (it == d.directions.end()) {
             if (!d.sameAs.count(name))
-                out.push_back({Severity::Warning, {std::string("directions.") + name},
-                               std::string("direction ") + name + " is not modelled: it is exported as zero stiffness"});
+                out.push_back({Severity::Warning,
+                               {std::string("directions.") + name},
+                               std::string("direction ") + name +
+                                   " is not modelled: it is exported as zero stiffness"});
             continue;
         }
         for (Issue i : validate(it->second)) {
@@ -463,10 +541,16 @@ std::vector<Issue> validateDesign(const Design& d) {
     return out;
 }
 
-void saveDesign(const Design& d, const std::string& path) { writeFileAtomically(path, designToJson(d)); }
+void saveDesign(const Design& d, const std::string& path) {
+    writeFileAtomically(path, designToJson(d));
+}
 
-std::string defaultDesignJson() { return detail::kDefaultDesignJson; }
+std::string defaultDesignJson() {
+    return detail::kDefaultDesignJson;
+}
 
-Design defaultDesign() { return parseDesign(defaultDesignJson(), "built-in default design"); }
+Design defaultDesign() {
+    return parseDesign(defaultDesignJson(), "built-in default design");
+}
 
 }  // namespace bushing::core

@@ -9,7 +9,9 @@
 
 namespace bushing::core {
 namespace {
-double pos(double v) { return v > 0.0 ? v : 0.0; }
+double pos(double v) {
+    return v > 0.0 ? v : 0.0;
+}
 }  // namespace
 
 ElasticCurve::ElasticCurve(const ElasticParameters& p) : p_(p) {
@@ -48,7 +50,8 @@ double ElasticCurve::gTangentUncapped(double u) const {
 
 double ElasticCurve::forceN(double xMm) const {
     const double u = std::abs(xMm);
-    const double g = u < capStartMm_ ? gUncapped(u) : capForceN_ + p_.kmaxNPerMm * (u - capStartMm_);
+    const double g =
+        u < capStartMm_ ? gUncapped(u) : capForceN_ + p_.kmaxNPerMm * (u - capStartMm_);
     return xMm < 0.0 ? -g : g;
 }
 

@@ -4,7 +4,8 @@
 
 namespace bushing::core {
 
-FieldInstance::FieldInstance(const double* par, int npar) : FieldInstance(decodeParList(par, npar)) {}
+FieldInstance::FieldInstance(const double* par, int npar)
+    : FieldInstance(decodeParList(par, npar)) {}
 
 FieldInstance::FieldInstance(ParList decoded)
     : model_(std::move(decoded.parameters)),
@@ -40,8 +41,8 @@ const double* FieldInstance::decaysFor(double h) {
     return cachedDecays_.data();
 }
 
-void FieldInstance::evaluate(double t, const double* disp, const double* velo, bool dflag, int iflag,
-                             double* field, double* dfddis, double* dfdvel) {
+void FieldInstance::evaluate(double t, const double* disp, const double* velo, bool dflag,
+                             int iflag, double* field, double* dfddis, double* dfdvel) {
     const double x = disp[direction_], v = velo[direction_];
     if (!initialised_) {
         State s;
@@ -69,7 +70,8 @@ void FieldInstance::evaluate(double t, const double* disp, const double* velo, b
     // newest accepted state earlier than t (or the oldest kept one)
     const State& base = store ? baseFor(t) : [&]() -> const State& {
         int idx = ringHead_;
-        for (int n = ringCount_; n > 1 && ring_[idx].timeS >= t; --n) idx = (idx + kHistory - 1) % kHistory;
+        for (int n = ringCount_; n > 1 && ring_[idx].timeS >= t; --n)
+            idx = (idx + kHistory - 1) % kHistory;
         return ring_[idx];
     }();
     // the new state goes straight into the pending slot (or a scratch one for iflag calls)
@@ -79,8 +81,8 @@ void FieldInstance::evaluate(double t, const double* disp, const double* velo, b
     double dFdx = 0.0;
     const double baseX = next.x;
     const double* decays = h > 0.0 ? decaysFor(h) : nullptr;
-    const double f = model_.stepInPlace(next.friction, next.branch.data(), next.extra, h, baseX, x, v, decays,
-                                        &cachedHydro_, dflag ? &dFdx : nullptr);
+    const double f = model_.stepInPlace(next.friction, next.branch.data(), next.extra, h, baseX, x,
+                                        v, decays, &cachedHydro_, dflag ? &dFdx : nullptr);
     next.timeS = std::max(t, next.timeS);
     next.x = x;
     if (store) hasPending_ = true;

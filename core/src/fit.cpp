@@ -1,8 +1,8 @@
 #include "bushing/core/fit.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Dense>
 #include <complex>
 #include <nlopt.hpp>
 
@@ -15,7 +15,9 @@ namespace bushing::core {
 
 namespace {
 
-bool isPhase(const std::string& key) { return key.find("phase") != std::string::npos; }
+bool isPhase(const std::string& key) {
+    return key.find("phase") != std::string::npos;
+}
 
 struct Context {
     const FitProblem* problem = nullptr;
@@ -25,21 +27,27 @@ struct Context {
     int evaluations = 0;
     int budget = 1;
     std::string stage;
-    RubberDesign best;
+    DirectionDesign best;
     double bestValue = HUGE_VAL;
     nlopt::opt* current = nullptr;
 };
 
-double toSearch(const std::string& key, double v) { return isPhase(key) ? v : std::log(v); }
-double fromSearch(const std::string& key, double u) { return isPhase(key) ? u : std::exp(u); }
+double toSearch(const std::string& key, double v) {
+    return isPhase(key) ? v : std::log(v);
+}
+double fromSearch(const std::string& key, double u) {
+    return isPhase(key) ? u : std::exp(u);
+}
 
-RubberDesign designAt(const Context& c, const std::vector<double>& u) {
-    RubberDesign d = c.problem->start;
-    for (std::size_t i = 0; i < c.free.size(); ++i) *designInput(d, c.free[i].key) = fromSearch(c.free[i].key, u[i]);
+DirectionDesign designAt(const Context& c, const std::vector<double>& u) {
+    DirectionDesign d = c.problem->start;
+    for (std::size_t i = 0; i < c.free.size(); ++i)
+        *designInput(d, c.free[i].key) = fromSearch(c.free[i].key, u[i]);
     return d;
 }
 
-double objectiveOf(const RubberDesign& d, const std::vector<MeasuredData>& data, FitObjective obj) {
+double objectiveOf(const DirectionDesign& d, const std::vector<MeasuredData>& data,
+                   FitObjective obj) {
     const CalibrationResult cal = calibrate(d);
     if (!cal.ok()) return HUGE_VAL;
     const Model m(cal.parameters);
@@ -47,7 +55,8 @@ double objectiveOf(const RubberDesign& d, const std::vector<MeasuredData>& data,
     for (const MeasuredData& md : data) {
         for (const MeasuredLoop& l : md.loops) {
             if (obj == FitObjective::ComplexStiffness && l.shape == LoopShape::Sine) {
-                const auto k = m.equivalentStiffnessNPerMm(hzToRadPerS(l.frequencyHz), l.amplitudeMm);
+                const auto k =
+                    m.equivalentStiffnessNPerMm(hzToRadPerS(l.frequencyHz), l.amplitudeMm);
                 sum += std::norm(k - l.harmonic.kStarNPerMm) / std::norm(l.harmonic.kStarNPerMm);
             } else {
                 const double rms = modelResponse(m, l).rmsForceErrorPct / 100.0;
@@ -70,8 +79,9 @@ double nloptObjective(const std::vector<double>& u, std::vector<double>& /*grad*
     // current population before they look at the stop flag)
     if (c.sink && c.sink->cancelRequested()) throw nlopt::forced_stop();
     ++c.evaluations;
-    if (c.sink) c.sink->progress(std::min(1.0, static_cast<double>(c.evaluations) / c.budget), c.stage);
-    const RubberDesign d = designAt(c, u);
+    if (c.sink)
+        c.sink->progress(std::min(1.0, static_cast<double>(c.evaluations) / c.budget), c.stage);
+    const DirectionDesign d = designAt(c, u);
     const double v = objectiveOf(d, *c.data, c.problem->objective);
     if (v < c.bestValue) {
         c.bestValue = v;
@@ -83,44 +93,58 @@ double nloptObjective(const std::vector<double>& u, std::vector<double>& /*grad*
 
 }  // namespace
 
-double* designInput(RubberDesign& d, const std::string& key) {
+double* designInput(DirectionDesign& d, const std::string& key) {
     CalibrationInputs& c = d.calibration;
     ElasticParameters& e = d.elastic;
     const std::pair<const char*, double*> table[] = {
-        {"calibration.frequency_hz", &c.frequencyHz}, {"calibration.qs_frequency_hz", &c.qsFrequencyHz},
-        {"calibration.amplitude", &c.amplitudeMm},     {"calibration.k_qs", &c.kQsNPerMm},
-        {"calibration.phase_qs_deg", &c.phaseQsDeg},   {"calibration.k_dyn", &c.kDynNPerMm},
-        {"calibration.phase_dyn_deg", &c.phaseDynDeg}, {"calibration.ffmax", &c.ffmaxN},
+        {"calibration.frequency_hz", &c.frequencyHz},
+        {"calibration.qs_frequency_hz", &c.qsFrequencyHz},
+        {"calibration.amplitude", &c.amplitudeMm},
+        {"calibration.k_qs", &c.kQsNPerMm},
+        {"calibration.phase_qs_deg", &c.phaseQsDeg},
+        {"calibration.k_dyn", &c.kDynNPerMm},
+        {"calibration.phase_dyn_deg", &c.phaseDynDeg},
+        {"calibration.ffmax", &c.ffmaxN},
         {"calibration.kmax_friction", &c.kmaxFrictionNPerMm},
-        {"elastic.k", &e.kNPerMm}, {"elastic.x1", &e.x1Mm}, {"elastic.x2", &e.x2Mm},
-        {"elastic.c1", &e.c1NPerMm3}, {"elastic.c2", &e.c2NPerMm3}, {"elastic.kmax", &e.kmaxNPerMm}};
+        {"elastic.k", &e.kNPerMm},
+        {"elastic.x1", &e.x1Mm},
+        {"elastic.x2", &e.x2Mm},
+        {"elastic.c1", &e.c1NPerMm3},
+        {"elastic.c2", &e.c2NPerMm3},
+        {"elastic.kmax", &e.kmaxNPerMm}};
     for (const auto& [k, p] : table)
         if (key == k) return p;
     return nullptr;
 }
 
-std::vector<FreeInput> defaultFreeInputs(const RubberDesign& d) {
+std::vector<FreeInput> defaultFreeInputs(const DirectionDesign& d) {
     std::vector<FreeInput> out;
     for (const std::string& key : routineInputs(d.routine)) {
-        if (key == "calibration.frequency_hz" || key == "calibration.qs_frequency_hz" || key == "calibration.amplitude") continue;
-        if (key == "elastic.x1" || key == "elastic.x2" || key == "elastic.c1" || key == "elastic.c2" || key == "elastic.kmax") continue;
+        if (key == "calibration.frequency_hz" || key == "calibration.qs_frequency_hz" ||
+            key == "calibration.amplitude")
+            continue;
+        if (key == "elastic.x1" || key == "elastic.x2" || key == "elastic.c1" ||
+            key == "elastic.c2" || key == "elastic.kmax")
+            continue;
         out.push_back({key, 0.0, 0.0});
     }
     return out;
 }
 
-FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& data, ProgressSink* sink) {
+FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& data,
+                    ProgressSink* sink) {
     std::size_t tests = 0;
     for (const auto& d : data) tests += d.loops.size() + d.table.size();
     if (tests == 0) throw InputError("", 0, 0, "", "no measured tests to fit");
     const CalibrationResult startCal = calibrate(problem.start);
-    if (!startCal.ok()) throw InputError("", 0, 0, "", "the start design has errors; fix them before fitting");
+    if (!startCal.ok())
+        throw InputError("", 0, 0, "", "the start design has errors; fix them before fitting");
     Context c;
     c.problem = &problem;
     c.data = &data;
     c.free = problem.free.empty() ? defaultFreeInputs(problem.start) : problem.free;
     c.sink = sink;
-    RubberDesign probe = problem.start;
+    DirectionDesign probe = problem.start;
     std::vector<double> lb, ub, u0;
     for (FreeInput& f : c.free) {
         double* v = designInput(probe, f.key);
@@ -134,7 +158,8 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
                 f.upper = *v * 2.0;
             }
         }
-        if (!(f.lower > 0.0 && f.upper > f.lower)) throw InputError("", 0, 0, f.key, "bounds must satisfy 0 < lower < upper");
+        if (!(f.lower > 0.0 && f.upper > f.lower))
+            throw InputError("", 0, 0, f.key, "bounds must satisfy 0 < lower < upper");
         const double start = std::clamp(*v, f.lower, f.upper);
         lb.push_back(toSearch(f.key, f.lower));
         ub.push_back(toSearch(f.key, f.upper));
@@ -179,7 +204,8 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
             c.stage = "local refinement";
             c.current = &local;
             std::vector<double> u;
-            for (std::size_t i = 0; i < n; ++i) u.push_back(toSearch(c.free[i].key, *designInput(c.best, c.free[i].key)));
+            for (std::size_t i = 0; i < n; ++i)
+                u.push_back(toSearch(c.free[i].key, *designInput(c.best, c.free[i].key)));
             double f = 0.0;
             local.optimize(u, f);
         } catch (const nlopt::forced_stop&) {
@@ -192,25 +218,34 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     res.objectiveEnd = c.bestValue;
     res.ok = calibrate(res.design).ok();
     res.after = compareWithMeasured(res.ok ? res.design : problem.start, data);
-    res.status = res.cancelled ? "cancelled; best design so far kept" : res.ok ? "converged" : "no valid design found";
+    res.status = res.cancelled ? "cancelled; best design so far kept"
+                 : res.ok      ? "converged"
+                               : "no valid design found";
     if (sink) sink->progress(1.0, "done");
     return res;
 }
 
-KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& points, KelvinVoigtForm form) {
+KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& points,
+                                        KelvinVoigtForm form) {
     const bool withLoss = form == KelvinVoigtForm::WithFriction;
     const std::size_t minPoints = withLoss ? 3 : 2;
     if (points.size() < minPoints)
-        throw InputError("", 0, 0, "", "the fractional Kelvin-Voigt fit needs at least " + std::to_string(minPoints) +
-                                           " stiffness points (frequencies), got " + std::to_string(points.size()));
+        throw InputError("", 0, 0, "",
+                         "the fractional Kelvin-Voigt fit needs at least " +
+                             std::to_string(minPoints) + " stiffness points (frequencies), got " +
+                             std::to_string(points.size()));
     for (const StiffnessPoint& p : points) {
         if (!(p.frequencyHz > 0.0) || !(p.kDynNPerMm > 0.0) || !std::isfinite(p.lossAngleDeg))
-            throw InputError("", p.line, 0, "", "the fractional Kelvin-Voigt fit needs positive frequencies and stiffnesses");
-        if (std::abs(p.amplitudeMm - points.front().amplitudeMm) > 0.05 * std::max(1e-9, points.front().amplitudeMm))
-            throw InputError("", p.line, 0, "",
-                             "the fractional Kelvin-Voigt fit takes points at one amplitude; this point is at " +
-                                 std::to_string(p.amplitudeMm) + " mm, the first at " + std::to_string(points.front().amplitudeMm) +
-                                 " mm (select one amplitude)");
+            throw InputError(
+                "", p.line, 0, "",
+                "the fractional Kelvin-Voigt fit needs positive frequencies and stiffnesses");
+        if (std::abs(p.amplitudeMm - points.front().amplitudeMm) >
+            0.05 * std::max(1e-9, points.front().amplitudeMm))
+            throw InputError(
+                "", p.line, 0, "",
+                "the fractional Kelvin-Voigt fit takes points at one amplitude; this point is at " +
+                    std::to_string(p.amplitudeMm) + " mm, the first at " +
+                    std::to_string(points.front().amplitudeMm) + " mm (select one amplitude)");
     }
     // For fixed alpha the model is linear in (K', K'', b): weighted linear least squares
     // in the real and imaginary parts, then a 1-D search over alpha (eq 4.9, relative
@@ -224,7 +259,8 @@ KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& point
         for (const auto& p : points) {
             const std::complex<double> km = std::polar(p.kDynNPerMm, degToRad(p.lossAngleDeg));
             const double w2 = 1.0 / std::norm(km);
-            const std::complex<double> g = std::pow(hzToRadPerS(p.frequencyHz), alpha) * std::polar(1.0, alpha * kPi / 2);
+            const std::complex<double> g =
+                std::pow(hzToRadPerS(p.frequencyHz), alpha) * std::polar(1.0, alpha * kPi / 2);
             const Eigen::Vector3d re(1.0, 0.0, g.real()), im(0.0, loss ? 1.0 : 0.0, g.imag());
             a += w2 * (re * re.transpose() + im * im.transpose());
             r += w2 * (re * km.real() + im * km.imag());
@@ -235,7 +271,8 @@ KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& point
         for (const auto& p : points) {
             const std::complex<double> km = std::polar(p.kDynNPerMm, degToRad(p.lossAngleDeg));
             const std::complex<double> ks = std::complex<double>(t.k, t.loss) +
-                                            t.b * std::pow(hzToRadPerS(p.frequencyHz), alpha) * std::polar(1.0, alpha * kPi / 2);
+                                            t.b * std::pow(hzToRadPerS(p.frequencyHz), alpha) *
+                                                std::polar(1.0, alpha * kPi / 2);
             t.e += std::norm(ks - km) / std::norm(km);
         }
         if (!std::isfinite(t.e)) t.e = HUGE_VAL;
@@ -255,13 +292,17 @@ KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& point
         if (t.e < best.e) best = t, bestAlpha = alpha;
     }
     if (!std::isfinite(best.e))
-        throw InputError("", 0, 0, "", "the fractional Kelvin-Voigt fit found no law with b >= 0 (the stiffness falls with frequency)");
+        throw InputError("", 0, 0, "",
+                         "the fractional Kelvin-Voigt fit found no law with b >= 0 (the stiffness "
+                         "falls with frequency)");
     // golden-section refinement around the grid optimum
     double lo = std::max(1e-4, bestAlpha - 0.005), hi = std::min(1.0, bestAlpha + 0.005);
     for (int it = 0; it < 60; ++it) {
         const double m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
-        if (trial(m1).e < trial(m2).e) hi = m2;
-        else lo = m1;
+        if (trial(m1).e < trial(m2).e)
+            hi = m2;
+        else
+            lo = m1;
     }
     const double a = 0.5 * (lo + hi);
     const Trial t = trial(a);
@@ -274,7 +315,8 @@ KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& point
     out.residual = best.e;
     double sum = 0.0;
     for (const auto& p : points) sum += p.amplitudeMm;
-    out.amplitudeMm = sum / static_cast<double>(points.size());  // a rig's amplitudes scatter a little
+    out.amplitudeMm =
+        sum / static_cast<double>(points.size());  // a rig's amplitudes scatter a little
     out.points = static_cast<int>(points.size());
     return out;
 }
@@ -288,27 +330,34 @@ std::vector<StiffnessPoint> stiffnessPoints(const std::vector<MeasuredData>& dat
         }
         for (const MeasuredLoop& l : m.loops) {
             if (l.shape != LoopShape::Sine) continue;  // a triangle test has no single frequency
-            out.push_back({l.frequencyHz, l.amplitudeMm, l.harmonic.kDynNPerMm, l.harmonic.lossAngleDeg, 0});
+            out.push_back(
+                {l.frequencyHz, l.amplitudeMm, l.harmonic.kDynNPerMm, l.harmonic.lossAngleDeg, 0});
         }
     }
     return out;
 }
 
-RubberDesign applyKelvinVoigtFit(const RubberDesign& start, const KelvinVoigtFit& fit, std::string* note) {
+DirectionDesign applyKelvinVoigtFit(const DirectionDesign& start, const KelvinVoigtFit& fit,
+                                    std::string* note) {
     if (!(fit.kNPerMm > 0.0) || !(fit.bNPerMm >= 0.0) || !(fit.alpha > 0.0 && fit.alpha <= 1.0))
-        throw InputError("", 0, 0, "", "the fractional Kelvin-Voigt fit has no positive K, b and alpha in (0, 1] to apply");
+        throw InputError(
+            "", 0, 0, "",
+            "the fractional Kelvin-Voigt fit has no positive K, b and alpha in (0, 1] to apply");
     if (!(fit.lossNPerMm > 0.0))
         throw InputError("", 0, 0, "",
-                         "the fitted law has no rate-independent loss (K'' = 0), so nothing is left for the friction element of "
-                         "the fractional-kv routine: fit with friction (the WithFriction form) or use a linear direction");
-    RubberDesign d = start;
+                         "the fitted law has no rate-independent loss (K'' = 0), so nothing is "
+                         "left for the friction element of "
+                         "the fractional-kv routine: fit with friction (the WithFriction form) or "
+                         "use a linear direction");
+    DirectionDesign d = start;
     d.type = BushingType::Rubber;
     d.routine = Routine::FractionalKelvinVoigt;
     CalibrationInputs& c = d.calibration;
     if (fit.amplitudeMm > 0.0) c.amplitudeMm = fit.amplitudeMm;
     const std::complex<double> kc(fit.kNPerMm, fit.lossNPerMm);
     auto law = [&](double hz) {
-        return kc + fit.bNPerMm * std::pow(hzToRadPerS(hz), fit.alpha) * std::polar(1.0, fit.alpha * kPi / 2);
+        return kc + fit.bNPerMm * std::pow(hzToRadPerS(hz), fit.alpha) *
+                        std::polar(1.0, fit.alpha * kPi / 2);
     };
     const std::complex<double> kq = law(c.qsFrequencyHz), kd = law(c.frequencyHz);
     c.kQsNPerMm = std::abs(kq);
@@ -325,8 +374,10 @@ RubberDesign applyKelvinVoigtFit(const RubberDesign& start, const KelvinVoigtFit
         d.elastic.c2NPerMm3 *= scale;
         d.elastic.kmaxNPerMm *= scale;
         if (note)
-            *note = "elastic K lowered from " + std::to_string(start.elastic.kNPerMm) + " to " + std::to_string(d.elastic.kNPerMm) +
-                    " N/mm (c1, c2 and Kmax in proportion) so that the friction element keeps 40 % of the fitted K";
+            *note = "elastic K lowered from " + std::to_string(start.elastic.kNPerMm) + " to " +
+                    std::to_string(d.elastic.kNPerMm) +
+                    " N/mm (c1, c2 and Kmax in proportion) so that the friction element keeps 40 % "
+                    "of the fitted K";
     }
     return d;
 }

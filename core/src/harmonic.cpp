@@ -7,7 +7,9 @@
 
 namespace bushing::core {
 
-double lossAngleDeg(std::complex<double> kStar) { return radToDeg(std::atan2(kStar.imag(), kStar.real())); }
+double lossAngleDeg(std::complex<double> kStar) {
+    return radToDeg(std::atan2(kStar.imag(), kStar.real()));
+}
 
 HarmonicResult analyseCycle(const std::vector<double>& t, const std::vector<double>& x,
                             const std::vector<double>& f, double frequencyHz) {

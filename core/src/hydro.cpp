@@ -36,10 +36,14 @@ void peakOf(double r, double zeta, double& wPeak, double& angle) {
             bw = w;
         }
     }
-    double lo = std::log(bw) - 6.0 * std::log(10.0) / n, hi = std::log(bw) + 6.0 * std::log(10.0) / n;
+    double lo = std::log(bw) - 6.0 * std::log(10.0) / n,
+           hi = std::log(bw) + 6.0 * std::log(10.0) / n;
     for (int it = 0; it < 100; ++it) {
         const double m1 = lo + (hi - lo) * 0.381966, m2 = lo + (hi - lo) * 0.618034;
-        if (lossAt(r, zeta, std::exp(m1)) > lossAt(r, zeta, std::exp(m2))) hi = m2; else lo = m1;
+        if (lossAt(r, zeta, std::exp(m1)) > lossAt(r, zeta, std::exp(m2)))
+            hi = m2;
+        else
+            lo = m1;
     }
     wPeak = std::exp(0.5 * (lo + hi));
     angle = lossAt(r, zeta, wPeak);
@@ -74,30 +78,43 @@ constexpr double kMinPeakHz = 0.01, kMaxPeakHz = 10000.0;
 
 HydroCalibration calibrateHydro(const HydroInputs& in) {
     HydroCalibration out;
-    auto err = [&](std::vector<std::string> keys, const std::string& msg) { out.issues.push_back({Severity::Error, std::move(keys), msg}); };
-    for (auto [key, v, what] : {std::tuple{"hydro.k_static", in.kStaticNPerMm, "static stiffness k_static"},
-                                std::tuple{"hydro.k_high", in.kHighNPerMm, "high-frequency stiffness k_high"},
-                                std::tuple{"hydro.peak_frequency_hz", in.peakFrequencyHz, "peak frequency"}})
-        if (!std::isfinite(v) || !(v > 0.0)) err({key}, std::string(what) + " must be a positive number (it is " + num(v) + ")");
-    if (!std::isfinite(in.peakLossAngleDeg) || !(in.peakLossAngleDeg > 0.0 && in.peakLossAngleDeg < 85.0))
-        err({"hydro.peak_loss_angle_deg"}, "peak loss angle must lie between 0 and 85 deg (it is " + num(in.peakLossAngleDeg) + ")");
-    if (!hasErrors(out.issues) && !(in.peakFrequencyHz >= kMinPeakHz && in.peakFrequencyHz <= kMaxPeakHz))
-        err({"hydro.peak_frequency_hz"}, "peak frequency " + num(in.peakFrequencyHz) + " Hz is outside " + num(kMinPeakHz) + "-" +
-                                             num(kMaxPeakHz) + " Hz, where the fluid branch's mass and damping stay representable "
-                                                           "(hydro-bushings are tuned to 2-50 Hz)");
+    auto err = [&](std::vector<std::string> keys, const std::string& msg) {
+        out.issues.push_back({Severity::Error, std::move(keys), msg});
+    };
+    for (auto [key, v, what] :
+         {std::tuple{"hydro.k_static", in.kStaticNPerMm, "static stiffness k_static"},
+          std::tuple{"hydro.k_high", in.kHighNPerMm, "high-frequency stiffness k_high"},
+          std::tuple{"hydro.peak_frequency_hz", in.peakFrequencyHz, "peak frequency"}})
+        if (!std::isfinite(v) || !(v > 0.0))
+            err({key}, std::string(what) + " must be a positive number (it is " + num(v) + ")");
+    if (!std::isfinite(in.peakLossAngleDeg) ||
+        !(in.peakLossAngleDeg > 0.0 && in.peakLossAngleDeg < 85.0))
+        err({"hydro.peak_loss_angle_deg"}, "peak loss angle must lie between 0 and 85 deg (it is " +
+                                               num(in.peakLossAngleDeg) + ")");
+    if (!hasErrors(out.issues) &&
+        !(in.peakFrequencyHz >= kMinPeakHz && in.peakFrequencyHz <= kMaxPeakHz))
+        err({"hydro.peak_frequency_hz"},
+            "peak frequency " + num(in.peakFrequencyHz) + " Hz is outside " + num(kMinPeakHz) +
+                "-" + num(kMaxPeakHz) +
+                " Hz, where the fluid branch's mass and damping stay representable "
+                "(hydro-bushings are tuned to 2-50 Hz)");
     if (hasErrors(out.issues)) return out;
     if (!(in.kHighNPerMm > in.kStaticNPerMm)) {
-        err({"hydro.k_high", "hydro.k_static"}, "the high-frequency stiffness k_high (" + num(in.kHighNPerMm) +
-                                                    " N/mm) must exceed the static stiffness k_static (" + num(in.kStaticNPerMm) +
-                                                    " N/mm): the locked fluid column adds stiffness. Raise k_high or lower k_static.");
+        err({"hydro.k_high", "hydro.k_static"},
+            "the high-frequency stiffness k_high (" + num(in.kHighNPerMm) +
+                " N/mm) must exceed the static stiffness k_static (" + num(in.kStaticNPerMm) +
+                " N/mm): the locked fluid column adds stiffness. Raise k_high or lower k_static.");
         return out;
     }
     const double minDeg = hydroMinPeakLossAngleDeg(in.kStaticNPerMm, in.kHighNPerMm);
     if (!(in.peakLossAngleDeg > minDeg * 1.0005)) {
         err({"hydro.peak_loss_angle_deg", "hydro.k_high"},
-            "a peak loss angle of " + num(in.peakLossAngleDeg) + " deg is unreachable for k_high/k_static = " +
-                num(in.kHighNPerMm / in.kStaticNPerMm) + ": even a fully damped inertia track peaks at " + num(minDeg) +
-                " deg. Raise the peak loss angle above " + num(minDeg * 1.001) + " deg, or lower k_high towards k_static.");
+            "a peak loss angle of " + num(in.peakLossAngleDeg) +
+                " deg is unreachable for k_high/k_static = " +
+                num(in.kHighNPerMm / in.kStaticNPerMm) +
+                ": even a fully damped inertia track peaks at " + num(minDeg) +
+                " deg. Raise the peak loss angle above " + num(minDeg * 1.001) +
+                " deg, or lower k_high towards k_static.");
         return out;
     }
     const double r = in.kHighNPerMm / in.kStaticNPerMm - 1.0;
@@ -108,7 +125,10 @@ HydroCalibration calibrateHydro(const HydroInputs& in) {
         const double m = 0.5 * (lo + hi);
         double w = 0, a = 0;
         peakOf(r, std::exp(m), w, a);
-        if (a > target) lo = m; else hi = m;
+        if (a > target)
+            lo = m;
+        else
+            hi = m;
     }
     const double zeta = std::exp(0.5 * (lo + hi));
     double wPeak = 0, a = 0;
@@ -120,8 +140,11 @@ HydroCalibration calibrateHydro(const HydroInputs& in) {
     p.dampingNsPerMm = 2.0 * zeta * std::sqrt(p.kBulgeNPerMm * p.massNs2PerMm);
     hydroLossPeak(in.kStaticNPerMm, p, out.achievedPeakFrequencyHz, out.achievedPeakLossAngleDeg);
     if (in.peakFrequencyHz < 2.0 || in.peakFrequencyHz > 50.0)
-        out.issues.push_back({Severity::Warning, {"hydro.peak_frequency_hz"},
-                              "peak frequency " + num(in.peakFrequencyHz) + " Hz is outside the usual 2-50 Hz of hydro-bushings: check the value."});
+        out.issues.push_back(
+            {Severity::Warning,
+             {"hydro.peak_frequency_hz"},
+             "peak frequency " + num(in.peakFrequencyHz) +
+                 " Hz is outside the usual 2-50 Hz of hydro-bushings: check the value."});
     return out;
 }
 

@@ -8,10 +8,10 @@
 #include <string_view>
 
 #include "bushing/core/atomic_file.hpp"
-#include "text.hpp"
 #include "bushing/core/csv.hpp"
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
+#include "text.hpp"
 
 namespace bushing::core {
 
@@ -37,8 +37,9 @@ std::pair<std::string, std::string> nameAndUnit(const std::string& cell) {
     for (char& c : n)
         if (c == ' ' || c == '-') c = '_';
     // unit suffixes written into the name: time_s, force_kn, displacement_mm, ...
-    static const char* suffixes[] = {"_n_per_mm", "_kn_per_mm", "_n_per_m", "_s", "_ms", "_mm", "_m", "_um", "_n", "_kn",
-                                     "_hz", "_deg", "_rad"};
+    static const char* suffixes[] = {"_n_per_mm", "_kn_per_mm", "_n_per_m", "_s", "_ms",
+                                     "_mm",       "_m",         "_um",      "_n", "_kn",
+                                     "_hz",       "_deg",       "_rad"};
     if (unit.empty()) {
         for (const char* suf : suffixes) {
             const std::string sfx(suf);
@@ -121,8 +122,12 @@ bool parseCell(std::string_view cell, bool decimalComma, double& v) {
 }
 
 std::string_view trimView(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '"' || s.front() == '\r')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '"' || s.back() == '\r')) s.remove_suffix(1);
+    while (!s.empty() &&
+           (s.front() == ' ' || s.front() == '\t' || s.front() == '"' || s.front() == '\r'))
+        s.remove_prefix(1);
+    while (!s.empty() &&
+           (s.back() == ' ' || s.back() == '\t' || s.back() == '"' || s.back() == '\r'))
+        s.remove_suffix(1);
     return s;
 }
 
@@ -132,7 +137,8 @@ void splitView(std::string_view line, char delim, std::vector<std::string_view>&
     std::size_t start = 0;
     for (;;) {
         const std::size_t p = line.find(delim, start);
-        out.push_back(trimView(line.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start)));
+        out.push_back(trimView(
+            line.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start)));
         if (p == std::string_view::npos) break;
         start = p + 1;
     }
@@ -149,7 +155,8 @@ struct Window {
 };
 
 // Samples of [ta, tb] with interpolated end points.
-Window window(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& f, double ta, double tb) {
+Window window(const std::vector<double>& t, const std::vector<double>& x,
+              const std::vector<double>& f, double ta, double tb) {
     Window w;
     const std::size_t n = t.size();
     std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), ta) - t.begin());
@@ -179,11 +186,20 @@ double secant(const Window& w, const std::vector<double>& bounds) {
         double bestHi = -1e300, bestLo = 1e300, fh = 0, fl = 0;
         while (k < w.t.size() && w.t[k] < bounds[c]) ++k;
         for (; k < w.t.size() && w.t[k] <= bounds[c + 1]; ++k) {
-            if (w.x[k] > bestHi) { bestHi = w.x[k]; fh = w.f[k]; }
-            if (w.x[k] < bestLo) { bestLo = w.x[k]; fl = w.f[k]; }
+            if (w.x[k] > bestHi) {
+                bestHi = w.x[k];
+                fh = w.f[k];
+            }
+            if (w.x[k] < bestLo) {
+                bestLo = w.x[k];
+                fl = w.f[k];
+            }
         }
         if (bestHi < bestLo) continue;
-        fHi += fh; fLo += fl; xHi += bestHi; xLo += bestLo;
+        fHi += fh;
+        fLo += fl;
+        xHi += bestHi;
+        xLo += bestLo;
         ++n;
     }
     if (n == 0 || !(xHi > xLo)) return 0.0;
@@ -202,11 +218,14 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     const auto& t = m.timeS;
     const auto& x = m.displacementMm;
     const std::size_t n = t.size();
-    if (n < 8) throw InputError(src, 0, 0, m.name, "too few samples for a cycle (" + std::to_string(n) + ")");
+    if (n < 8)
+        throw InputError(src, 0, 0, m.name,
+                         "too few samples for a cycle (" + std::to_string(n) + ")");
     // level and amplitude from the second half (after any run-in)
     const auto [mn, mx] = std::minmax_element(x.begin() + static_cast<long>(n / 2), x.end());
     const double centre = 0.5 * (*mn + *mx), a0 = 0.5 * (*mx - *mn);
-    if (!(a0 > 0.0)) throw InputError(src, 0, 0, m.name, "displacement does not move: no cycle to analyse");
+    if (!(a0 > 0.0))
+        throw InputError(src, 0, 0, m.name, "displacement does not move: no cycle to analyse");
     // upward crossings of the centre with hysteresis (robust to noise)
     std::vector<double> up;
     bool armed = x[0] < centre - 0.25 * a0;
@@ -222,7 +241,9 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
         }
     }
     if (up.size() < 2)
-        throw InputError(src, 0, 0, m.name, "too few samples for a cycle: the record holds less than one complete cycle of displacement");
+        throw InputError(src, 0, 0, m.name,
+                         "too few samples for a cycle: the record holds less than one complete "
+                         "cycle of displacement");
     m.totalCycles = static_cast<int>(up.size()) - 1;
     // per-cycle amplitude and stiffness; the steady part is the trailing run within 3 %
     std::vector<double> amp, kmag, kph;
@@ -236,8 +257,8 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     const std::size_t nc = amp.size();
     std::size_t s = nc - 1;
     const double aRef = amp[nc - 1], kRef = kmag[nc - 1], pRef = kph[nc - 1];
-    while (s > 0 && std::abs(amp[s - 1] / aRef - 1.0) < 0.03 && std::abs(kmag[s - 1] / kRef - 1.0) < 0.03 &&
-           std::abs(kph[s - 1] - pRef) < 1.0)
+    while (s > 0 && std::abs(amp[s - 1] / aRef - 1.0) < 0.03 &&
+           std::abs(kmag[s - 1] / kRef - 1.0) < 0.03 && std::abs(kph[s - 1] - pRef) < 1.0)
         --s;
     m.skippedCycles = static_cast<int>(s);
     const int steady = static_cast<int>(nc - s);
@@ -246,8 +267,11 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     m.frequencyHz = steady / (m.steadyEndS - m.steadyBeginS);
     const Window w = window(t, x, m.forceN, m.steadyBeginS, m.steadyEndS);
     m.harmonic = analyseWindow(w, m.frequencyHz, steady);
-    m.steadyBegin = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), m.steadyBeginS) - t.begin());
-    m.steadyEnd = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), m.steadyEndS) - t.begin()) - 1;
+    m.steadyBegin =
+        static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), m.steadyBeginS) - t.begin());
+    m.steadyEnd =
+        static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), m.steadyEndS) - t.begin()) -
+        1;
     double xmin = 1e300, xmax = -1e300, sum = 0.0;
     m.peakForceN = 0.0;
     for (std::size_t k = 0; k < w.t.size(); ++k) {
@@ -260,7 +284,8 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     // sine: first harmonic = half peak-to-peak; triangle: 8/pi^2 of it
     const double ratio = m.harmonic.amplitudeMm / (0.5 * (xmax - xmin));
     m.shape = ratio < 0.9 ? LoopShape::Triangle : LoopShape::Sine;
-    m.amplitudeMm = m.shape == LoopShape::Sine ? m.harmonic.amplitudeMm : m.harmonic.amplitudeMm * kPi * kPi / 8.0;
+    m.amplitudeMm = m.shape == LoopShape::Sine ? m.harmonic.amplitudeMm
+                                               : m.harmonic.amplitudeMm * kPi * kPi / 8.0;
     std::vector<double> bounds(up.begin() + static_cast<long>(s), up.end());
     m.secantStiffnessNPerMm = secant(w, bounds);
     // Fourier reconstruction of one period: c_k = (1/Tw) int x e^{-i k th} dt, th = 2 pi f (t - ta)
@@ -278,7 +303,8 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     for (std::size_t j = 0; j + 1 < w.t.size(); ++j) {
         powers(w.t[j + 1], cur);
         const double hh = 0.5 * (w.t[j + 1] - w.t[j]);
-        for (std::size_t k = 0; k < coef.size(); ++k) coef[k] += hh * (w.x[j] * prev[k] + w.x[j + 1] * cur[k]);
+        for (std::size_t k = 0; k < coef.size(); ++k)
+            coef[k] += hh * (w.x[j] * prev[k] + w.x[j + 1] * cur[k]);
         std::swap(prev, cur);
     }
     const double tw = m.steadyEndS - m.steadyBeginS;
@@ -289,7 +315,8 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     for (int k = 0; k <= np; ++k) {
         const double th = 2.0 * kPi * k / np;
         double v = coef[0].real();
-        for (std::size_t q = 1; q < coef.size(); ++q) v += 2.0 * std::real(coef[q] * std::polar(1.0, static_cast<double>(q) * th));
+        for (std::size_t q = 1; q < coef.size(); ++q)
+            v += 2.0 * std::real(coef[q] * std::polar(1.0, static_cast<double>(q) * th));
         m.periodTimeS[static_cast<std::size_t>(k)] = k / (np * m.frequencyHz);
         m.periodDisplacementMm[static_cast<std::size_t>(k)] = v;
     }
@@ -300,11 +327,14 @@ ModelLoopResponse modelResponse(const Model& model, const MeasuredLoop& l) {
     ModelLoopResponse r;
     const std::vector<double> f = simulatePeriodic(model, l.periodTimeS, l.periodDisplacementMm);
     r.harmonic = analyseCycle(l.periodTimeS, l.periodDisplacementMm, f, l.frequencyHz);
-    const auto [mn, mx] = std::minmax_element(l.periodDisplacementMm.begin(), l.periodDisplacementMm.end());
+    const auto [mn, mx] =
+        std::minmax_element(l.periodDisplacementMm.begin(), l.periodDisplacementMm.end());
     const double dx = *mx - *mn;
-    r.secantStiffnessNPerMm = dx > 0.0 ? (f[static_cast<std::size_t>(mx - l.periodDisplacementMm.begin())] -
-                                          f[static_cast<std::size_t>(mn - l.periodDisplacementMm.begin())]) / dx
-                                       : 0.0;
+    r.secantStiffnessNPerMm =
+        dx > 0.0 ? (f[static_cast<std::size_t>(mx - l.periodDisplacementMm.begin())] -
+                    f[static_cast<std::size_t>(mn - l.periodDisplacementMm.begin())]) /
+                       dx
+                 : 0.0;
     // model force at each measured steady sample's phase
     const std::size_t np = l.periodTimeS.size() - 1;
     const double period = 1.0 / l.frequencyHz;
@@ -320,12 +350,16 @@ ModelLoopResponse modelResponse(const Model& model, const MeasuredLoop& l) {
         se += (fm - l.forceN[k]) * (fm - l.forceN[k]);
         ++cnt;
     }
-    r.rmsForceErrorPct = 100.0 * std::sqrt(se / static_cast<double>(std::max<std::size_t>(cnt, 1))) / std::max(l.peakForceN, 1e-300);
+    r.rmsForceErrorPct = 100.0 *
+                         std::sqrt(se / static_cast<double>(std::max<std::size_t>(cnt, 1))) /
+                         std::max(l.peakForceN, 1e-300);
     r.periodForceN = f;
     return r;
 }
 
-ModelLoopResponse modelResponse(const ModelParameters& p, const MeasuredLoop& l) { return modelResponse(Model(p), l); }
+ModelLoopResponse modelResponse(const ModelParameters& p, const MeasuredLoop& l) {
+    return modelResponse(Model(p), l);
+}
 
 CsvPreview previewMeasured(const std::string& textIn, std::size_t maxRows) {
     CsvPreview p;
@@ -342,8 +376,10 @@ CsvPreview previewMeasured(const std::string& textIn, std::size_t maxRows) {
         if (tl.empty() || tl[0] == '#') continue;
         if (!haveHeader) {
             const auto count = [&](char c) { return std::count(tl.begin(), tl.end(), c); };
-            p.delimiter = count(';') > 0 && count(';') >= count(',') && count(';') >= count('\t') ? ';'
-                          : count('\t') > count(',') ? '\t' : ',';
+            p.delimiter = count(';') > 0 && count(';') >= count(',') && count(';') >= count('\t')
+                              ? ';'
+                          : count('\t') > count(',') ? '\t'
+                                                     : ',';
             p.header = split(std::string(tl), p.delimiter);
             haveHeader = true;
             continue;
@@ -354,21 +390,28 @@ CsvPreview previewMeasured(const std::string& textIn, std::size_t maxRows) {
     return p;
 }
 
-MeasuredData importMeasured(const std::string& textIn, const std::string& src, const ImportOptions& o) {
-    if (textIn.size() > o.maxBytes) throw InputError(src, 0, 0, "", "file too large (" + std::to_string(textIn.size()) + " bytes)");
-    if (textIn.find('\0') != std::string::npos) throw InputError(src, 0, 0, "", "binary content (NUL bytes): not a CSV file");
+MeasuredData importMeasured(const std::string& textIn, const std::string& src,
+                            const ImportOptions& o) {
+    if (textIn.size() > o.maxBytes)
+        throw InputError(src, 0, 0, "",
+                         "file too large (" + std::to_string(textIn.size()) + " bytes)");
+    if (textIn.find('\0') != std::string::npos)
+        throw InputError(src, 0, 0, "", "binary content (NUL bytes): not a CSV file");
     std::size_t pos = textIn.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
     MeasuredData d;
     d.source = src;
     int lineNo = 0;
     std::vector<std::string> header;
     std::vector<int> colOfRole(8, -1);
-    const char* roles[] = {"time", "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle", "test"};
-    const std::string* explicitNames[] = {&o.mapping.time, &o.mapping.displacement, &o.mapping.force, &o.mapping.frequency,
-                                          &o.mapping.amplitude, &o.mapping.stiffness, &o.mapping.lossAngle, &o.mapping.test};
+    const char* roles[] = {"time",      "displacement", "force",      "frequency",
+                           "amplitude", "stiffness",    "loss_angle", "test"};
+    const std::string* explicitNames[] = {
+        &o.mapping.time,      &o.mapping.displacement, &o.mapping.force,     &o.mapping.frequency,
+        &o.mapping.amplitude, &o.mapping.stiffness,    &o.mapping.lossAngle, &o.mapping.test};
     static const std::string kNoUnit;
-    const std::string* unitOverrides[] = {&o.units.time,      &o.units.displacement, &o.units.force,     &o.units.frequency,
-                                          &o.units.amplitude, &o.units.stiffness,    &o.units.lossAngle, &kNoUnit};
+    const std::string* unitOverrides[] = {
+        &o.units.time,      &o.units.displacement, &o.units.force,     &o.units.frequency,
+        &o.units.amplitude, &o.units.stiffness,    &o.units.lossAngle, &kNoUnit};
     std::vector<double> scales;
     std::map<std::string, MeasuredLoop> groups;
     std::vector<std::string> groupOrder;
@@ -386,17 +429,23 @@ MeasuredData importMeasured(const std::string& textIn, const std::string& src, c
         if (tl.empty() || tl[0] == '#') continue;
         if (header.empty()) {
             const auto count = [&](char c) { return std::count(tl.begin(), tl.end(), c); };
-            d.delimiter = count(';') > 0 && count(';') >= count(',') && count(';') >= count('\t') ? ';'
-                          : count('\t') > count(',') ? '\t' : ',';
+            d.delimiter = count(';') > 0 && count(';') >= count(',') && count(';') >= count('\t')
+                              ? ';'
+                          : count('\t') > count(',') ? '\t'
+                                                     : ',';
             header = split(std::string(tl), d.delimiter);
             scales.assign(header.size(), 1.0);
             for (std::size_t c = 0; c < header.size(); ++c) {
                 const auto [name, unit] = nameAndUnit(header[c]);
                 DetectedColumn dc{header[c], "", unit, 1.0};
                 for (int r = 0; r < 8; ++r) {
-                    const bool byName = !explicitNames[r]->empty()
-                                            ? lower(trim(*explicitNames[r])) == lower(trim(header[c])) || lower(*explicitNames[r]) == name
-                                            : std::find(aliases().at(roles[r]).begin(), aliases().at(roles[r]).end(), name) != aliases().at(roles[r]).end();
+                    const bool byName =
+                        !explicitNames[r]->empty()
+                            ? lower(trim(*explicitNames[r])) == lower(trim(header[c])) ||
+                                  lower(*explicitNames[r]) == name
+                            : std::find(aliases().at(roles[r]).begin(),
+                                        aliases().at(roles[r]).end(),
+                                        name) != aliases().at(roles[r]).end();
                     if (byName && colOfRole[static_cast<std::size_t>(r)] < 0) {
                         colOfRole[static_cast<std::size_t>(r)] = static_cast<int>(c);
                         dc.role = roles[r];
@@ -405,7 +454,9 @@ MeasuredData importMeasured(const std::string& textIn, const std::string& src, c
                         dc.scale = unitScale(roles[r], dc.unit);
                         if (std::isnan(dc.scale))
                             throw InputError(src, lineNo, static_cast<int>(c) + 1, header[c],
-                                             "unknown unit '" + dc.unit + "' for " + std::string(roles[r]) + (overridden ? " (unit override)" : ""));
+                                             "unknown unit '" + dc.unit + "' for " +
+                                                 std::string(roles[r]) +
+                                                 (overridden ? " (unit override)" : ""));
                         scales[c] = dc.scale;
                         break;
                     }
@@ -414,11 +465,16 @@ MeasuredData importMeasured(const std::string& textIn, const std::string& src, c
             }
             for (int r = 0; r < 8; ++r)
                 if (!explicitNames[r]->empty() && colOfRole[static_cast<std::size_t>(r)] < 0)
-                    throw InputError(src, lineNo, 0, *explicitNames[r], std::string("the mapping names column '") + *explicitNames[r] + "' for " + roles[r] + ", but the header has no such column");
+                    throw InputError(src, lineNo, 0, *explicitNames[r],
+                                     std::string("the mapping names column '") + *explicitNames[r] +
+                                         "' for " + roles[r] +
+                                         ", but the header has no such column");
             const bool loops = colOfRole[0] >= 0 && colOfRole[1] >= 0 && colOfRole[2] >= 0;
             const bool table = colOfRole[3] >= 0 && colOfRole[5] >= 0 && colOfRole[6] >= 0;
             if (!loops && !table)
-                throw InputError(src, lineNo, 0, "", "header names neither a time series (time, displacement, force) nor a stiffness table (frequency, stiffness, loss angle)");
+                throw InputError(src, lineNo, 0, "",
+                                 "header names neither a time series (time, displacement, force) "
+                                 "nor a stiffness table (frequency, stiffness, loss angle)");
             d.kind = loops ? MeasuredData::Kind::Loops : MeasuredData::Kind::Table;
             // a semicolon file may use decimal commas
             d.decimalComma = d.delimiter == ';';
@@ -426,19 +482,26 @@ MeasuredData importMeasured(const std::string& textIn, const std::string& src, c
         }
         splitView(tl, d.delimiter, cells);
         if (cells.size() != header.size())
-            throw InputError(src, lineNo, 0, "", "ragged row: " + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
+            throw InputError(src, lineNo, 0, "",
+                             "ragged row: " + std::to_string(cells.size()) +
+                                 " cells, the header has " + std::to_string(header.size()));
         auto value = [&](int role) {
             const int c = colOfRole[static_cast<std::size_t>(role)];
             if (c < 0) return 0.0;
             double v = 0.0;
             const std::string_view cell = cells[static_cast<std::size_t>(c)];
             if (!parseCell(cell, d.decimalComma, v))
-                throw InputError(src, lineNo, c + 1, header[static_cast<std::size_t>(c)], "not a number: '" + std::string(cell) + "'");
-            if (!std::isfinite(v)) throw InputError(src, lineNo, c + 1, header[static_cast<std::size_t>(c)], "NaN or infinite value");
+                throw InputError(src, lineNo, c + 1, header[static_cast<std::size_t>(c)],
+                                 "not a number: '" + std::string(cell) + "'");
+            if (!std::isfinite(v))
+                throw InputError(src, lineNo, c + 1, header[static_cast<std::size_t>(c)],
+                                 "NaN or infinite value");
             return v * scales[static_cast<std::size_t>(c)];
         };
         if (d.kind == MeasuredData::Kind::Loops) {
-            const std::string_view id = colOfRole[7] >= 0 ? cells[static_cast<std::size_t>(colOfRole[7])] : std::string_view();
+            const std::string_view id = colOfRole[7] >= 0
+                                            ? cells[static_cast<std::size_t>(colOfRole[7])]
+                                            : std::string_view();
             if (!lastGroup || id != lastId) {
                 auto [it, fresh] = groups.try_emplace(std::string(id));
                 if (fresh) {
@@ -451,21 +514,36 @@ MeasuredData importMeasured(const std::string& textIn, const std::string& src, c
             MeasuredLoop& g = *lastGroup;
             const double tv = value(0), xv = value(1), fv = value(2);
             if (!g.timeS.empty() && !(tv > g.timeS.back()))
-                throw InputError(src, lineNo, colOfRole[0] + 1, header[static_cast<std::size_t>(colOfRole[0])],
-                                 "time does not increase (" + formatNumber(tv) + " after " + formatNumber(g.timeS.back()) + ")");
+                throw InputError(src, lineNo, colOfRole[0] + 1,
+                                 header[static_cast<std::size_t>(colOfRole[0])],
+                                 "time does not increase (" + formatNumber(tv) + " after " +
+                                     formatNumber(g.timeS.back()) + ")");
             g.timeS.push_back(tv);
             g.displacementMm.push_back(xv);
             g.forceN.push_back(fv);
         } else {
             StiffnessPoint p{value(3), value(4), value(5), value(6), lineNo};
-            if (!(p.frequencyHz > 0.0)) throw InputError(src, lineNo, colOfRole[3] + 1, header[static_cast<std::size_t>(colOfRole[3])], "frequency must be positive");
-            if (!(p.kDynNPerMm > 0.0)) throw InputError(src, lineNo, colOfRole[5] + 1, header[static_cast<std::size_t>(colOfRole[5])], "stiffness must be positive");
-            if (colOfRole[4] >= 0 && !(p.amplitudeMm > 0.0)) throw InputError(src, lineNo, colOfRole[4] + 1, header[static_cast<std::size_t>(colOfRole[4])], "amplitude must be positive");
-            if (!(p.lossAngleDeg > -90.0 && p.lossAngleDeg < 90.0)) throw InputError(src, lineNo, colOfRole[6] + 1, header[static_cast<std::size_t>(colOfRole[6])], "loss angle must lie between -90 and 90 degrees");
+            if (!(p.frequencyHz > 0.0))
+                throw InputError(src, lineNo, colOfRole[3] + 1,
+                                 header[static_cast<std::size_t>(colOfRole[3])],
+                                 "frequency must be positive");
+            if (!(p.kDynNPerMm > 0.0))
+                throw InputError(src, lineNo, colOfRole[5] + 1,
+                                 header[static_cast<std::size_t>(colOfRole[5])],
+                                 "stiffness must be positive");
+            if (colOfRole[4] >= 0 && !(p.amplitudeMm > 0.0))
+                throw InputError(src, lineNo, colOfRole[4] + 1,
+                                 header[static_cast<std::size_t>(colOfRole[4])],
+                                 "amplitude must be positive");
+            if (!(p.lossAngleDeg > -90.0 && p.lossAngleDeg < 90.0))
+                throw InputError(src, lineNo, colOfRole[6] + 1,
+                                 header[static_cast<std::size_t>(colOfRole[6])],
+                                 "loss angle must lie between -90 and 90 degrees");
             d.table.push_back(p);
         }
     }
-    if (header.empty()) throw InputError(src, 0, 0, "", "empty file: expected a header row and data rows");
+    if (header.empty())
+        throw InputError(src, 0, 0, "", "empty file: expected a header row and data rows");
     if (d.kind == MeasuredData::Kind::Table) {
         if (d.table.empty()) throw InputError(src, 0, 0, "", "no data rows after the header");
         return d;
@@ -483,7 +561,8 @@ MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o)
     return importMeasured(readTextFile(path, o.maxBytes), path, o);
 }
 
-DeviationTable compareWithMeasured(const RubberDesign& design, const std::vector<MeasuredData>& data) {
+DeviationTable compareWithMeasured(const DirectionDesign& design,
+                                   const std::vector<MeasuredData>& data) {
     const CalibrationResult c = calibrate(design);
     if (!c.ok()) throw InputError("", 0, 0, "", "the design has errors and cannot be compared");
     return compareWithMeasured(c.parameters, design.calibration.amplitudeMm, data);
@@ -530,14 +609,17 @@ DeviationTable compareWithMeasured(const ModelParameters& calibrated, double def
         r.kDynDeviationPct = 100.0 * (r.modelKDyn - r.measuredKDyn) / r.measuredKDyn;
         r.lossDifferenceDeg = r.modelLossDeg - r.measuredLossDeg;
         if (r.timeSeries && r.measuredEnergyNmm != 0.0)
-            r.energyDeviationPct = 100.0 * (r.modelEnergyNmm - r.measuredEnergyNmm) / std::abs(r.measuredEnergyNmm);
+            r.energyDeviationPct =
+                100.0 * (r.modelEnergyNmm - r.measuredEnergyNmm) / std::abs(r.measuredEnergyNmm);
     }
     // per-amplitude averages (amplitudes within 3 % are one group)
     std::vector<const DeviationRow*> sorted;
     for (const auto& r : t.rows) sorted.push_back(&r);
-    std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->amplitudeMm < b->amplitudeMm; });
+    std::sort(sorted.begin(), sorted.end(),
+              [](auto* a, auto* b) { return a->amplitudeMm < b->amplitudeMm; });
     for (const DeviationRow* r : sorted) {
-        if (t.byAmplitude.empty() || r->amplitudeMm > t.byAmplitude.back().amplitudeMm * 1.03) t.byAmplitude.push_back({r->amplitudeMm, 0, 0.0, 0.0});
+        if (t.byAmplitude.empty() || r->amplitudeMm > t.byAmplitude.back().amplitudeMm * 1.03)
+            t.byAmplitude.push_back({r->amplitudeMm, 0, 0.0, 0.0});
         AmplitudeAverage& a = t.byAmplitude.back();
         a.meanAbsKDynDeviationPct += std::abs(r->kDynDeviationPct);
         a.meanAbsLossDifferenceDeg += std::abs(r->lossDifferenceDeg);
@@ -553,27 +635,36 @@ DeviationTable compareWithMeasured(const ModelParameters& calibrated, double def
 std::string formatDeviationTable(const DeviationTable& t) {
     std::string s;
     char buf[400];
-    std::snprintf(buf, sizeof buf, "%-34s %6s %8s %8s | %9s %9s %7s | %6s %6s %6s | %7s %7s\n", "test", "shape", "x0[mm]", "f[Hz]",
-                  "Kmeas", "Kmodel", "dK[%]", "dmeas", "dmodel", "dd[deg]", "dW[%]", "rms[%]");
+    std::snprintf(buf, sizeof buf, "%-34s %6s %8s %8s | %9s %9s %7s | %6s %6s %6s | %7s %7s\n",
+                  "test", "shape", "x0[mm]", "f[Hz]", "Kmeas", "Kmodel", "dK[%]", "dmeas", "dmodel",
+                  "dd[deg]", "dW[%]", "rms[%]");
     s += buf;
     for (const auto& r : t.rows) {
         std::string name = r.test.size() > 34 ? "..." + r.test.substr(r.test.size() - 31) : r.test;
-        std::snprintf(buf, sizeof buf, "%-34s %6s %8.4g %8.4g | %9.2f %9.2f %+7.2f | %6.2f %6.2f %+6.2f | ", name.c_str(),
-                      !r.timeSeries ? "table" : r.shape == LoopShape::Sine ? "sine" : "tri", r.amplitudeMm, r.frequencyHz,
-                      r.measuredKDyn, r.modelKDyn, r.kDynDeviationPct, r.measuredLossDeg, r.modelLossDeg, r.lossDifferenceDeg);
+        std::snprintf(buf, sizeof buf,
+                      "%-34s %6s %8.4g %8.4g | %9.2f %9.2f %+7.2f | %6.2f %6.2f %+6.2f | ",
+                      name.c_str(),
+                      !r.timeSeries                ? "table"
+                      : r.shape == LoopShape::Sine ? "sine"
+                                                   : "tri",
+                      r.amplitudeMm, r.frequencyHz, r.measuredKDyn, r.modelKDyn, r.kDynDeviationPct,
+                      r.measuredLossDeg, r.modelLossDeg, r.lossDifferenceDeg);
         s += buf;
         if (r.timeSeries) {
-            std::snprintf(buf, sizeof buf, "%+7.2f %7.2f\n", r.energyDeviationPct, r.rmsForceErrorPct);
+            std::snprintf(buf, sizeof buf, "%+7.2f %7.2f\n", r.energyDeviationPct,
+                          r.rmsForceErrorPct);
         } else {
             std::snprintf(buf, sizeof buf, "%7s %7s\n", "-", "-");
         }
         s += buf;
     }
     s += "\naverage per amplitude (thesis Table 6.1 style):\n";
-    std::snprintf(buf, sizeof buf, "%10s %6s %14s %16s\n", "x0 [mm]", "tests", "mean |dK| [%]", "mean |dd| [deg]");
+    std::snprintf(buf, sizeof buf, "%10s %6s %14s %16s\n", "x0 [mm]", "tests", "mean |dK| [%]",
+                  "mean |dd| [deg]");
     s += buf;
     for (const auto& a : t.byAmplitude) {
-        std::snprintf(buf, sizeof buf, "%10.4g %6d %14.2f %16.3f\n", a.amplitudeMm, a.count, a.meanAbsKDynDeviationPct, a.meanAbsLossDifferenceDeg);
+        std::snprintf(buf, sizeof buf, "%10.4g %6d %14.2f %16.3f\n", a.amplitudeMm, a.count,
+                      a.meanAbsKDynDeviationPct, a.meanAbsLossDifferenceDeg);
         s += buf;
     }
     return s;

@@ -18,12 +18,13 @@ ModelState Model::initialState(double t0S) const {
 
 void Model::computeDecays(double hS, double* decays) const {
     const auto& br = p_.viscous.branches;
-    for (std::size_t i = 0; i < br.size(); ++i) decays[i] = std::exp(-hS * br[i].kNPerMm / br[i].cNsPerMm);
+    for (std::size_t i = 0; i < br.size(); ++i)
+        decays[i] = std::exp(-hS * br[i].kNPerMm / br[i].cNsPerMm);
 }
 
-double Model::stepInPlace(BergState& friction, double* branchForceN, double* hydroState, double hS, double xPrevMm,
-                          double xMm, double velocityMmPerS, const double* decays, const HydroStep* hydro,
-                          double* dFdx) const {
+double Model::stepInPlace(BergState& friction, double* branchForceN, double* hydroState, double hS,
+                          double xPrevMm, double xMm, double velocityMmPerS, const double* decays,
+                          const HydroStep* hydro, double* dFdx) const {
     const double dx = xMm - xPrevMm;
     double fv = 0.0, kv = 0.0;
     const auto& br = p_.viscous.branches;
@@ -48,8 +49,10 @@ double Model::stepInPlace(BergState& friction, double* branchForceN, double* hyd
         const double kb = p_.hydro.kBulgeNPerMm;
         if (hS > 0.0 && hydro) {
             const double v = dx / hS, y = hydroState[0], yd = hydroState[1];
-            hydroState[0] = hydro->phi[0] * y + hydro->phi[1] * yd + hydro->g0[0] * xPrevMm + hydro->g1[0] * v;
-            hydroState[1] = hydro->phi[2] * y + hydro->phi[3] * yd + hydro->g0[1] * xPrevMm + hydro->g1[1] * v;
+            hydroState[0] =
+                hydro->phi[0] * y + hydro->phi[1] * yd + hydro->g0[0] * xPrevMm + hydro->g1[0] * v;
+            hydroState[1] =
+                hydro->phi[2] * y + hydro->phi[3] * yd + hydro->g0[1] * xPrevMm + hydro->g1[1] * v;
             kv += kb * (1.0 - hydro->g1[0] / hS);
         } else {
             kv += kb;  // the column does not move in an instant
@@ -60,7 +63,8 @@ double Model::stepInPlace(BergState& friction, double* branchForceN, double* hyd
         // hydroState[2..4]: frequency estimate, previous velocity, the branch force
         double& w = hydroState[2];
         if (!(w > 0.0)) w = hzToRadPerS(p_.vfInitialFrequencyHz);
-        w = estimateFrequencyRadPerS(xPrevMm, hydroState[3], xMm, velocityMmPerS, w, hzToRadPerS(p_.realization.fLowHz),
+        w = estimateFrequencyRadPerS(xPrevMm, hydroState[3], xMm, velocityMmPerS, w,
+                                     hzToRadPerS(p_.realization.fLowHz),
                                      hzToRadPerS(p_.realization.fHighHz));
         const MaxwellBranch b = maxwellMatchingLaw(p_.viscousLaw, w);
         double& fb = hydroState[4];
@@ -79,7 +83,9 @@ double Model::stepInPlace(BergState& friction, double* branchForceN, double* hyd
         fv += fb;
     }
     const double ff = bergStep(p_.friction, friction, xMm);
-    if (dFdx) *dFdx = elastic_.tangentNPerMm(xMm) + bergTangentNPerMm(p_.friction, friction.xsMm, friction.ffsN, xMm) + kv;
+    if (dFdx)
+        *dFdx = elastic_.tangentNPerMm(xMm) +
+                bergTangentNPerMm(p_.friction, friction.xsMm, friction.ffsN, xMm) + kv;
     return elastic_.forceN(xMm) + ff + fv + fh + p_.viscous.cvNsPerMm * velocityMmPerS;
 }
 
@@ -95,7 +101,8 @@ double Model::step(ModelState& s, double tS, double xMm, double velocityMmPerS) 
     if (h > 0.0) computeDecays(h, d);
     HydroStep hs{};
     if (h > 0.0 && hasHydro()) hs = hydroStep(h);
-    const double f = stepInPlace(s.friction, s.branchForceN.data(), s.extra, h, s.xMm, xMm, velocityMmPerS, d, &hs, nullptr);
+    const double f = stepInPlace(s.friction, s.branchForceN.data(), s.extra, h, s.xMm, xMm,
+                                 velocityMmPerS, d, &hs, nullptr);
     s.timeS = tS > s.timeS ? tS : s.timeS;
     s.xMm = xMm;
     return f;
@@ -106,7 +113,8 @@ std::complex<double> Model::rateIndependentStiffnessNPerMm(double amplitudeMm) c
            bergFirstHarmonicNPerMm(p_.friction, amplitudeMm);
 }
 
-double estimateFrequencyRadPerS(double x1, double v1, double x2, double v2, double previous, double wMin, double wMax) {
+double estimateFrequencyRadPerS(double x1, double v1, double x2, double v2, double previous,
+                                double wMin, double wMax) {
     const double dx2 = x1 * x1 - x2 * x2;
     const double scale = std::max(x1 * x1, x2 * x2);
     if (!(std::abs(dx2) > 1e-3 * scale) || !(scale > 0.0)) return previous;
@@ -126,14 +134,16 @@ MaxwellBranch maxwellMatchingLaw(const FractionalLaw& law, double w) {
 }
 
 std::complex<double> Model::viscousStiffnessNPerMm(double omegaRadPerS) const {
-    std::complex<double> k = (p_.variableFrequency ? fractionalLawNPerMm(p_.viscousLaw, omegaRadPerS)
-                                                   : core::viscousStiffnessNPerMm(p_.viscous, omegaRadPerS)) +
-                             hydroBranchStiffnessNPerMm(p_.hydro, omegaRadPerS);
+    std::complex<double> k =
+        (p_.variableFrequency ? fractionalLawNPerMm(p_.viscousLaw, omegaRadPerS)
+                              : core::viscousStiffnessNPerMm(p_.viscous, omegaRadPerS)) +
+        hydroBranchStiffnessNPerMm(p_.hydro, omegaRadPerS);
     if (p_.springPot.bNPerMm > 0.0) k += springPotStiffnessNPerMm(p_.springPot, omegaRadPerS);
     return k;
 }
 
-std::complex<double> Model::equivalentStiffnessNPerMm(double omegaRadPerS, double amplitudeMm) const {
+std::complex<double> Model::equivalentStiffnessNPerMm(double omegaRadPerS,
+                                                      double amplitudeMm) const {
     return rateIndependentStiffnessNPerMm(amplitudeMm) + viscousStiffnessNPerMm(omegaRadPerS);
 }
 

@@ -20,7 +20,8 @@ NnlsResult solveNnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, int max
         for (Eigen::Index j = 0; j < n; ++j)
             if (passive[static_cast<std::size_t>(j)]) idx.push_back(j);
         Eigen::MatrixXd sub(a.rows(), static_cast<Eigen::Index>(idx.size()));
-        for (std::size_t k = 0; k < idx.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = a.col(idx[k]);
+        for (std::size_t k = 0; k < idx.size(); ++k)
+            sub.col(static_cast<Eigen::Index>(k)) = a.col(idx[k]);
         const Eigen::VectorXd zs = sub.colPivHouseholderQr().solve(y);
         z = Eigen::VectorXd::Zero(n);
         for (std::size_t k = 0; k < idx.size(); ++k) z(idx[k]) = zs(static_cast<Eigen::Index>(k));
@@ -65,7 +66,8 @@ NnlsResult solveNnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, int max
                 }
             }
         }
-        for (Eigen::Index j = 0; j < n; ++j) res.w(j) = passive[static_cast<std::size_t>(j)] ? std::max(z(j), 0.0) : 0.0;
+        for (Eigen::Index j = 0; j < n; ++j)
+            res.w(j) = passive[static_cast<std::size_t>(j)] ? std::max(z(j), 0.0) : 0.0;
     }
     res.iterations = iter;
     res.residualNorm = (a * res.w - y).norm();

@@ -14,7 +14,8 @@ namespace {
 // The branches a periodic response at frequency f sees: the network, or for the
 // variable-frequency model the one branch matched to the law at f (its estimate of a
 // steady periodic excitation is f itself). A matched pure damper comes back as cv.
-std::vector<MaxwellBranch> periodicBranches(const ModelParameters& p, double frequencyHz, double& cv) {
+std::vector<MaxwellBranch> periodicBranches(const ModelParameters& p, double frequencyHz,
+                                            double& cv) {
     cv = p.viscous.cvNsPerMm;
     if (!p.variableFrequency) return p.viscous.branches;
     const MaxwellBranch b = maxwellMatchingLaw(p.viscousLaw, hzToRadPerS(frequencyHz));
@@ -25,7 +26,8 @@ std::vector<MaxwellBranch> periodicBranches(const ModelParameters& p, double fre
 
 // Fluid column of a hydro-bushing at the periodic solution of its exact update:
 // z_N = P z_0 + S with P the product of the step matrices, so z_0 = (I - P)^{-1} S.
-void addHydroPeriodic(const Model& model, const std::vector<double>& t, const std::vector<double>& x, std::vector<double>& f) {
+void addHydroPeriodic(const Model& model, const std::vector<double>& t,
+                      const std::vector<double>& x, std::vector<double>& f) {
     if (!model.hasHydro()) return;
     const double kb = model.parameters().hydro.kBulgeNPerMm;
     const std::size_t n = t.size();
@@ -56,7 +58,10 @@ void addHydroPeriodic(const Model& model, const std::vector<double>& t, const st
     double ay, av, by, bv;
     run(1.0, 0.0, false, ay, av);
     run(0.0, 1.0, false, by, bv);
-    p00 = ay - sy; p10 = av - sv; p01 = by - sy; p11 = bv - sv;
+    p00 = ay - sy;
+    p10 = av - sv;
+    p01 = by - sy;
+    p11 = bv - sv;
     const double a = 1.0 - p00, b = -p01, c = -p10, d = 1.0 - p11, det = a * d - b * c;
     const double y0 = (d * sy - b * sv) / det, v0 = (-c * sy + a * sv) / det;
     double yN, vN;
@@ -76,8 +81,8 @@ double uniformStepS(const std::vector<double>& t) {
 // memory): each harmonic q of the period's m uniform samples is multiplied by the
 // operator's transfer b h^-alpha (1 - e^{-i 2 pi q / m})^alpha, the same transfer the
 // steady loop uses at its fundamental. Needs uniform steps, as the GL sum does.
-void addSpringPotPeriodic(const SpringPotParameters& sp, const std::vector<double>& t, const std::vector<double>& x,
-                          std::vector<double>& f) {
+void addSpringPotPeriodic(const SpringPotParameters& sp, const std::vector<double>& t,
+                          const std::vector<double>& x, std::vector<double>& f) {
     if (!(sp.bNPerMm > 0.0)) return;
     const std::size_t m = t.size() - 1;
     const double h = uniformStepS(t);
@@ -142,7 +147,8 @@ LoopResult simulateSteadyLoop(const Model& model, double amplitudeMm, double fre
         const double decay = std::exp(-h / tau);
         const double gain = -std::expm1(-h / tau) * b.cNsPerMm / h;  // times dx
         double y = 0.0;
-        for (int k = 1; k <= n; ++k) y = y * decay + gain * (r.displacementMm[k] - r.displacementMm[k - 1]);
+        for (int k = 1; k <= n; ++k)
+            y = y * decay + gain * (r.displacementMm[k] - r.displacementMm[k - 1]);
         y = y / -std::expm1(-period / tau);  // F_0 = S / (1 - e^{-T/tau})
         r.forceN[0] += y;
         for (int k = 1; k <= n; ++k) {
@@ -154,9 +160,8 @@ LoopResult simulateSteadyLoop(const Model& model, double amplitudeMm, double fre
     // spring-pot: steady state of the Grunwald-Letnikov operator, transfer
     // b h^-alpha (1 - e^{-i w h})^alpha
     if (p.springPot.bNPerMm > 0.0) {
-        const std::complex<double> hgl =
-            p.springPot.bNPerMm * std::pow(h, -p.springPot.alpha) *
-            std::pow(1.0 - std::polar(1.0, -w * h), p.springPot.alpha);
+        const std::complex<double> hgl = p.springPot.bNPerMm * std::pow(h, -p.springPot.alpha) *
+                                         std::pow(1.0 - std::polar(1.0, -w * h), p.springPot.alpha);
         for (int k = 0; k <= n; ++k)
             r.forceN[k] += std::imag(hgl * x0 * std::polar(1.0, 2.0 * kPi * k / n));
     }

@@ -11,18 +11,19 @@
 namespace bushing::core {
 
 namespace {
-Model calibratedModel(const RubberDesign& d) {
+Model calibratedModel(const DirectionDesign& d) {
     const CalibrationResult c = calibrate(d);
     if (!c.ok()) throw std::invalid_argument("synthetic data needs a valid design");
     return Model(c.parameters);
 }
 }  // namespace
 
-std::string synthesizeLoopCsv(const RubberDesign& d, const SyntheticLoopSpec& s) {
+std::string synthesizeLoopCsv(const DirectionDesign& d, const SyntheticLoopSpec& s) {
     const Model m = calibratedModel(d);
     std::mt19937 g(s.seed);
     std::normal_distribution<double> n01(0.0, 1.0);
-    std::string out = "# SYNTHETIC test data: Bushing Designer model plus Gaussian noise, not a measurement\n";
+    std::string out =
+        "# SYNTHETIC test data: Bushing Designer model plus Gaussian noise, not a measurement\n";
     out += "test,time_s,displacement_mm,force_n\n";
     int id = 1;
     for (double f : s.frequenciesHz) {
@@ -40,7 +41,8 @@ std::string synthesizeLoopCsv(const RubberDesign& d, const SyntheticLoopSpec& s)
             for (double v : force) peak = std::max(peak, std::abs(v));
             const std::string test = "x0=" + formatNumber(a) + "mm_f=" + formatNumber(f) + "Hz";
             for (std::size_t k = 0; k < t.size(); ++k)
-                out += test + "," + formatNumber(t[k]) + "," + formatNumber(x[k] + s.noise * a * n01(g)) + "," +
+                out += test + "," + formatNumber(t[k]) + "," +
+                       formatNumber(x[k] + s.noise * a * n01(g)) + "," +
                        formatNumber(force[k] + s.noise * peak * n01(g)) + "\n";
             ++id;
         }
@@ -48,12 +50,13 @@ std::string synthesizeLoopCsv(const RubberDesign& d, const SyntheticLoopSpec& s)
     return out;
 }
 
-std::string synthesizeTriangleCsv(const RubberDesign& d, double amplitudeMm, double speedMmPerMin, int cycles,
-                                  double sampleHz, double noise, unsigned seed) {
+std::string synthesizeTriangleCsv(const DirectionDesign& d, double amplitudeMm,
+                                  double speedMmPerMin, int cycles, double sampleHz, double noise,
+                                  unsigned seed) {
     const Model m = calibratedModel(d);
     std::mt19937 g(seed);
     std::normal_distribution<double> n01(0.0, 1.0);
-    const double v = speedMmPerMin / 60.0;                // mm/s
+    const double v = speedMmPerMin / 60.0;  // mm/s
     const double period = 4.0 * amplitudeMm / v;
     const double total = period * (cycles + 0.25);
     const int n = static_cast<int>(std::ceil(total * sampleHz));
@@ -69,10 +72,13 @@ std::string synthesizeTriangleCsv(const RubberDesign& d, double amplitudeMm, dou
     const std::vector<double> force = simulateHistory(m, t, x);
     double peak = 0.0;
     for (double f : force) peak = std::max(peak, std::abs(f));
-    std::string out = "# SYNTHETIC constant-speed static test: Bushing Designer model plus noise, not a measurement\n";
+    std::string out =
+        "# SYNTHETIC constant-speed static test: Bushing Designer model plus noise, not a "
+        "measurement\n";
     out += "time [s];displacement [mm];force [kN]\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
-        std::string row = formatNumber(t[k]) + ";" + formatNumber(x[k] + noise * amplitudeMm * n01(g)) + ";" +
+        std::string row = formatNumber(t[k]) + ";" +
+                          formatNumber(x[k] + noise * amplitudeMm * n01(g)) + ";" +
                           formatNumber((force[k] + noise * peak * n01(g)) / 1000.0) + "\n";
         for (char& c : row)
             if (c == '.') c = ',';  // decimal comma, as some rigs write
@@ -81,17 +87,21 @@ std::string synthesizeTriangleCsv(const RubberDesign& d, double amplitudeMm, dou
     return out;
 }
 
-std::string synthesizeStiffnessTableCsv(const RubberDesign& d, const std::vector<double>& amplitudesMm,
-                                        const std::vector<double>& frequenciesHz, double noise, unsigned seed) {
+std::string synthesizeStiffnessTableCsv(const DirectionDesign& d,
+                                        const std::vector<double>& amplitudesMm,
+                                        const std::vector<double>& frequenciesHz, double noise,
+                                        unsigned seed) {
     const Model m = calibratedModel(d);
     std::mt19937 g(seed);
     std::normal_distribution<double> n01(0.0, 1.0);
-    std::string out = "# SYNTHETIC stiffness table: Bushing Designer model plus noise, not a measurement\n";
+    std::string out =
+        "# SYNTHETIC stiffness table: Bushing Designer model plus noise, not a measurement\n";
     out += "frequency_hz,amplitude_mm,k_dyn_n_per_mm,loss_angle_deg\n";
     for (double a : amplitudesMm)
         for (double f : frequenciesHz) {
             const auto k = m.equivalentStiffnessNPerMm(hzToRadPerS(f), a);
-            out += formatNumber(f) + "," + formatNumber(a) + "," + formatNumber(std::abs(k) * (1.0 + noise * n01(g))) + "," +
+            out += formatNumber(f) + "," + formatNumber(a) + "," +
+                   formatNumber(std::abs(k) * (1.0 + noise * n01(g))) + "," +
                    formatNumber(lossAngleDeg(k) + noise * 10.0 * n01(g)) + "\n";
         }
     return out;

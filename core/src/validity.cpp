@@ -6,7 +6,9 @@
 
 namespace bushing::core {
 
-std::vector<Issue> validate(const RubberDesign& d) { return calibrate(d).issues; }
+std::vector<Issue> validate(const DirectionDesign& d) {
+    return calibrate(d).issues;
+}
 
 double qsPhaseMaxPhaseQsDeg(double kQs, double ke) {
     const double s = 4.0 * (kQs - ke) / (kPi * kQs);

@@ -104,7 +104,8 @@ ViscousNetwork realizeFractionalLaw(const FractionalLaw& law, const RealizationS
         for (std::size_t k = 0; k < active.size(); ++k)
             if (wts(active[k]) + dw(static_cast<Eigen::Index>(k)) < 0.0) nonNegative = false;
         if (nonNegative)
-            for (std::size_t k = 0; k < active.size(); ++k) wts(active[k]) += dw(static_cast<Eigen::Index>(k));
+            for (std::size_t k = 0; k < active.size(); ++k)
+                wts(active[k]) += dw(static_cast<Eigen::Index>(k));
     }
 
     ViscousNetwork net;

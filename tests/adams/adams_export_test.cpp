@@ -33,7 +33,10 @@ std::string golden(const std::string& name, const std::string& actual) {
     auto tokens = [](const std::string& s) {
         std::vector<std::string> out;
         std::string cur;
-        auto isNum = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == 'E' || c == 'e'; };
+        auto isNum = [](char c) {
+            return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' ||
+                   c == '+' || c == 'E' || c == 'e';
+        };
         for (char c : s) {
             if (!cur.empty() && isNum(c) != isNum(cur.back())) {
                 out.push_back(cur);
@@ -45,14 +48,16 @@ std::string golden(const std::string& name, const std::string& actual) {
         return out;
     };
     const auto a = tokens(actual), e = tokens(expected);
-    if (a.size() != e.size()) return ::testing::AssertionFailure() << "token counts differ:\n" << actual;
+    if (a.size() != e.size())
+        return ::testing::AssertionFailure() << "token counts differ:\n" << actual;
     for (std::size_t i = 0; i < a.size(); ++i) {
         if (a[i] == e[i]) continue;
         char* endA = nullptr;
         char* endE = nullptr;
         const double x = std::strtod(a[i].c_str(), &endA), y = std::strtod(e[i].c_str(), &endE);
         if (*endA || *endE || std::abs(x - y) > 1e-9 * std::max(std::abs(x), std::abs(y)))
-            return ::testing::AssertionFailure() << "token " << i << ": '" << a[i] << "' vs golden '" << e[i] << "'";
+            return ::testing::AssertionFailure()
+                   << "token " << i << ": '" << a[i] << "' vs golden '" << e[i] << "'";
     }
     return ::testing::AssertionSuccess();
 }
@@ -67,12 +72,12 @@ Design xOnly() {
 
 Design threeDirections() {
     Design d = xOnly();
-    RubberDesign y = d.directions.at("x");
+    DirectionDesign y = d.directions.at("x");
     y.calibration.kQsNPerMm = 1.0 / 3.0 * 2700.0 + 1e-9;  // digits that need the full 17
     y.calibration.kDynNPerMm = 1234.5678901234567;
     y.calibration.phaseDynDeg = 10.123456789012345;
     y.routine = Routine::QsPhase;
-    RubberDesign z = d.directions.at("x");
+    DirectionDesign z = d.directions.at("x");
     z.elastic.kNPerMm = 300.0;
     z.elastic.kmaxNPerMm = 2500.0;
     z.calibration.kQsNPerMm = 450.0;
@@ -115,26 +120,31 @@ TEST(AdamsField, ReaderRecoversTheParListExactlyAndRespectsTheLimits) {
             EXPECT_EQ(st.arguments.at("J"), "2");
             EXPECT_EQ(st.arguments.at("ROUTINE"), "bushing_fiesub::Fiesub");
             EXPECT_LE(st.userConstants.size(), 30u);
-            const RubberDesign& r = d.directions.at(kDirectionNames[dir]);
-            const std::vector<double> expected = encodeParList(calibrate(r).parameters, r.routine, dir, u);
+            const DirectionDesign& r = d.directions.at(kDirectionNames[dir]);
+            const std::vector<double> expected =
+                encodeParList(calibrate(r).parameters, r.routine, dir, u);
             ASSERT_EQ(st.userConstants.size(), expected.size());
-            for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(st.userConstants[i], expected[i]) << "constant " << i + 1;
+            for (std::size_t i = 0; i < expected.size(); ++i)
+                EXPECT_EQ(st.userConstants[i], expected[i]) << "constant " << i + 1;
             ++dir;
         }
     }
 }
 
 TEST(AdamsField, ParListRoundTripsThroughDecodeWithUnitConversion) {
-    const RubberDesign r = defaultDesign().directions.at("x");
+    const DirectionDesign r = defaultDesign().directions.at("x");
     const ModelParameters p = calibrate(r).parameters;
-    const auto mm = decodeParList(encodeParList(p, r.routine, 0, UnitSystem::MmNS).data(), kParListLength);
+    const auto mm =
+        decodeParList(encodeParList(p, r.routine, 0, UnitSystem::MmNS).data(), kParListLength);
     EXPECT_EQ(mm.parameters.friction.ffmaxN, p.friction.ffmaxN);
     EXPECT_EQ(mm.parameters.viscous.branches.size(), p.viscous.branches.size());
     for (std::size_t i = 0; i < p.viscous.branches.size(); ++i) {
-        EXPECT_EQ(mm.parameters.viscous.branches[i].kNPerMm, p.viscous.branches[i].kNPerMm);  // bit for bit
+        EXPECT_EQ(mm.parameters.viscous.branches[i].kNPerMm,
+                  p.viscous.branches[i].kNPerMm);  // bit for bit
         EXPECT_EQ(mm.parameters.viscous.branches[i].cNsPerMm, p.viscous.branches[i].cNsPerMm);
     }
-    const auto si = decodeParList(encodeParList(p, r.routine, 0, UnitSystem::MNS).data(), kParListLength);
+    const auto si =
+        decodeParList(encodeParList(p, r.routine, 0, UnitSystem::MNS).data(), kParListLength);
     EXPECT_DOUBLE_EQ(si.parameters.elastic.kNPerMm, p.elastic.kNPerMm * 1000.0);
     EXPECT_DOUBLE_EQ(si.parameters.elastic.c2NPerMm3, p.elastic.c2NPerMm3 * 1e9);
     EXPECT_DOUBLE_EQ(si.parameters.friction.x2Mm, p.friction.x2Mm / 1000.0);
@@ -157,8 +167,9 @@ TEST(AdamsField, ExportRefusesADesignWithErrors) {
 }
 
 TEST(AdamsField, DecodeRejectsBadParLists) {
-    const RubberDesign r = defaultDesign().directions.at("x");
-    std::vector<double> par = encodeParList(calibrate(r).parameters, r.routine, 0, UnitSystem::MmNS);
+    const DirectionDesign r = defaultDesign().directions.at("x");
+    std::vector<double> par =
+        encodeParList(calibrate(r).parameters, r.routine, 0, UnitSystem::MmNS);
     EXPECT_THROW(decodeParList(par.data(), 19), InputError);
     auto bad = par;
     bad[0] = 2.0;
@@ -179,7 +190,9 @@ struct BadAdm {
     std::string text;
     const char* mustContain;
 };
-void PrintTo(const BadAdm& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const BadAdm& b, std::ostream* os) {
+    *os << b.name;
+}
 class AdmReaderErrors : public ::testing::TestWithParam<BadAdm> {};
 
 TEST_P(AdmReaderErrors, NameTheLine) {
@@ -187,7 +200,8 @@ TEST_P(AdmReaderErrors, NameTheLine) {
         parseAdm(GetParam().text, "f.adm");
         FAIL() << "accepted";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(GetParam().mustContain), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(GetParam().mustContain), std::string::npos)
+            << e.what();
     }
 }
 
@@ -195,11 +209,14 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, AdmReaderErrors,
     ::testing::Values(
         BadAdm{"too_long", "FIELD/1\n, I = 1" + std::string(80, ' ') + "\n", "f.adm:2:81"},
-        BadAdm{"thirty_one", [] {
+        BadAdm{"thirty_one",
+               [] {
                    std::string s = "FIELD/1\n, FUNCTION = USER(1";
-                   for (int i = 2; i <= 31; ++i) s += (i % 10 == 0 ? "\n, " : ", ") + std::to_string(i);
+                   for (int i = 2; i <= 31; ++i)
+                       s += (i % 10 == 0 ? "\n, " : ", ") + std::to_string(i);
                    return s + ")\n";
-               }(), "more than 30"},
+               }(),
+               "more than 30"},
         BadAdm{"no_backslash", "FIELD/1\n, FUNCTION = USER(1, 2)\n, ROUTINE = a::b\n", "backslash"},
         BadAdm{"bad_number", "FIELD/1\n, FUNCTION = USER(1, x2)\n", "not a number"},
         BadAdm{"bad_id", "FIELD/one\n, I = 1\n", "f.adm:1"},
@@ -215,7 +232,7 @@ TEST(AdamsBus, GoldenTextOfTheDefaultDesign) {
 
 TEST(AdamsBus, CurvesAndDampingFollowTheModel) {
     Design d = xOnly();
-    RubberDesign rx = d.directions.at("x");  // rotational direction in deg and N*mm
+    DirectionDesign rx = d.directions.at("x");  // rotational direction in deg and N*mm
     rx.elastic.kNPerMm = 2.0e4;
     rx.elastic.kmaxNPerMm = 1.0e5;
     rx.elastic.x1Mm = 3.0;
@@ -226,11 +243,12 @@ TEST(AdamsBus, CurvesAndDampingFollowTheModel) {
     d.directions["rx"] = rx;
     ASSERT_TRUE(calibrate(rx).ok());
     const std::string text = exportBusFile(d, {});
-    for (const char* block : {"[MDI_HEADER]", "[UNITS]", "[DAMPING]", "[FX_CURVE]", "[FY_CURVE]", "[FZ_CURVE]", "[TX_CURVE]", "[TY_CURVE]", "[TZ_CURVE]"})
+    for (const char* block : {"[MDI_HEADER]", "[UNITS]", "[DAMPING]", "[FX_CURVE]", "[FY_CURVE]",
+                              "[FZ_CURVE]", "[TX_CURVE]", "[TY_CURVE]", "[TZ_CURVE]"})
         EXPECT_NE(text.find(std::string("\n") + block + "\n"), std::string::npos) << block;
     EXPECT_NE(text.find(" ANGLE  = 'degrees'"), std::string::npos);
     // damping: c = Im K*(w_cal, x0) / w_cal
-    const RubberDesign& x = d.directions.at("x");
+    const DirectionDesign& x = d.directions.at("x");
     const double w = hzToRadPerS(15.0);
     const double c = Model(calibrate(x).parameters).equivalentStiffnessNPerMm(w, 0.5).imag() / w;
     const auto at = text.find("FX_DAMPING = ");

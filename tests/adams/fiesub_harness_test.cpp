@@ -18,9 +18,10 @@ using namespace bushing::core;
 
 namespace {
 
-using FiesubC = void (*)(const sAdamsField*, double, double*, double*, int, int, double*, double*, double*);
-using FiesubF = void (*)(const int*, const double*, const double*, const int*, const double*, const double*,
-                         const int*, const int*, double*, double*, double*);
+using FiesubC = void (*)(const sAdamsField*, double, double*, double*, int, int, double*, double*,
+                         double*);
+using FiesubF = void (*)(const int*, const double*, const double*, const int*, const double*,
+                         const double*, const int*, const int*, double*, double*, double*);
 using ResetFn = void (*)();
 using ErrorFn = const char* (*)(int);
 
@@ -107,7 +108,8 @@ std::vector<Accepted> runSolver(const Field& f, double scale, bool fortran, std:
     std::vector<Accepted> acc;
     double t = 0.0;
     call(t, road(t, f.direction), roadVelocity(t, f.direction), 1);  // set-up pass
-    acc.push_back({t, road(t, f.direction), roadVelocity(t, f.direction), call(t, road(t, f.direction), roadVelocity(t, f.direction), 0)});
+    acc.push_back({t, road(t, f.direction), roadVelocity(t, f.direction),
+                   call(t, road(t, f.direction), roadVelocity(t, f.direction), 0)});
     while (t < 2.0) {
         double h = 1e-5 * std::pow(10.0, 3.0 * u01(g));  // 1e-5 .. 1e-2 s
         if (u01(g) < 0.1) {
@@ -115,7 +117,9 @@ std::vector<Accepted> runSolver(const Field& f, double scale, bool fortran, std:
             // then rejected and retried smaller
             for (double stage : {2.0, 4.0}) {
                 const double tt = t + stage * h;
-                for (int k = 0; k < 3; ++k) call(tt, road(tt, f.direction) + 0.3 * u01(g), roadVelocity(tt, f.direction), 0);
+                for (int k = 0; k < 3; ++k)
+                    call(tt, road(tt, f.direction) + 0.3 * u01(g), roadVelocity(tt, f.direction),
+                         0);
             }
         }
         const double tn = t + h;
@@ -146,7 +150,7 @@ TEST_P(Harness, ForceHistoryEqualsTheCoreSimulationOfTheAcceptedSteps) {
     lib().reset();
     Design d;
     d.directions["x"] = defaultDesign().directions.at("x");
-    RubberDesign y = d.directions.at("x");
+    DirectionDesign y = d.directions.at("x");
     y.routine = Routine::QsPhase;
     y.calibration.amplitudeMm = 0.8;
     d.directions["y"] = y;
@@ -155,7 +159,7 @@ TEST_P(Harness, ForceHistoryEqualsTheCoreSimulationOfTheAcceptedSteps) {
     for (const Field& f : exportedFields(d, units)) {
         const auto acc = runSolver(f, scale, fortran, g);
         // the core's simulation of the same accepted history, in mm
-        const RubberDesign& r = d.directions.at(kDirectionNames[f.direction]);
+        const DirectionDesign& r = d.directions.at(kDirectionNames[f.direction]);
         const Model m(calibrate(r).parameters);
         ModelState s = m.initialState(acc[0].t);
         s.xMm = acc[0].x;
@@ -166,17 +170,19 @@ TEST_P(Harness, ForceHistoryEqualsTheCoreSimulationOfTheAcceptedSteps) {
             peak = std::max(peak, std::abs(ref));
             worst = std::max(worst, std::abs(ref - a.force));
         }
-        EXPECT_LT(worst, 1e-3 * peak) << "direction " << f.direction << ": worst " << worst << " N of peak " << peak;
+        EXPECT_LT(worst, 1e-3 * peak)
+            << "direction " << f.direction << ": worst " << worst << " N of peak " << peak;
         EXPECT_GT(acc.size(), 500u);
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(UnitsAndEntries, Harness,
-                         ::testing::Combine(::testing::Values(UnitSystem::MmNS, UnitSystem::MNS), ::testing::Bool()),
-                         [](const auto& p) {
-                             return std::string(std::get<0>(p.param) == UnitSystem::MNS ? "m_N_s" : "mm_N_s") +
-                                    (std::get<1>(p.param) ? "_fortran" : "_c");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    UnitsAndEntries, Harness,
+    ::testing::Combine(::testing::Values(UnitSystem::MmNS, UnitSystem::MNS), ::testing::Bool()),
+    [](const auto& p) {
+        return std::string(std::get<0>(p.param) == UnitSystem::MNS ? "m_N_s" : "mm_N_s") +
+               (std::get<1>(p.param) ? "_fortran" : "_c");
+    });
 
 TEST(FiesubHarness, PartialsMatchFiniteDifferences) {
     ASSERT_NE(lib().handle, nullptr) << dlerror();
@@ -220,8 +226,10 @@ TEST(FiesubHarness, BadParListGivesZeroForceAndAMessage) {
     lib().reset();
     std::vector<double> par(12, 1.0);
     sAdamsField fie{99, 12, par.data(), 1, 2};
-    double disp[6] = {1, 1, 1, 1, 1, 1}, velo[6] = {}, field[6] = {5, 5, 5, 5, 5, 5}, dfd[36], dfv[36];
+    double disp[6] = {1, 1, 1, 1, 1, 1}, velo[6] = {}, field[6] = {5, 5, 5, 5, 5, 5}, dfd[36],
+           dfv[36];
     lib().c(&fie, 0.0, disp, velo, 1, 0, field, dfd, dfv);
     for (double v : field) EXPECT_EQ(v, 0.0);
-    EXPECT_NE(std::string(lib().lastError(99)).find("expected 20 constants"), std::string::npos) << lib().lastError(99);
+    EXPECT_NE(std::string(lib().lastError(99)).find("expected 20 constants"), std::string::npos)
+        << lib().lastError(99);
 }

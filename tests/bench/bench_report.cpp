@@ -18,13 +18,17 @@ const std::map<std::string, std::string>& descriptions() {
         {"BM_Calibrate", "calibration, {} routine (default rubber direction)"},
         {"BM_CalibrateType", "calibration, {} direction"},
         {"BM_SliderMovePlots", "one slider move's curves: 4 loops x 1024 points + 200-point sweep"},
-        {"BM_SliderMoveWithCalibration", "one slider move's recompute: exact calibration + the curves"},
+        {"BM_SliderMoveWithCalibration",
+         "one slider move's recompute: exact calibration + the curves"},
         {"BM_SteadyLoop1024", "one steady loop, 1024 points"},
         {"BM_ModelStep", "one model time step (core)"},
         {"BM_FiesubFixedStep", "FIESUB call, rubber (exact), fixed step"},
-        {"BM_FiesubVariableStepWithTrials", "FIESUB call, rubber, variable step, 3 corrector calls per step"},
-        {"BM_FiesubNewStepSizeEveryCall", "FIESUB call, rubber, new step size every call (worst case)"},
-        {"BM_FiesubVariableFrequencyVariableStepWithTrials", "FIESUB call, variable-frequency model, variable step with trials"},
+        {"BM_FiesubVariableStepWithTrials",
+         "FIESUB call, rubber, variable step, 3 corrector calls per step"},
+        {"BM_FiesubNewStepSizeEveryCall",
+         "FIESUB call, rubber, new step size every call (worst case)"},
+        {"BM_FiesubVariableFrequencyVariableStepWithTrials",
+         "FIESUB call, variable-frequency model, variable step with trials"},
         {"BM_FiesubModel", "FIESUB call, {} model, fixed step"},
         {"BM_ImportMillionRows", "measured-CSV import, 10^6 rows"},
         {"BM_FitFourInputsSixLoops", "fit of 4 inputs to 6 noisy loops (CRS2 + BOBYQA)"},
@@ -44,14 +48,19 @@ std::string describe(const std::string& name, const std::string& label) {
 }
 
 std::string formatTime(double t, const std::string& unit) {
-    static const std::map<std::string, double> toNs = {{"ns", 1.0}, {"us", 1e3}, {"ms", 1e6}, {"s", 1e9}};
+    static const std::map<std::string, double> toNs = {
+        {"ns", 1.0}, {"us", 1e3}, {"ms", 1e6}, {"s", 1e9}};
     const auto it = toNs.find(unit);
     const double ns = t * (it == toNs.end() ? 1.0 : it->second);
     char buf[64];
-    if (ns < 1e3) std::snprintf(buf, sizeof buf, "%.0f ns", ns);
-    else if (ns < 1e6) std::snprintf(buf, sizeof buf, "%.3g us", ns / 1e3);
-    else if (ns < 1e9) std::snprintf(buf, sizeof buf, "%.3g ms", ns / 1e6);
-    else std::snprintf(buf, sizeof buf, "%.3g s", ns / 1e9);
+    if (ns < 1e3)
+        std::snprintf(buf, sizeof buf, "%.0f ns", ns);
+    else if (ns < 1e6)
+        std::snprintf(buf, sizeof buf, "%.3g us", ns / 1e3);
+    else if (ns < 1e9)
+        std::snprintf(buf, sizeof buf, "%.3g ms", ns / 1e6);
+    else
+        std::snprintf(buf, sizeof buf, "%.3g s", ns / 1e9);
     return buf;
 }
 
@@ -83,15 +92,16 @@ int main(int argc, char** argv) {
         try {
             in >> j;
         } catch (const std::exception& e) {
-            std::cerr << "bench_report: " << argv[i] << ": not a benchmark JSON file: " << e.what() << "\n";
+            std::cerr << "bench_report: " << argv[i] << ": not a benchmark JSON file: " << e.what()
+                      << "\n";
             return 2;
         }
         if (context.is_null()) context = j.value("context", nlohmann::json::object());
         for (const auto& b : j.value("benchmarks", nlohmann::json::array())) {
             const std::string name = b.value("name", "");
             if (b.value("error_occurred", false)) {
-                rows.push_back("| " + describe(name, b.value("label", "")) + " | error: " + b.value("error_message", "") +
-                               " | | |");
+                rows.push_back("| " + describe(name, b.value("label", "")) +
+                               " | error: " + b.value("error_message", "") + " | | |");
                 continue;
             }
             const std::string unit = b.value("time_unit", "ns");
@@ -99,18 +109,23 @@ int main(int argc, char** argv) {
             for (const char* counter : {"median_ms", "worst_ms"})
                 if (b.contains(counter)) {
                     char buf[64];
-                    std::snprintf(buf, sizeof buf, "%s%s %.1f ms", notes.empty() ? "" : ", ",
-                                  std::string(counter).substr(0, std::string(counter).find('_')).c_str(), b[counter].get<double>());
+                    std::snprintf(
+                        buf, sizeof buf, "%s%s %.1f ms", notes.empty() ? "" : ", ",
+                        std::string(counter).substr(0, std::string(counter).find('_')).c_str(),
+                        b[counter].get<double>());
                     notes += buf;
                 }
-            rows.push_back("| " + describe(name, b.value("label", "")) + " | " + formatTime(b.value("real_time", 0.0), unit) +
-                           " | " + formatTime(b.value("cpu_time", 0.0), unit) + " | " +
-                           std::to_string(b.value("iterations", 0)) + (notes.empty() ? "" : " (" + notes + ")") + " |");
+            rows.push_back("| " + describe(name, b.value("label", "")) + " | " +
+                           formatTime(b.value("real_time", 0.0), unit) + " | " +
+                           formatTime(b.value("cpu_time", 0.0), unit) + " | " +
+                           std::to_string(b.value("iterations", 0)) +
+                           (notes.empty() ? "" : " (" + notes + ")") + " |");
         }
     }
     std::cout << "Benchmarks: " << cpuModel() << ", " << context.value("num_cpus", 0) << " CPUs, "
               << (build.empty() ? std::string("unknown build") : build) << ", run "
-              << context.value("date", std::string("?")) << " on " << context.value("host_name", std::string("?"))
+              << context.value("date", std::string("?")) << " on "
+              << context.value("host_name", std::string("?"))
               << "\n\n| what | wall time | CPU time | iterations |\n|---|---|---|---|\n";
     for (const std::string& r : rows) std::cout << r << "\n";
     return 0;

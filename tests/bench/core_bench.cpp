@@ -8,8 +8,8 @@
 using namespace bushing::core;
 
 namespace {
-RubberDesign rubber(Routine r) {
-    RubberDesign d = defaultDesign().directions.at("x");
+DirectionDesign rubber(Routine r) {
+    DirectionDesign d = defaultDesign().directions.at("x");
     d.routine = r;
     return d;
 }
@@ -18,14 +18,16 @@ RubberDesign rubber(Routine r) {
 // Calibration of the default rubber direction by every routine (argument: index into
 // allRoutines()), then of a linear and a hydro direction.
 static void BM_Calibrate(benchmark::State& state) {
-    const RubberDesign d = rubber(allRoutines().at(static_cast<std::size_t>(state.range(0))));
+    const DirectionDesign d = rubber(allRoutines().at(static_cast<std::size_t>(state.range(0))));
     for (auto _ : state) benchmark::DoNotOptimize(calibrate(d));
     state.SetLabel(std::string(routineName(d.routine)));
 }
-BENCHMARK(BM_Calibrate)->DenseRange(0, static_cast<int>(allRoutines().size()) - 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Calibrate)
+    ->DenseRange(0, static_cast<int>(allRoutines().size()) - 1)
+    ->Unit(benchmark::kMicrosecond);
 
 static void BM_CalibrateType(benchmark::State& state) {
-    RubberDesign d;
+    DirectionDesign d;
     d.type = state.range(0) == 0 ? BushingType::Linear : BushingType::Hydro;
     d.linear.byLossAngle = true;
     for (auto _ : state) benchmark::DoNotOptimize(calibrate(d));
@@ -39,7 +41,8 @@ static void BM_SliderMovePlots(benchmark::State& state) {
     const Model m(calibrate(rubber(Routine::Exact)).parameters);
     const auto freqs = logSpace(0.1, 100.0, 200);
     for (auto _ : state) {
-        for (double a : {0.2, 0.5, 1.0, 1.5}) benchmark::DoNotOptimize(simulateSteadyLoop(m, a, 15.0, 1024));
+        for (double a : {0.2, 0.5, 1.0, 1.5})
+            benchmark::DoNotOptimize(simulateSteadyLoop(m, a, 15.0, 1024));
         benchmark::DoNotOptimize(frequencySweep(m, 0.5, freqs));
     }
 }
@@ -47,11 +50,12 @@ BENCHMARK(BM_SliderMovePlots)->Unit(benchmark::kMicrosecond);
 
 // The same including the calibration (the full recompute of a slider move).
 static void BM_SliderMoveWithCalibration(benchmark::State& state) {
-    const RubberDesign d = rubber(Routine::Exact);
+    const DirectionDesign d = rubber(Routine::Exact);
     const auto freqs = logSpace(0.1, 100.0, 200);
     for (auto _ : state) {
         const Model m(calibrate(d).parameters);
-        for (double a : {0.2, 0.5, 1.0, 1.5}) benchmark::DoNotOptimize(simulateSteadyLoop(m, a, 15.0, 1024));
+        for (double a : {0.2, 0.5, 1.0, 1.5})
+            benchmark::DoNotOptimize(simulateSteadyLoop(m, a, 15.0, 1024));
         benchmark::DoNotOptimize(frequencySweep(m, 0.5, freqs));
     }
 }

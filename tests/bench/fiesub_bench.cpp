@@ -12,10 +12,12 @@ using namespace bushing::core;
 
 namespace {
 
-std::vector<double> parList(const RubberDesign& r) {
+std::vector<double> parList(const DirectionDesign& r) {
     return encodeParList(calibrate(r).parameters, r.routine, 0, UnitSystem::MmNS, r.type);
 }
-RubberDesign defaultX() { return defaultDesign().directions.at("x"); }
+DirectionDesign defaultX() {
+    return defaultDesign().directions.at("x");
+}
 
 // How the solver steps: one call per fixed step (the decay factors are reused), three
 // corrector calls per variable step with the Jacobian on the first, or a new step size on
@@ -33,13 +35,17 @@ void drive(benchmark::State& state, const std::vector<double>& par, int id, Step
         int dflag = 0;
         double trial = 0.0;
         switch (steps) {
-            case Steps::Fixed: t += 1e-3; break;
+            case Steps::Fixed:
+                t += 1e-3;
+                break;
             case Steps::VariableWithTrials:
                 if (k % 3 == 0) t += 1e-4 * (1.0 + (k / 3) % 17);
                 dflag = k % 3 == 0;
                 trial = 1e-4 * (k % 3);
                 break;
-            case Steps::NewSizeEveryCall: t += 1e-4 * (1.0 + k % 17); break;
+            case Steps::NewSizeEveryCall:
+                t += 1e-4 * (1.0 + k % 17);
+                break;
         }
         disp[0] = 0.5 * std::sin(94.2 * t) + trial;
         velo[0] = 47.1 * std::cos(94.2 * t);
@@ -51,7 +57,9 @@ void drive(benchmark::State& state, const std::vector<double>& par, int id, Step
 
 }  // namespace
 
-static void BM_FiesubFixedStep(benchmark::State& state) { drive(state, parList(defaultX()), 1, Steps::Fixed); }
+static void BM_FiesubFixedStep(benchmark::State& state) {
+    drive(state, parList(defaultX()), 1, Steps::Fixed);
+}
 BENCHMARK(BM_FiesubFixedStep);
 
 static void BM_FiesubVariableStepWithTrials(benchmark::State& state) {
@@ -66,7 +74,7 @@ BENCHMARK(BM_FiesubNewStepSizeEveryCall);
 
 // The variable-frequency model: one estimated-frequency branch instead of the network.
 static void BM_FiesubVariableFrequencyVariableStepWithTrials(benchmark::State& state) {
-    RubberDesign r = defaultX();
+    DirectionDesign r = defaultX();
     r.routine = Routine::VariableFrequency;
     drive(state, parList(r), 4, Steps::VariableWithTrials);
 }
@@ -75,7 +83,7 @@ BENCHMARK(BM_FiesubVariableFrequencyVariableStepWithTrials);
 // One fixed-step call for each model the library runs: 0 fractional-kv (spring-pot by
 // Grunwald-Letnikov with its bounded memory), 1 linear, 2 hydro.
 static void BM_FiesubModel(benchmark::State& state) {
-    RubberDesign r = defaultX();
+    DirectionDesign r = defaultX();
     const char* label = "";
     switch (state.range(0)) {
         case 0:

@@ -75,7 +75,10 @@ static void BM_DesignerSliderToReplot(benchmark::State& state) {
     }
     state.SetLabel("5 plots, 1400x900 offscreen");
 }
-BENCHMARK(BM_DesignerSliderToReplot)->UseManualTime()->Iterations(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DesignerSliderToReplot)
+    ->UseManualTime()
+    ->Iterations(50)
+    ->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
     qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/design.hpp"
 #include <sstream>
 #include <string>
+#include "bushing/core/adams.hpp"
+#include "bushing/core/design.hpp"
 
 namespace fs = std::filesystem;
 
@@ -41,7 +41,8 @@ std::string slurp(const fs::path& p) {
 
 CliRun cli(const std::string& args) {
     const fs::path out = dir() / "stdout.txt", err = dir() / "stderr.txt";
-    const std::string cmd = std::string(BUSHING_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const std::string cmd =
+        std::string(BUSHING_CLI_PATH) + " " + args + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -60,7 +61,9 @@ std::string defaultDesign() {
     return p;
 }
 
-int countLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int countLines(const std::string& s) {
+    return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 }  // namespace
 
@@ -100,7 +103,9 @@ TEST(Cli, CalibrateJsonReproducesTheCalibrationPoints) {
 
 TEST(Cli, LoopWritesCsvAndJsonSummary) {
     const fs::path out = dir() / "loop.csv";
-    const CliRun r = cli("loop " + defaultDesign() + " --amplitude 0.5 --frequency 15 --points 256 --cycles 2 --json --out " + out.string());
+    const CliRun r =
+        cli("loop " + defaultDesign() +
+            " --amplitude 0.5 --frequency 15 --points 256 --cycles 2 --json --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_NEAR(j["k_dyn"].get<double>(), 1100.0, 1.1);
@@ -114,7 +119,9 @@ TEST(Cli, LoopWritesCsvAndJsonSummary) {
 
 TEST(Cli, SweepWritesCsvInBothMethods) {
     for (const char* method : {"frequency", "time"}) {
-        const CliRun r = cli("sweep " + defaultDesign() + " --amplitude 0.5 --fmin 0.1 --fmax 100 --points 12 --method " + method);
+        const CliRun r =
+            cli("sweep " + defaultDesign() +
+                " --amplitude 0.5 --fmin 0.1 --fmax 100 --points 12 --method " + method);
         ASSERT_EQ(r.code, 0) << r.err;
         EXPECT_EQ(r.out.rfind("frequency_hz,k_dyn,loss_angle_deg\n", 0), 0u);
         EXPECT_EQ(countLines(r.out), 13);
@@ -123,10 +130,12 @@ TEST(Cli, SweepWritesCsvInBothMethods) {
 
 TEST(Cli, SimulateArbitraryHistory) {
     std::string csv = "time_s,displacement\n";
-    for (int i = 0; i <= 200; ++i) csv += std::to_string(i * 0.001) + "," + std::to_string(0.5 * std::sin(i * 0.1)) + "\n";
+    for (int i = 0; i <= 200; ++i)
+        csv += std::to_string(i * 0.001) + "," + std::to_string(0.5 * std::sin(i * 0.1)) + "\n";
     const std::string in = write("disp.csv", csv);
     const fs::path out = dir() / "force.csv";
-    const CliRun r = cli("simulate " + defaultDesign() + " --input " + in + " --out " + out.string());
+    const CliRun r =
+        cli("simulate " + defaultDesign() + " --input " + in + " --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string f = slurp(out);
     EXPECT_EQ(f.rfind("time_s,displacement,force\n", 0), 0u);
@@ -135,22 +144,28 @@ TEST(Cli, SimulateArbitraryHistory) {
 
 TEST(Cli, ExportWritesEveryFormat) {
     const fs::path adm = dir() / "b.adm", bus = dir() / "b.bus", csv = dir() / "curves.csv";
-    CliRun r = cli("export " + defaultDesign() + " --format adams-field --field-id 5 --i-marker 11 --j-marker 12 --library mylib --routine Fsub --units m-N-s --out " + adm.string());
+    CliRun r = cli("export " + defaultDesign() +
+                   " --format adams-field --field-id 5 --i-marker 11 --j-marker 12 --library mylib "
+                   "--routine Fsub --units m-N-s --out " +
+                   adm.string());
     ASSERT_EQ(r.code, 0) << r.err;
     const auto st = bushing::core::parseAdm(slurp(adm), adm.string());
     // one FIELD per modelled direction, ids counting up
-    const auto modelled = bushing::core::modelledDirections(bushing::core::loadDesign(defaultDesign()));
+    const auto modelled =
+        bushing::core::modelledDirections(bushing::core::loadDesign(defaultDesign()));
     ASSERT_EQ(st.size(), modelled.size());
     for (std::size_t i = 0; i < st.size(); ++i) {
         EXPECT_EQ(st[i].id, 5 + static_cast<int>(i));
         const std::string& name = modelled[i].first;
-        const int dir = static_cast<int>(std::find_if(std::begin(bushing::core::kDirectionNames), std::end(bushing::core::kDirectionNames),
-                                                      [&](const char* n) { return name == n; }) - std::begin(bushing::core::kDirectionNames));
+        const int dir = static_cast<int>(std::find_if(std::begin(bushing::core::kDirectionNames),
+                                                      std::end(bushing::core::kDirectionNames),
+                                                      [&](const char* n) { return name == n; }) -
+                                         std::begin(bushing::core::kDirectionNames));
         EXPECT_EQ(st[i].userConstants.at(3), dir + 1.0);
     }
     EXPECT_EQ(st[0].arguments.at("I"), "11");
     EXPECT_EQ(st[0].arguments.at("ROUTINE"), "mylib::Fsub");
-    EXPECT_EQ(st[0].userConstants.at(4), 2.0);  // m-N-s
+    EXPECT_EQ(st[0].userConstants.at(4), 2.0);       // m-N-s
     EXPECT_EQ(st[0].userConstants.at(5), 600000.0);  // K in N/m
     r = cli("export " + defaultDesign() + " --format adams-bus --out " + bus.string());
     ASSERT_EQ(r.code, 0) << r.err;
@@ -163,15 +178,17 @@ TEST(Cli, ExportWritesEveryFormat) {
 
 TEST(Cli, CompareAndFitTheShippedExampleData) {
     const std::string ex = std::string(BUSHING_SOURCE_DIR) + "/resources/examples/";
-    CliRun r = cli("compare " + defaultDesign() + " " + ex + "synthetic_loops.csv " + ex + "synthetic_static_triangle.csv " + ex +
-                   "synthetic_stiffness_table.csv --json");
+    CliRun r = cli("compare " + defaultDesign() + " " + ex + "synthetic_loops.csv " + ex +
+                   "synthetic_static_triangle.csv " + ex + "synthetic_stiffness_table.csv --json");
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["rows"].size(), 6u + 1u + 65u);
-    for (const auto& row : j["rows"]) EXPECT_LT(std::abs(row["k_dyn_deviation_pct"].get<double>()), 3.0) << row.dump();
+    for (const auto& row : j["rows"])
+        EXPECT_LT(std::abs(row["k_dyn_deviation_pct"].get<double>()), 3.0) << row.dump();
     EXPECT_GE(j["by_amplitude"].size(), 5u);
     const fs::path out = dir() / "fitted.json";
-    r = cli("fit " + ex + "synthetic_loops.csv --design " + defaultDesign() + " --free k_dyn=800:1500,phase_dyn_deg --out " + out.string());
+    r = cli("fit " + ex + "synthetic_loops.csv --design " + defaultDesign() +
+            " --free k_dyn=800:1500,phase_dyn_deg --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("before:"), std::string::npos);
     EXPECT_NE(r.out.find("after:"), std::string::npos);
@@ -183,7 +200,9 @@ TEST(Cli, CompareAndFitTheShippedExampleData) {
 TEST(Cli, FitsTheFractionalKelvinVoigtLawAndWritesAFractionalKvDesign) {
     const std::string ex = std::string(BUSHING_SOURCE_DIR) + "/resources/examples/";
     const fs::path out = dir() / "kv.json";
-    CliRun r = cli("fit " + ex + "synthetic_stiffness_table.csv --objective kv --amplitude 0.5 --out " + out.string());
+    CliRun r =
+        cli("fit " + ex + "synthetic_stiffness_table.csv --objective kv --amplitude 0.5 --out " +
+            out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("alpha = "), std::string::npos) << r.out;
     ASSERT_EQ(cli("check " + out.string()).code, 0);
@@ -226,7 +245,8 @@ TEST(Cli, CompareRoutinesOnTheThesisGrid) {
 
 TEST(Cli, SynthesizeWritesLabelledData) {
     const fs::path out = dir() / "synth.csv";
-    const CliRun r = cli("synthesize " + defaultDesign() + " --kind table --noise 0 --out " + out.string());
+    const CliRun r =
+        cli("synthesize " + defaultDesign() + " --kind table --noise 0 --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(slurp(out).rfind("# SYNTHETIC", 0), 0u);
 }
@@ -237,7 +257,9 @@ struct BadRun {
     const char* mustContain;
 };
 
-void PrintTo(const BadRun& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const BadRun& b, std::ostream* os) {
+    *os << b.name;
+}
 
 class CliErrors : public ::testing::TestWithParam<BadRun> {};
 
@@ -257,26 +279,63 @@ TEST_P(CliErrors, ExitTwoWithAMessageAndNoOutputFile) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliErrors,
     ::testing::Values(
-        BadRun{"malformed_json", "loop " + write("broken.json", "{\n \"format\": \"bushing-design\",\n \"version\": 1\n \"x\": 2}") + " --amplitude 0.5 --frequency 15", "broken.json:4:"},
-        BadRun{"missing_file", "loop /nonexistent/d.json --amplitude 0.5 --frequency 15", "/nonexistent/d.json"},
-        BadRun{"bad_key", "loop " + write("badkey.json", R"({"format":"bushing-design","version":1,"directions":{"x":{"elastic":{"kk":1}}}})") + " --amplitude 0.5 --frequency 15", "directions.x.elastic.kk"},
-        BadRun{"ragged_csv", "simulate @DESIGN --input " + write("ragged.csv", "time_s,displacement\n0,0\n0.1\n"), "ragged.csv:3"},
+        BadRun{"malformed_json",
+               "loop " +
+                   write("broken.json",
+                         "{\n \"format\": \"bushing-design\",\n \"version\": 1\n \"x\": 2}") +
+                   " --amplitude 0.5 --frequency 15",
+               "broken.json:4:"},
+        BadRun{"missing_file", "loop /nonexistent/d.json --amplitude 0.5 --frequency 15",
+               "/nonexistent/d.json"},
+        BadRun{
+            "bad_key",
+            "loop " +
+                write(
+                    "badkey.json",
+                    R"({"format":"bushing-design","version":1,"directions":{"x":{"elastic":{"kk":1}}}})") +
+                " --amplitude 0.5 --frequency 15",
+            "directions.x.elastic.kk"},
+        BadRun{"ragged_csv",
+               "simulate @DESIGN --input " + write("ragged.csv", "time_s,displacement\n0,0\n0.1\n"),
+               "ragged.csv:3"},
         BadRun{"bad_number_arg", "loop @DESIGN --amplitude abc --frequency 15", "--amplitude"},
         BadRun{"missing_arg", "loop @DESIGN --frequency 15", "--amplitude"},
-        BadRun{"unknown_option", "sweep @DESIGN --amplitude 0.5 --fmin 1 --fmax 10 --colour red", "--colour"},
-        BadRun{"bad_routine", "loop @DESIGN --amplitude 0.5 --frequency 15 --routine magic", "magic"},
-        BadRun{"export_errors", "export " + write("infeasible2.json", R"({"format":"bushing-design","version":1,"directions":{"x":{"calibration":{"phase_dyn_deg":3}}}})") + " --format adams-field", "export refused"},
+        BadRun{"unknown_option", "sweep @DESIGN --amplitude 0.5 --fmin 1 --fmax 10 --colour red",
+               "--colour"},
+        BadRun{"bad_routine", "loop @DESIGN --amplitude 0.5 --frequency 15 --routine magic",
+               "magic"},
+        BadRun{
+            "export_errors",
+            "export " +
+                write(
+                    "infeasible2.json",
+                    R"({"format":"bushing-design","version":1,"directions":{"x":{"calibration":{"phase_dyn_deg":3}}}})") +
+                " --format adams-field",
+            "export refused"},
         BadRun{"export_units", "export @DESIGN --format adams-field --units inch", "--units"},
         BadRun{"export_format", "export @DESIGN --format nastran", "--format"},
-        BadRun{"compare_bad_csv", "compare @DESIGN " + write("bad-loop.csv", "time,disp,force\n0,0,0\n0.1,zz,1\n"), "bad-loop.csv:3:2"},
-        BadRun{"fit_bad_free", "fit " + std::string(BUSHING_SOURCE_DIR) + "/resources/examples/synthetic_stiffness_table.csv --free nonsense", "nonsense"},
+        BadRun{"compare_bad_csv",
+               "compare @DESIGN " + write("bad-loop.csv", "time,disp,force\n0,0,0\n0.1,zz,1\n"),
+               "bad-loop.csv:3:2"},
+        BadRun{"fit_bad_free",
+               "fit " + std::string(BUSHING_SOURCE_DIR) +
+                   "/resources/examples/synthetic_stiffness_table.csv --free nonsense",
+               "nonsense"},
         BadRun{"synth_kind", "synthesize @DESIGN --kind music", "--kind"},
-        BadRun{"infeasible", "loop " + write("infeasible.json", R"({"format":"bushing-design","version":1,"directions":{"x":{"calibration":{"phase_dyn_deg":3}}}})") + " --amplitude 0.5 --frequency 15", "phase_dyn_deg"}),
+        BadRun{
+            "infeasible",
+            "loop " +
+                write(
+                    "infeasible.json",
+                    R"({"format":"bushing-design","version":1,"directions":{"x":{"calibration":{"phase_dyn_deg":3}}}})") +
+                " --amplitude 0.5 --frequency 15",
+            "phase_dyn_deg"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(Cli, FailedRunKeepsAnExistingOutputFile) {
     const std::string out = write("keep.csv", "previous\n");
-    const CliRun r = cli("simulate " + defaultDesign() + " --input " + write("nan.csv", "time_s,displacement\n0,nan\n") + " --out " + out);
+    const CliRun r = cli("simulate " + defaultDesign() + " --input " +
+                         write("nan.csv", "time_s,displacement\n0,nan\n") + " --out " + out);
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(slurp(out), "previous\n");
 }

@@ -19,7 +19,9 @@ double eq44(double ffmax, double x2, double x0) {
 }
 double eq45(double ffmax, double x2, double x0) {
     const double a0 = eq44(ffmax, x2, x0) / ffmax;
-    return 2.0 * ffmax * (2.0 * x0 - x2 * std::pow(1.0 + a0, 2) * std::log((x2 * (1.0 + a0) + 2.0 * x0) / (x2 * (1.0 + a0))));
+    return 2.0 * ffmax *
+           (2.0 * x0 - x2 * std::pow(1.0 + a0, 2) *
+                           std::log((x2 * (1.0 + a0) + 2.0 * x0) / (x2 * (1.0 + a0))));
 }
 }  // namespace
 
@@ -35,8 +37,10 @@ TEST(Berg, BranchesFollowEquations42And43) {
     FrictionParameters p{200.0, 0.5};
     const double xs = 0.2, ffs = 50.0, alpha = ffs / p.ffmaxN;
     const double up = 0.7, down = -0.6;
-    EXPECT_NEAR(bergForceN(p, xs, ffs, up), ffs + (up - xs) / (p.x2Mm * (1 - alpha) + (up - xs)) * (p.ffmaxN - ffs), 1e-12);
-    EXPECT_NEAR(bergForceN(p, xs, ffs, down), ffs + (down - xs) / (p.x2Mm * (1 + alpha) - (down - xs)) * (p.ffmaxN + ffs), 1e-12);
+    EXPECT_NEAR(bergForceN(p, xs, ffs, up),
+                ffs + (up - xs) / (p.x2Mm * (1 - alpha) + (up - xs)) * (p.ffmaxN - ffs), 1e-12);
+    EXPECT_NEAR(bergForceN(p, xs, ffs, down),
+                ffs + (down - xs) / (p.x2Mm * (1 + alpha) - (down - xs)) * (p.ffmaxN + ffs), 1e-12);
 }
 
 TEST(Berg, ReversalSetsTheReferenceState) {

@@ -19,18 +19,20 @@ struct Reproduced {
     HarmonicResult qs, dyn;
 };
 
-Reproduced reproduce(const RubberDesign& d, const ModelParameters& p) {
+Reproduced reproduce(const DirectionDesign& d, const ModelParameters& p) {
     const Model m(p);
     return {simulateSteadyLoop(m, d.calibration.amplitudeMm, d.calibration.qsFrequencyHz).harmonic,
             simulateSteadyLoop(m, d.calibration.amplitudeMm, d.calibration.frequencyHz).harmonic};
 }
 
-double u(std::mt19937& g, double a, double b) { return std::uniform_real_distribution<double>(a, b)(g); }
+double u(std::mt19937& g, double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(g);
+}
 
 }  // namespace
 
 TEST(Exact, ReproducesTheDefaultDesignsFourCalibrationNumbers) {
-    const RubberDesign d = test::defaultRubber();
+    const DirectionDesign d = test::defaultRubber();
     const CalibrationResult c = calibrate(d);
     ASSERT_TRUE(c.ok());
     const Reproduced r = reproduce(d, c.parameters);
@@ -46,7 +48,7 @@ TEST(Exact, ReproducesFourNumbersOnFiftyRandomValidDesigns) {
     double worstK = 0.0, worstPhase = 0.0;
     while (valid < 50 && tried < 2000) {
         ++tried;
-        RubberDesign d;
+        DirectionDesign d;
         d.elastic.kNPerMm = u(g, 100.0, 3000.0);
         d.elastic.x1Mm = u(g, 0.3, 3.0);
         d.elastic.x2Mm = d.elastic.x1Mm + u(g, 0.2, 3.0);
@@ -65,11 +67,13 @@ TEST(Exact, ReproducesFourNumbersOnFiftyRandomValidDesigns) {
         if (!res.ok()) continue;
         ++valid;
         const Reproduced r = reproduce(d, res.parameters);
-        for (auto [got, want] : {std::pair{r.qs.kDynNPerMm, c.kQsNPerMm}, std::pair{r.dyn.kDynNPerMm, c.kDynNPerMm}}) {
+        for (auto [got, want] :
+             {std::pair{r.qs.kDynNPerMm, c.kQsNPerMm}, std::pair{r.dyn.kDynNPerMm, c.kDynNPerMm}}) {
             EXPECT_TRUE(relNear(got, want, 1e-3));
             worstK = std::max(worstK, std::abs(got / want - 1.0));
         }
-        for (auto [got, want] : {std::pair{r.qs.lossAngleDeg, c.phaseQsDeg}, std::pair{r.dyn.lossAngleDeg, c.phaseDynDeg}}) {
+        for (auto [got, want] : {std::pair{r.qs.lossAngleDeg, c.phaseQsDeg},
+                                 std::pair{r.dyn.lossAngleDeg, c.phaseDynDeg}}) {
             EXPECT_NEAR(got, want, 0.02);
             worstPhase = std::max(worstPhase, std::abs(got - want));
         }
@@ -77,12 +81,13 @@ TEST(Exact, ReproducesFourNumbersOnFiftyRandomValidDesigns) {
     EXPECT_EQ(valid, 50) << "only " << valid << " valid designs in " << tried;
     RecordProperty("worst_stiffness_rel_error", std::to_string(worstK));
     RecordProperty("worst_phase_error_deg", std::to_string(worstPhase));
-    std::printf("exact over %d designs: worst stiffness error %.3g, worst phase error %.3g deg\n", valid, worstK, worstPhase);
+    std::printf("exact over %d designs: worst stiffness error %.3g, worst phase error %.3g deg\n",
+                valid, worstK, worstPhase);
 }
 
 TEST(Exact, RecoversKnownModelParameters) {
     // forward: a known model -> its four calibration numbers -> calibrate -> same model
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     ModelParameters truth;
     truth.elastic = d.elastic;
     truth.friction = {420.0, 0.9};
@@ -103,7 +108,7 @@ TEST(Exact, RecoversKnownModelParameters) {
 }
 
 TEST(QsPhase, FrictionFollowsEquations52And53) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = Routine::QsPhase;
     const CalibrationResult c = calibrate(d);
     ASSERT_TRUE(c.ok());
@@ -112,31 +117,37 @@ TEST(QsPhase, FrictionFollowsEquations52And53) {
     const FrictionParameters& f = c.parameters.friction;
     const double x0 = in.amplitudeMm;
     // eq 4.4 with the found Ffmax, x2 equals eq 5.2; eq 4.5 equals eq 5.3
-    const double ff0 = f.ffmaxN / (2 * f.x2Mm) * (std::sqrt(f.x2Mm * f.x2Mm + x0 * x0 + 6 * f.x2Mm * x0) - f.x2Mm - x0);
+    const double ff0 = f.ffmaxN / (2 * f.x2Mm) *
+                       (std::sqrt(f.x2Mm * f.x2Mm + x0 * x0 + 6 * f.x2Mm * x0) - f.x2Mm - x0);
     EXPECT_TRUE(relNear(ff0, (in.kQsNPerMm - ke) * x0, 1e-9));
-    EXPECT_TRUE(relNear(bergSteadyEnergyNmm(f, x0), kPi * x0 * x0 * in.kQsNPerMm * std::sin(degToRad(in.phaseQsDeg)), 1e-9));
+    EXPECT_TRUE(relNear(bergSteadyEnergyNmm(f, x0),
+                        kPi * x0 * x0 * in.kQsNPerMm * std::sin(degToRad(in.phaseQsDeg)), 1e-9));
 }
 
 TEST(Kmax, X2FollowsEquation51) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = Routine::Kmax;
     const CalibrationResult c = calibrate(d);
     ASSERT_TRUE(c.ok());
     EXPECT_DOUBLE_EQ(c.parameters.friction.ffmaxN, d.calibration.ffmaxN);
-    EXPECT_TRUE(relNear(c.parameters.friction.x2Mm,
-                        d.calibration.ffmaxN / (d.calibration.kmaxFrictionNPerMm - calibrationElasticStiffness(d)), 1e-12));
+    EXPECT_TRUE(relNear(
+        c.parameters.friction.x2Mm,
+        d.calibration.ffmaxN / (d.calibration.kmaxFrictionNPerMm - calibrationElasticStiffness(d)),
+        1e-12));
 }
 
 TEST(Original, FrictionEnergyTakesTheDynamicPhase) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = Routine::Original;
     const CalibrationResult c = calibrate(d);
     ASSERT_TRUE(c.ok());
     const double x0 = d.calibration.amplitudeMm;
-    EXPECT_TRUE(relNear(bergSteadyEnergyNmm(c.parameters.friction, x0),
-                        kPi * x0 * x0 * d.calibration.kQsNPerMm * std::sin(degToRad(d.calibration.phaseDynDeg)), 1e-9));
+    EXPECT_TRUE(relNear(
+        bergSteadyEnergyNmm(c.parameters.friction, x0),
+        kPi * x0 * x0 * d.calibration.kQsNPerMm * std::sin(degToRad(d.calibration.phaseDynDeg)),
+        1e-9));
     // the criticised coupling: raising the dynamic phase moves the friction parameters
-    RubberDesign d2 = d;
+    DirectionDesign d2 = d;
     d2.calibration.phaseDynDeg += 2.0;
     EXPECT_NE(calibrate(d2).parameters.friction.x2Mm, c.parameters.friction.x2Mm);
 }
@@ -144,7 +155,7 @@ TEST(Original, FrictionEnergyTakesTheDynamicPhase) {
 class EveryRoutine : public ::testing::TestWithParam<Routine> {};
 
 TEST_P(EveryRoutine, ReproducesTheDynamicPointAtTheCalibrationFrequency) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = GetParam();
     const CalibrationResult c = calibrate(d);
     ASSERT_TRUE(c.ok());
@@ -162,10 +173,12 @@ TEST_P(EveryRoutine, RoundTripsItsName) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Routines, EveryRoutine,
-                         ::testing::Values(Routine::Exact, Routine::QsPhase, Routine::Kmax, Routine::Original,
-                                           Routine::VariableFrequency, Routine::FractionalKelvinVoigt),
+                         ::testing::Values(Routine::Exact, Routine::QsPhase, Routine::Kmax,
+                                           Routine::Original, Routine::VariableFrequency,
+                                           Routine::FractionalKelvinVoigt),
                          [](const auto& p) {
                              std::string s(routineName(p.param));
-                             for (char& ch : s) if (ch == '-') ch = '_';
+                             for (char& ch : s)
+                                 if (ch == '-') ch = '_';
                              return s;
                          });

@@ -9,7 +9,8 @@
 using namespace bushing::core;
 
 TEST(Csv, ReadsHeaderCommentsBomAndDelimiters) {
-    const auto h = parseDisplacementCsv("\xEF\xBB\xBF# rig export\ntime_s,displacement\n0,0\n0.01,0.1\n\n0.02,-0.2\n", "a.csv");
+    const auto h = parseDisplacementCsv(
+        "\xEF\xBB\xBF# rig export\ntime_s,displacement\n0,0\n0.01,0.1\n\n0.02,-0.2\n", "a.csv");
     ASSERT_EQ(h.timeS.size(), 3u);
     EXPECT_DOUBLE_EQ(h.displacementMm[2], -0.2);
     const auto s = parseDisplacementCsv("t;x\r\n0;1\r\n1;2\r\n", "b.csv");
@@ -25,7 +26,9 @@ struct BadCsv {
     const char* where;
 };
 
-void PrintTo(const BadCsv& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const BadCsv& b, std::ostream* os) {
+    *os << b.name;
+}
 
 class BadCsvFiles : public ::testing::TestWithParam<BadCsv> {};
 
@@ -53,11 +56,13 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(Csv, BinaryContentIsRefused) {
-    EXPECT_THROW(parseDisplacementCsv(std::string("time_s,displacement\n0,\0\n", 24), "b.csv"), InputError);
+    EXPECT_THROW(parseDisplacementCsv(std::string("time_s,displacement\n0,\0\n", 24), "b.csv"),
+                 InputError);
 }
 
 TEST(Csv, FormatNumberRoundTrips) {
-    for (double v : {0.1, 1.0 / 3.0, 1e-300, -123456.789, 0.0}) EXPECT_EQ(std::stod(formatNumber(v)), v);
+    for (double v : {0.1, 1.0 / 3.0, 1e-300, -123456.789, 0.0})
+        EXPECT_EQ(std::stod(formatNumber(v)), v);
 }
 
 // Curve export: names with commas or quotes are quoted (RFC 4180), so every row splits
@@ -67,17 +72,22 @@ std::vector<std::string> splitRfc4180(const std::string& line) {
     bool quoted = false;
     for (std::size_t i = 0; i < line.size(); ++i) {
         const char ch = line[i];
-        if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-        else if (ch == '"') quoted = !quoted;
-        else if (ch == ',' && !quoted) out.emplace_back();
-        else out.back() += ch;
+        if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"')
+            out.back() += '"', ++i;
+        else if (ch == '"')
+            quoted = !quoted;
+        else if (ch == ',' && !quoted)
+            out.emplace_back();
+        else
+            out.back() += ch;
     }
     return out;
 }
 
 TEST(Csv, CurveNamesWithCommasAndQuotesStayInTheirColumn) {
-    const std::vector<Curve> curves = {{"loop x0=0.5mm, f=15Hz", "x [mm]", "F [N]", {0.0, 1.0}, {2.0, 3.0}},
-                                       {"rig \"A\", run 2", "f [Hz]", "K [N/mm]", {5.0}, {900.5}}};
+    const std::vector<Curve> curves = {
+        {"loop x0=0.5mm, f=15Hz", "x [mm]", "F [N]", {0.0, 1.0}, {2.0, 3.0}},
+        {"rig \"A\", run 2", "f [Hz]", "K [N/mm]", {5.0}, {900.5}}};
     const std::string csv = curvesToCsv(curves);
     std::vector<std::vector<std::string>> rows;
     std::size_t start = 0;

@@ -26,10 +26,12 @@ std::string errorOf(const std::string& text) {
     return "";
 }
 
-const std::string kMinimal = R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}})";
+const std::string kMinimal =
+    R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}})";
 
 std::string withCalibration(const std::string& inner) {
-    return R"({"format": "bushing-design", "version": 1, "directions": {"x": {"calibration": {)" + inner + "}}}}";
+    return R"({"format": "bushing-design", "version": 1, "directions": {"x": {"calibration": {)" +
+           inner + "}}}}";
 }
 
 fs::path tempDir() {
@@ -41,7 +43,7 @@ fs::path tempDir() {
 
 TEST(DesignFile, RoundTripKeepsEveryInput) {
     Design d = test::designWith(test::defaultRubber());
-    RubberDesign& x = d.directions.at("x");
+    DirectionDesign& x = d.directions.at("x");
     x.routine = Routine::Kmax;
     x.calibration.kQsNPerMm = 912.345678901234;
     x.calibration.phaseDynDeg = 9.87654321;
@@ -52,7 +54,7 @@ TEST(DesignFile, RoundTripKeepsEveryInput) {
     const Design r = parseDesign(designToJson(d), "mem");
     EXPECT_EQ(r.name, d.name);
     ASSERT_EQ(r.directions.size(), 2u);
-    const RubberDesign& y = r.directions.at("x");
+    const DirectionDesign& y = r.directions.at("x");
     EXPECT_EQ(y.routine, Routine::Kmax);
     EXPECT_EQ(y.calibration.kQsNPerMm, x.calibration.kQsNPerMm);
     EXPECT_EQ(y.calibration.phaseDynDeg, x.calibration.phaseDynDeg);
@@ -79,8 +81,8 @@ TEST(DesignFile, CommentsAreKeptThroughASave) {
 
 TEST(DesignFile, MissingOptionalKeysTakeTheDocumentedDefaults) {
     const Design d = parseDesign(kMinimal, "mem");
-    const RubberDesign& x = d.directions.at("x");
-    const RubberDesign def;
+    const DirectionDesign& x = d.directions.at("x");
+    const DirectionDesign def;
     EXPECT_EQ(x.routine, Routine::Exact);
     EXPECT_EQ(x.calibration.kDynNPerMm, def.calibration.kDynNPerMm);
     EXPECT_EQ(x.elastic.kNPerMm, def.elastic.kNPerMm);
@@ -92,8 +94,8 @@ TEST(DesignFile, BuiltInDefaultEqualsResourceFileAndStructDefaults) {
     ss << in.rdbuf();
     EXPECT_EQ(ss.str(), defaultDesignJson());
     // a file with no optional keys means the same bushing as the default file
-    const RubberDesign fromFile = defaultDesign().directions.at("x");
-    const RubberDesign fromStruct;
+    const DirectionDesign fromFile = defaultDesign().directions.at("x");
+    const DirectionDesign fromStruct;
     EXPECT_EQ(designToJson(test::designWith(fromFile)), designToJson(test::designWith(fromStruct)));
 }
 
@@ -103,7 +105,9 @@ struct Bad {
     const char* mustContain;
 };
 
-void PrintTo(const Bad& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const Bad& b, std::ostream* os) {
+    *os << b.name;
+}
 
 class BadFiles : public ::testing::TestWithParam<Bad> {};
 
@@ -117,26 +121,51 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, BadFiles,
     ::testing::Values(
         Bad{"syntax", "{\n  \"format\": \"bushing-design\",\n  \"version\": 1,,\n}", "d.json:3:"},
-        Bad{"empty", "", "empty"},
-        Bad{"not_object", "[1, 2]", "must be a JSON object"},
-        Bad{"unknown_key", withCalibration(R"("k_qss": 900)"), "directions.x.calibration.k_qss: unknown key"},
-        Bad{"wrong_type", withCalibration(R"("k_qs": "900")"), "directions.x.calibration.k_qs: must be a number"},
-        Bad{"negative", withCalibration(R"("k_qs": -900)"), "directions.x.calibration.k_qs: must be positive"},
-        Bad{"phase_range", withCalibration(R"("phase_dyn_deg": 120)"), "directions.x.calibration.phase_dyn_deg"},
-        Bad{"huge", withCalibration(R"("amplitude": 1e999)"), "d.json:1:94: invalid JSON: number out of range"},
-        Bad{"duplicate", withCalibration(R"("k_qs": 900, "k_qs": 950)"), "directions.x.calibration.k_qs: duplicate key"},
+        Bad{"empty", "", "empty"}, Bad{"not_object", "[1, 2]", "must be a JSON object"},
+        Bad{"unknown_key", withCalibration(R"("k_qss": 900)"),
+            "directions.x.calibration.k_qss: unknown key"},
+        Bad{"wrong_type", withCalibration(R"("k_qs": "900")"),
+            "directions.x.calibration.k_qs: must be a number"},
+        Bad{"negative", withCalibration(R"("k_qs": -900)"),
+            "directions.x.calibration.k_qs: must be positive"},
+        Bad{"phase_range", withCalibration(R"("phase_dyn_deg": 120)"),
+            "directions.x.calibration.phase_dyn_deg"},
+        Bad{"huge", withCalibration(R"("amplitude": 1e999)"),
+            "d.json:1:94: invalid JSON: number out of range"},
+        Bad{"duplicate", withCalibration(R"("k_qs": 900, "k_qs": 950)"),
+            "directions.x.calibration.k_qs: duplicate key"},
         Bad{"format", R"({"format": "other", "version": 1, "directions": {"x": {}}})", "format"},
-        Bad{"version", R"({"format": "bushing-design", "version": 2, "directions": {"x": {}}})", "version 2"},
-        Bad{"no_directions", R"({"format": "bushing-design", "version": 1})", "directions: missing"},
-        Bad{"bad_direction", R"({"format": "bushing-design", "version": 1, "directions": {"w": {}}})", "directions.w: unknown key"},
-        Bad{"routine", R"({"format": "bushing-design", "version": 1, "directions": {"x": {"routine": "magic"}}})", "directions.x.routine"},
-        Bad{"type", R"({"format": "bushing-design", "version": 1, "directions": {"x": {"type": "magnetic"}}})", "directions.x.type"},
-        Bad{"hydro_block", R"({"format": "bushing-design", "version": 1, "directions": {"x": {"type": "hydro"}}})", "directions.x.hydro: missing"},
-        Bad{"linear_both", R"({"format": "bushing-design", "version": 1, "directions": {"x": {"type": "linear", "linear": {"k": 1, "c": 1, "loss_angle_deg": 3}}}})", "directions.x.linear: give either"},
-        Bad{"same_as_missing", R"({"format": "bushing-design", "version": 1, "directions": {"x": {}, "y": {"same_as": "z"}}})", "directions.y.same_as"},
-        Bad{"same_as_kind", R"({"format": "bushing-design", "version": 1, "directions": {"x": {}, "rx": {"same_as": "x"}}})", "differ in kind"},
-        Bad{"same_as_extra", R"({"format": "bushing-design", "version": 1, "directions": {"x": {}, "y": {"same_as": "x", "routine": "kmax"}}})", "directions.y.routine"},
-        Bad{"branches", R"({"format": "bushing-design", "version": 1, "directions": {"x": {"viscous": {"branches": 2.5}}}})", "directions.x.viscous.branches"}),
+        Bad{"version", R"({"format": "bushing-design", "version": 2, "directions": {"x": {}}})",
+            "version 2"},
+        Bad{"no_directions", R"({"format": "bushing-design", "version": 1})",
+            "directions: missing"},
+        Bad{"bad_direction",
+            R"({"format": "bushing-design", "version": 1, "directions": {"w": {}}})",
+            "directions.w: unknown key"},
+        Bad{"routine",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {"routine": "magic"}}})",
+            "directions.x.routine"},
+        Bad{"type",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {"type": "magnetic"}}})",
+            "directions.x.type"},
+        Bad{"hydro_block",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {"type": "hydro"}}})",
+            "directions.x.hydro: missing"},
+        Bad{"linear_both",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {"type": "linear", "linear": {"k": 1, "c": 1, "loss_angle_deg": 3}}}})",
+            "directions.x.linear: give either"},
+        Bad{"same_as_missing",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {}, "y": {"same_as": "z"}}})",
+            "directions.y.same_as"},
+        Bad{"same_as_kind",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {}, "rx": {"same_as": "x"}}})",
+            "differ in kind"},
+        Bad{"same_as_extra",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {}, "y": {"same_as": "x", "routine": "kmax"}}})",
+            "directions.y.routine"},
+        Bad{"branches",
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {"viscous": {"branches": 2.5}}}})",
+            "directions.x.viscous.branches"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(DesignFile, LoadReportsMissingFileDirectoryAndBinary) {
@@ -192,12 +221,17 @@ TEST(DesignFile, MeasuredDataReferencesRoundTripAndResolve) {
     EXPECT_EQ(r.measured[0].path, "data/rig.csv");
     EXPECT_EQ(r.measured[0].mapping.force, "Kraft");
     EXPECT_FALSE(r.measured[0].visible);
-    EXPECT_EQ(resolveMeasuredPath("/home/a/designs/b.json", "data/rig.csv"), "/home/a/designs/data/rig.csv");
+    EXPECT_EQ(resolveMeasuredPath("/home/a/designs/b.json", "data/rig.csv"),
+              "/home/a/designs/data/rig.csv");
     EXPECT_EQ(resolveMeasuredPath("/home/a/designs/b.json", "/abs/rig.csv"), "/abs/rig.csv");
-    EXPECT_NE(errorOf(R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}, "measured": [{"visible": true}]})")
-                  .find("measured[0].path"),
-              std::string::npos);
-    EXPECT_NE(errorOf(R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}, "measured": [{"path": "a.csv", "mapping": {"speed": "v"}}]})")
-                  .find("measured[0].mapping.speed"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}, "measured": [{"visible": true}]})")
+            .find("measured[0].path"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}, "measured": [{"path": "a.csv", "mapping": {"speed": "v"}}]})")
+            .find("measured[0].mapping.speed"),
+        std::string::npos);
 }

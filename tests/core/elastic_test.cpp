@@ -35,7 +35,8 @@ TEST(Elastic, KmaxCapContinuesWithContinuousValueAndSlope) {
     ASSERT_TRUE(std::isfinite(u));
     ASSERT_GT(u, p.x2Mm);
     // the uncapped tangent reaches Kmax exactly there
-    const double tangent = p.kNPerMm + 3.0 * p.c1NPerMm3 * std::pow(u - p.x1Mm, 2) + 3.0 * p.c2NPerMm3 * std::pow(u - p.x2Mm, 2);
+    const double tangent = p.kNPerMm + 3.0 * p.c1NPerMm3 * std::pow(u - p.x1Mm, 2) +
+                           3.0 * p.c2NPerMm3 * std::pow(u - p.x2Mm, 2);
     EXPECT_TRUE(relNear(tangent, p.kmaxNPerMm, 1e-12));
     const double e = 1e-7;
     EXPECT_NEAR(c.forceN(u + e) - c.forceN(u - e), 2 * e * p.kmaxNPerMm, 1e-6);
@@ -47,7 +48,9 @@ TEST(Elastic, FirstHarmonicOfACubicIsClosedForm) {
     // g = K u + c u^3 (x1 = 0): first harmonic K + (3/4) c x0^2
     ElasticParameters p{400.0, 0.0, 100.0, 30.0, 0.0, 1e12};
     ElasticCurve c(p);
-    for (double x0 : {0.2, 1.0, 3.0}) EXPECT_TRUE(relNear(elasticFirstHarmonicNPerMm(c, x0), 400.0 + 0.75 * 30.0 * x0 * x0, 1e-12));
+    for (double x0 : {0.2, 1.0, 3.0})
+        EXPECT_TRUE(
+            relNear(elasticFirstHarmonicNPerMm(c, x0), 400.0 + 0.75 * 30.0 * x0 * x0, 1e-12));
 }
 
 class ElasticHarmonic : public ::testing::TestWithParam<double> {};
@@ -66,7 +69,8 @@ TEST_P(ElasticHarmonic, MatchesBruteForceIntegral) {
     EXPECT_TRUE(relNear(elasticFirstHarmonicNPerMm(c, x0), brute, 1e-8));
 }
 
-INSTANTIATE_TEST_SUITE_P(Amplitudes, ElasticHarmonic, ::testing::Values(0.5, 1.2, 2.0, 3.0, 5.0, 8.0));
+INSTANTIATE_TEST_SUITE_P(Amplitudes, ElasticHarmonic,
+                         ::testing::Values(0.5, 1.2, 2.0, 3.0, 5.0, 8.0));
 
 TEST(Units, ConversionsRoundTrip) {
     EXPECT_DOUBLE_EQ(degToRad(180.0), kPi);

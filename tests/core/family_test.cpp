@@ -13,8 +13,8 @@ using namespace bushing::core;
 using bushing::core::test::relNear;
 
 namespace {
-RubberDesign hydro(double ks, double fp, double dp, double kh) {
-    RubberDesign d;
+DirectionDesign hydro(double ks, double fp, double dp, double kh) {
+    DirectionDesign d;
     d.type = BushingType::Hydro;
     d.hydro = {ks, fp, dp, kh};
     return d;
@@ -22,7 +22,7 @@ RubberDesign hydro(double ks, double fp, double dp, double kh) {
 }  // namespace
 
 TEST(Linear, StiffnessAndDampingByCoefficientOrLossAngle) {
-    RubberDesign d;
+    DirectionDesign d;
     d.type = BushingType::Linear;
     d.linear.kNPerMm = 800.0;
     d.linear.cNsPerMm = 0.5;
@@ -48,7 +48,9 @@ TEST(Linear, StiffnessAndDampingByCoefficientOrLossAngle) {
 struct HydroCase {
     double ks, fp, dp, kh;
 };
-void PrintTo(const HydroCase& h, std::ostream* os) { *os << h.ks << "_" << h.fp << "Hz_" << h.dp << "deg_" << h.kh; }
+void PrintTo(const HydroCase& h, std::ostream* os) {
+    *os << h.ks << "_" << h.fp << "Hz_" << h.dp << "deg_" << h.kh;
+}
 class Hydro : public ::testing::TestWithParam<HydroCase> {};
 
 TEST_P(Hydro, ReproducesPeakFrequencyAndAngleInSweepAndLoops) {
@@ -77,12 +79,15 @@ TEST_P(Hydro, ReproducesPeakFrequencyAndAngleInSweepAndLoops) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Designs, Hydro,
-                         ::testing::Values(HydroCase{400, 12, 35, 1100}, HydroCase{300, 8, 55, 1500}, HydroCase{1000, 20, 20, 1600},
+                         ::testing::Values(HydroCase{400, 12, 35, 1100},
+                                           HydroCase{300, 8, 55, 1500},
+                                           HydroCase{1000, 20, 20, 1600},
                                            HydroCase{500, 3, 70, 2000}));
 
 TEST(Hydro, UnreachablePeakAndOrderErrors) {
     // k_high / k_static = 2: a fully damped track already peaks at atan(1 / (2 sqrt 2)) = 19.47 deg
-    EXPECT_NEAR(hydroMinPeakLossAngleDeg(500, 1000), radToDeg(std::atan(1.0 / (2.0 * std::sqrt(2.0)))), 1e-9);
+    EXPECT_NEAR(hydroMinPeakLossAngleDeg(500, 1000),
+                radToDeg(std::atan(1.0 / (2.0 * std::sqrt(2.0)))), 1e-9);
     auto issues = validate(hydro(500, 10, 15, 1000));
     ASSERT_TRUE(hasErrors(issues));
     EXPECT_NE(issues[0].message.find("unreachable"), std::string::npos) << issues[0].message;
@@ -103,7 +108,8 @@ TEST(Hydro, TimeDomainHistoryAgreesWithTheSteadyLoop) {
     }
     const auto force = simulateHistory(m, t, x);
     const std::size_t s0 = static_cast<std::size_t>((cycles - 1) * n);
-    const HarmonicResult h = analyseCycle({t.begin() + s0, t.end()}, {x.begin() + s0, x.end()}, {force.begin() + s0, force.end()}, f);
+    const HarmonicResult h = analyseCycle({t.begin() + s0, t.end()}, {x.begin() + s0, x.end()},
+                                          {force.begin() + s0, force.end()}, f);
     const LoopResult l = simulateSteadyLoop(m, a, f, n);
     EXPECT_TRUE(relNear(h.kDynNPerMm, l.harmonic.kDynNPerMm, 1e-3));
     EXPECT_NEAR(h.lossAngleDeg, l.harmonic.lossAngleDeg, 0.05);
@@ -112,7 +118,7 @@ TEST(Hydro, TimeDomainHistoryAgreesWithTheSteadyLoop) {
 TEST(SixDirections, SameAsAndAbsentDirectionsAndRoundTrip) {
     Design d = test::designWith(test::defaultRubber());
     d.sameAs["y"] = "x";
-    RubberDesign rz;
+    DirectionDesign rz;
     rz.type = BushingType::Linear;
     rz.linear = {2500.0, 0.0, true, 5.0, 15.0};
     d.directions["rz"] = rz;
@@ -122,7 +128,8 @@ TEST(SixDirections, SameAsAndAbsentDirectionsAndRoundTrip) {
     const auto dirs = modelledDirections(r);
     ASSERT_EQ(dirs.size(), 4u);
     EXPECT_EQ(dirs[1].first, "y");
-    EXPECT_EQ(designToJson(test::designWith(dirs[1].second)), designToJson(test::designWith(r.directions.at("x"))));
+    EXPECT_EQ(designToJson(test::designWith(dirs[1].second)),
+              designToJson(test::designWith(r.directions.at("x"))));
     const auto issues = validateDesign(r);
     int absent = 0;
     for (const auto& i : issues) {
@@ -136,7 +143,7 @@ TEST(SixDirections, EveryTypeExportsAndRunsInTheSolverLibrary) {
     Design d = test::designWith(test::defaultRubber());
     d.sameAs["y"] = "x";
     d.directions["z"] = hydro(400, 12, 35, 1100);
-    RubberDesign rz;
+    DirectionDesign rz;
     rz.type = BushingType::Linear;
     rz.linear = {2500.0, 0.0, true, 5.0, 15.0};  // N*mm/deg
     d.directions["rz"] = rz;
@@ -150,7 +157,8 @@ TEST(SixDirections, EveryTypeExportsAndRunsInTheSolverLibrary) {
         for (const auto& s : st) {
             FieldInstance fi(s.userConstants.data(), static_cast<int>(s.userConstants.size()));
             const int dir = fi.direction();
-            const RubberDesign r = modelledDirections(d)[static_cast<std::size_t>(&s - &st[0])].second;  // a copy: the list is a temporary
+            const DirectionDesign r = modelledDirections(d)[static_cast<std::size_t>(&s - &st[0])]
+                                          .second;  // a copy: the list is a temporary
             const Model m(calibrate(r).parameters);
             // design units -> model units
             const double sx = dir >= 3 ? kPi / 180.0 : (u == UnitSystem::MNS ? 1e-3 : 1.0);
@@ -159,7 +167,8 @@ TEST(SixDirections, EveryTypeExportsAndRunsInTheSolverLibrary) {
             ModelState ms = m.initialState(0.0);
             double worst = 0, peak = 0;
             for (int k = 0; k <= 2000; ++k) {
-                const double t = k * 1e-3, x = 0.7 * std::sin(2 * kPi * 7.0 * t), v = 0.7 * 2 * kPi * 7.0 * std::cos(2 * kPi * 7.0 * t);
+                const double t = k * 1e-3, x = 0.7 * std::sin(2 * kPi * 7.0 * t),
+                             v = 0.7 * 2 * kPi * 7.0 * std::cos(2 * kPi * 7.0 * t);
                 disp[dir] = x * sx;
                 velo[dir] = v * sx;
                 fi.evaluate(t, disp, velo, false, 0, field, dfd, dfv);
@@ -167,7 +176,8 @@ TEST(SixDirections, EveryTypeExportsAndRunsInTheSolverLibrary) {
                 worst = std::max(worst, std::abs(-field[dir] / sf - ref));
                 peak = std::max(peak, std::abs(ref));
             }
-            EXPECT_LT(worst, 1e-6 * peak) << "direction " << dir << " units " << static_cast<int>(u);
+            EXPECT_LT(worst, 1e-6 * peak)
+                << "direction " << dir << " units " << static_cast<int>(u);
         }
     }
     const std::string bus = exportBusFile(d, {});
@@ -188,7 +198,7 @@ class PeriodicResponse : public ::testing::TestWithParam<PeriodicCase> {};
 
 TEST_P(PeriodicResponse, EqualsTheSteadyLoopOnASine) {
     const PeriodicCase c = GetParam();
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.type = c.type;
     d.routine = c.routine;
     d.linear.cNsPerMm = 1.2;
@@ -199,7 +209,8 @@ TEST_P(PeriodicResponse, EqualsTheSteadyLoopOnASine) {
     const std::vector<double> f = simulatePeriodic(m, loop.timeS, loop.displacementMm);
     ASSERT_EQ(f.size(), loop.forceN.size());
     double worst = 0.0;
-    for (std::size_t k = 0; k < f.size(); ++k) worst = std::max(worst, std::abs(f[k] - loop.forceN[k]));
+    for (std::size_t k = 0; k < f.size(); ++k)
+        worst = std::max(worst, std::abs(f[k] - loop.forceN[k]));
     EXPECT_LT(worst, 2e-4 * loop.peakForceN) << c.name << ": worst difference " << worst << " N";
 }
 
@@ -207,8 +218,10 @@ INSTANTIATE_TEST_SUITE_P(
     Models, PeriodicResponse,
     ::testing::Values(PeriodicCase{"exact", BushingType::Rubber, Routine::Exact, 0.5, 15.0},
                       PeriodicCase{"exact_qs", BushingType::Rubber, Routine::Exact, 1.0, 0.03},
-                      PeriodicCase{"fractional_kv", BushingType::Rubber, Routine::FractionalKelvinVoigt, 0.5, 15.0},
-                      PeriodicCase{"fractional_kv_slow", BushingType::Rubber, Routine::FractionalKelvinVoigt, 0.2, 0.5},
+                      PeriodicCase{"fractional_kv", BushingType::Rubber,
+                                   Routine::FractionalKelvinVoigt, 0.5, 15.0},
+                      PeriodicCase{"fractional_kv_slow", BushingType::Rubber,
+                                   Routine::FractionalKelvinVoigt, 0.2, 0.5},
                       PeriodicCase{"linear", BushingType::Linear, Routine::Exact, 0.5, 15.0},
                       PeriodicCase{"hydro", BushingType::Hydro, Routine::Exact, 0.5, 12.0}),
     [](const ::testing::TestParamInfo<PeriodicCase>& i) { return std::string(i.param.name); });

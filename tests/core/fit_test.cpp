@@ -14,7 +14,7 @@ using namespace bushing::core;
 using bushing::core::test::relNear;
 
 namespace {
-MeasuredData noisyLoops(const RubberDesign& truth, unsigned seed) {
+MeasuredData noisyLoops(const DirectionDesign& truth, unsigned seed) {
     SyntheticLoopSpec s;  // 3 amplitudes x 2 frequencies, 1 % noise
     s.noise = 0.01;
     s.seed = seed;
@@ -34,7 +34,7 @@ struct CancelAfter : ProgressSink {
 }  // namespace
 
 TEST(Fit, RecoversFreedCalibrationInputsWithinThreePercent) {
-    RubberDesign truth = test::defaultRubber();
+    DirectionDesign truth = test::defaultRubber();
     truth.calibration.kQsNPerMm = 950.0;
     truth.calibration.phaseQsDeg = 5.0;
     truth.calibration.kDynNPerMm = 1180.0;
@@ -42,10 +42,14 @@ TEST(Fit, RecoversFreedCalibrationInputsWithinThreePercent) {
     const MeasuredData data = noisyLoops(truth, 7);
     FitProblem p;
     p.start = test::defaultRubber();  // 900 / 4 / 1100 / 9
-    p.free = {{"calibration.k_qs", 0, 0}, {"calibration.phase_qs_deg", 0, 0}, {"calibration.k_dyn", 0, 0}, {"calibration.phase_dyn_deg", 0, 0}};
+    p.free = {{"calibration.k_qs", 0, 0},
+              {"calibration.phase_qs_deg", 0, 0},
+              {"calibration.k_dyn", 0, 0},
+              {"calibration.phase_dyn_deg", 0, 0}};
     const auto t0 = std::chrono::steady_clock::now();
     const FitResult r = fitDesign(p, {data});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(r.ok) << r.status;
     EXPECT_TRUE(relNear(r.design.calibration.kQsNPerMm, 950.0, 0.03));
     EXPECT_TRUE(relNear(r.design.calibration.phaseQsDeg, 5.0, 0.03));
@@ -53,12 +57,13 @@ TEST(Fit, RecoversFreedCalibrationInputsWithinThreePercent) {
     EXPECT_TRUE(relNear(r.design.calibration.phaseDynDeg, 10.5, 0.03));
     EXPECT_LT(r.objectiveEnd, r.objectiveStart);
     EXPECT_TRUE(calibrate(r.design).ok());
-    std::printf("fit: %d evaluations, %.2f s, objective %.3g -> %.3g\n", r.evaluations, seconds, r.objectiveStart, r.objectiveEnd);
+    std::printf("fit: %d evaluations, %.2f s, objective %.3g -> %.3g\n", r.evaluations, seconds,
+                r.objectiveStart, r.objectiveEnd);
     RecordProperty("fit_seconds", std::to_string(seconds));
 }
 
 TEST(Fit, RecoversAnElasticInputToo) {
-    RubberDesign truth = test::defaultRubber();
+    DirectionDesign truth = test::defaultRubber();
     truth.elastic.kNPerMm = 560.0;
     truth.calibration.kDynNPerMm = 1150.0;
     const MeasuredData data = noisyLoops(truth, 11);
@@ -99,7 +104,8 @@ TEST(Fit, RejectsBadProblems) {
 TEST(KelvinVoigt, RecoversKBAndAlphaFromComplexStiffness) {
     std::vector<StiffnessPoint> pts;
     for (double f : logSpace(0.1, 100.0, 12)) {
-        const std::complex<double> k = 700.0 + 45.0 * std::pow(hzToRadPerS(f), 0.3) * std::polar(1.0, 0.3 * kPi / 2);
+        const std::complex<double> k =
+            700.0 + 45.0 * std::pow(hzToRadPerS(f), 0.3) * std::polar(1.0, 0.3 * kPi / 2);
         pts.push_back({f, 0.5, std::abs(k), radToDeg(std::arg(k)), 0});
     }
     const KelvinVoigtFit r = fitFractionalKelvinVoigt(pts);
@@ -120,7 +126,8 @@ std::vector<StiffnessPoint> kvPoints(const KvCase& c, double amplitudeMm) {
     std::vector<StiffnessPoint> pts;
     for (double f : logSpace(0.1, 100.0, 10)) {
         const std::complex<double> k =
-            std::complex<double>(c.k, c.loss) + c.b * std::pow(hzToRadPerS(f), c.alpha) * std::polar(1.0, c.alpha * kPi / 2);
+            std::complex<double>(c.k, c.loss) +
+            c.b * std::pow(hzToRadPerS(f), c.alpha) * std::polar(1.0, c.alpha * kPi / 2);
         pts.push_back({f, amplitudeMm, std::abs(k), radToDeg(std::arg(k)), 0});
     }
     return pts;
@@ -128,7 +135,8 @@ std::vector<StiffnessPoint> kvPoints(const KvCase& c, double amplitudeMm) {
 
 TEST_P(KelvinVoigtWithFriction, RecoversTheRateIndependentLossToo) {
     const KvCase c = GetParam();
-    const KelvinVoigtFit r = fitFractionalKelvinVoigt(kvPoints(c, 0.5), KelvinVoigtForm::WithFriction);
+    const KelvinVoigtFit r =
+        fitFractionalKelvinVoigt(kvPoints(c, 0.5), KelvinVoigtForm::WithFriction);
     EXPECT_TRUE(relNear(r.kNPerMm, c.k, 1e-4)) << r.kNPerMm;
     EXPECT_TRUE(relNear(r.lossNPerMm, c.loss, 1e-3)) << r.lossNPerMm;
     EXPECT_TRUE(relNear(r.bNPerMm, c.b, 1e-3)) << r.bNPerMm;
@@ -141,9 +149,10 @@ TEST_P(KelvinVoigtWithFriction, RecoversTheRateIndependentLossToo) {
 // follows K_s(w) at frequencies between and beyond the two calibration points.
 TEST_P(KelvinVoigtWithFriction, AppliedAsFractionalKvTheModelFollowsTheLaw) {
     const KvCase c = GetParam();
-    const KelvinVoigtFit fit = fitFractionalKelvinVoigt(kvPoints(c, 0.8), KelvinVoigtForm::WithFriction);
+    const KelvinVoigtFit fit =
+        fitFractionalKelvinVoigt(kvPoints(c, 0.8), KelvinVoigtForm::WithFriction);
     std::string note;
-    const RubberDesign d = applyKelvinVoigtFit(test::defaultRubber(), fit, &note);
+    const DirectionDesign d = applyKelvinVoigtFit(test::defaultRubber(), fit, &note);
     EXPECT_EQ(d.routine, Routine::FractionalKelvinVoigt);
     EXPECT_DOUBLE_EQ(d.calibration.amplitudeMm, 0.8);
     const CalibrationResult cal = calibrate(d);
@@ -153,15 +162,18 @@ TEST_P(KelvinVoigtWithFriction, AppliedAsFractionalKvTheModelFollowsTheLaw) {
     const Model model(cal.parameters);
     for (const SweepPoint& p : frequencySweep(model, 0.8, {0.3, 2.0, 15.0, 60.0})) {
         const std::complex<double> law = std::complex<double>(fit.kNPerMm, fit.lossNPerMm) +
-                                         fit.bNPerMm * std::pow(hzToRadPerS(p.frequencyHz), fit.alpha) *
+                                         fit.bNPerMm *
+                                             std::pow(hzToRadPerS(p.frequencyHz), fit.alpha) *
                                              std::polar(1.0, fit.alpha * kPi / 2);
         EXPECT_LT(std::abs(p.kStarNPerMm - law) / std::abs(law), 1e-3) << p.frequencyHz << " Hz";
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, KelvinVoigtWithFriction,
-                         ::testing::Values(KvCase{700.0, 40.0, 45.0, 0.3}, KvCase{400.0, 25.0, 12.0, 0.55},
-                                           KvCase{1500.0, 120.0, 150.0, 0.12}, KvCase{250.0, 8.0, 3.0, 0.85}));
+                         ::testing::Values(KvCase{700.0, 40.0, 45.0, 0.3},
+                                           KvCase{400.0, 25.0, 12.0, 0.55},
+                                           KvCase{1500.0, 120.0, 150.0, 0.12},
+                                           KvCase{250.0, 8.0, 3.0, 0.85}));
 
 TEST(KelvinVoigt, ApplyingALawWithoutLossSaysWhatToDo) {
     const KelvinVoigtFit pure = fitFractionalKelvinVoigt(kvPoints({700.0, 0.0, 45.0, 0.3}, 0.5));
@@ -184,7 +196,7 @@ TEST(KelvinVoigt, RefusesPointsAtSeveralAmplitudes) {
 // five frequencies with 1 % noise, imported, fitted by eq 4.9 with friction and applied:
 // the spring-pot comes back within a few per cent.
 TEST(KelvinVoigt, RecoversTheSpringPotOfAFractionalKvDesignFromNoisyLoops) {
-    RubberDesign truth = test::defaultRubber();
+    DirectionDesign truth = test::defaultRubber();
     truth.routine = Routine::FractionalKelvinVoigt;
     const CalibrationResult t = calibrate(truth);
     ASSERT_TRUE(t.ok());
@@ -193,9 +205,10 @@ TEST(KelvinVoigt, RecoversTheSpringPotOfAFractionalKvDesignFromNoisyLoops) {
     s.frequenciesHz = {0.1, 1.0, 5.0, 15.0, 40.0};
     s.noise = 0.01;
     const MeasuredData data = importMeasured(synthesizeLoopCsv(truth, s), "kv.csv");
-    const KelvinVoigtFit fit = fitFractionalKelvinVoigt(stiffnessPoints({data}), KelvinVoigtForm::WithFriction);
+    const KelvinVoigtFit fit =
+        fitFractionalKelvinVoigt(stiffnessPoints({data}), KelvinVoigtForm::WithFriction);
     EXPECT_EQ(fit.points, 5);
-    const RubberDesign back = applyKelvinVoigtFit(truth, fit);
+    const DirectionDesign back = applyKelvinVoigtFit(truth, fit);
     const CalibrationResult r = calibrate(back);
     ASSERT_TRUE(r.ok());
     EXPECT_NEAR(r.parameters.springPot.alpha, t.parameters.springPot.alpha, 0.03);
@@ -208,7 +221,7 @@ TEST(KelvinVoigt, RecoversTheSpringPotOfAFractionalKvDesignFromNoisyLoops) {
 // model response (simulatePeriodic) carries the spring-pot, so the design matches itself
 // (before the fix the spring-pot was missing and K_dyn came out 20 % low at 15 Hz).
 TEST(KelvinVoigt, AFractionalKvDesignMatchesItsOwnLoopsInTheDeviationTable) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = Routine::FractionalKelvinVoigt;
     SyntheticLoopSpec s;
     s.noise = 0.0;

@@ -40,7 +40,9 @@ struct Case {
     double frequencyHz;
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << "x0=" << c.amplitudeMm << "mm f=" << c.frequencyHz << "Hz"; }
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << "x0=" << c.amplitudeMm << "mm f=" << c.frequencyHz << "Hz";
+}
 
 class LoopCases : public ::testing::TestWithParam<Case> {};
 
@@ -48,7 +50,8 @@ TEST_P(LoopCases, EnergyIdentityHoldsAndLoopCloses) {
     const auto [x0, f] = GetParam();
     const LoopResult l = simulateSteadyLoop(defaultModel(), x0, f);
     const HarmonicResult& h = l.harmonic;
-    EXPECT_TRUE(relNear(h.energyNmm, kPi * x0 * x0 * h.kDynNPerMm * std::sin(degToRad(h.lossAngleDeg)), 1e-3));
+    EXPECT_TRUE(relNear(h.energyNmm,
+                        kPi * x0 * x0 * h.kDynNPerMm * std::sin(degToRad(h.lossAngleDeg)), 1e-3));
     EXPECT_LT(l.closureErrorN, 1e-3 * l.peakForceN);
 }
 
@@ -61,9 +64,10 @@ TEST_P(LoopCases, TimeDomainLoopAgreesWithEquivalentLinearSweep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AmplitudesAndFrequencies, LoopCases,
-                         ::testing::Values(Case{0.05, 0.03}, Case{0.2, 1.0}, Case{0.5, 15.0}, Case{1.0, 5.0},
-                                           Case{1.5, 15.0}, Case{2.0, 40.0}, Case{3.0, 100.0}, Case{0.5, 0.1},
-                                           Case{4.0, 2.0}, Case{0.1, 200.0}));
+                         ::testing::Values(Case{0.05, 0.03}, Case{0.2, 1.0}, Case{0.5, 15.0},
+                                           Case{1.0, 5.0}, Case{1.5, 15.0}, Case{2.0, 40.0},
+                                           Case{3.0, 100.0}, Case{0.5, 0.1}, Case{4.0, 2.0},
+                                           Case{0.1, 200.0}));
 
 TEST(Simulation, RunInFromRestConvergesOnTheSteadyLoop) {
     // independent of the steady loop's periodic initialisation: 40 cycles from the
@@ -92,12 +96,14 @@ TEST(Simulation, LoopPointCountIsRoundedToMultipleOfFour) {
 }
 
 TEST(Simulation, HistoryRejectsNonIncreasingTime) {
-    EXPECT_THROW(simulateHistory(defaultModel(), {0.0, 0.1, 0.1}, {0.0, 0.1, 0.2}), std::invalid_argument);
+    EXPECT_THROW(simulateHistory(defaultModel(), {0.0, 0.1, 0.1}, {0.0, 0.1, 0.2}),
+                 std::invalid_argument);
 }
 
 TEST(Sweep, StiffnessRisesAndFrictionSoftensWithAmplitude) {
     const auto sweep = frequencySweep(defaultModel(), 0.5, logSpace(0.1, 100.0, 50));
-    for (std::size_t i = 1; i < sweep.size(); ++i) EXPECT_GT(sweep[i].kDynNPerMm, sweep[i - 1].kDynNPerMm);
+    for (std::size_t i = 1; i < sweep.size(); ++i)
+        EXPECT_GT(sweep[i].kDynNPerMm, sweep[i - 1].kDynNPerMm);
     // friction: secant stiffness falls with amplitude (Payne-like effect)
     const double small = frequencySweep(defaultModel(), 0.1, {15.0})[0].kDynNPerMm;
     const double large = frequencySweep(defaultModel(), 1.5, {15.0})[0].kDynNPerMm;

@@ -17,7 +17,9 @@ using namespace bushing::core;
 namespace {
 
 TEST(MeasuredPreview, SplitsLikeTheImporterAndSkipsComments) {
-    const std::string text = "\xEF\xBB\xBF# rig export\n\ntime [s];disp (m);force [kN]\n0;0,001;0,5\n# pause\n0,1;0,002;0,7;9\n";
+    const std::string text =
+        "\xEF\xBB\xBF# rig export\n\ntime [s];disp (m);force [kN]\n0;0,001;0,5\n# "
+        "pause\n0,1;0,002;0,7;9\n";
     const CsvPreview p = previewMeasured(text, 10);
     EXPECT_EQ(p.delimiter, ';');
     ASSERT_EQ(p.header.size(), 3u);
@@ -34,7 +36,7 @@ TEST(MeasuredPreview, SplitsLikeTheImporterAndSkipsComments) {
 // The model's periodic force at the test's excitation reproduces the model's own loop:
 // the loops of a noiseless synthetic test are matched sample by sample.
 TEST(MeasuredPreview, ModelResponseCarriesTheModelLoopAtTheTestExcitation) {
-    const RubberDesign d = test::defaultRubber();
+    const DirectionDesign d = test::defaultRubber();
     SyntheticLoopSpec s;
     s.amplitudesMm = {0.5};
     s.frequenciesHz = {15.0};
@@ -68,28 +70,34 @@ TEST(MeasuredReference, DirectionRoundTripsAndIsWrittenOnlyWhenNotX) {
     EXPECT_EQ(r.measured[0].direction, "x");
     EXPECT_EQ(r.measured[1].direction, "rz");
     try {
-        parseDesign(R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}, "measured": [{"path": "a.csv", "direction": "q"}]})",
-                    "mem");
+        parseDesign(
+            R"({"format": "bushing-design", "version": 1, "directions": {"x": {}}, "measured": [{"path": "a.csv", "direction": "q"}]})",
+            "mem");
         FAIL() << "an unknown direction must be rejected";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("measured[0].direction"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("measured[0].direction"), std::string::npos)
+            << e.what();
     }
 }
 
 TEST(MeasuredReference, PathIsRelativeToTheDesignFolderWhenPossible) {
-    EXPECT_EQ(measuredReferencePath("/home/a/designs/b.json", "/home/a/designs/data/rig.csv"), "data/rig.csv");
-    EXPECT_EQ(measuredReferencePath("/home/a/designs/b.json", "/home/a/tests/rig.csv"), "../tests/rig.csv");
+    EXPECT_EQ(measuredReferencePath("/home/a/designs/b.json", "/home/a/designs/data/rig.csv"),
+              "data/rig.csv");
+    EXPECT_EQ(measuredReferencePath("/home/a/designs/b.json", "/home/a/tests/rig.csv"),
+              "../tests/rig.csv");
     EXPECT_EQ(measuredReferencePath("", "/home/a/tests/rig.csv"), "/home/a/tests/rig.csv");
     EXPECT_EQ(measuredReferencePath("/home/a/designs/b.json", "/srv/rig.csv"), "/srv/rig.csv");
     // what is stored resolves back to the file
-    EXPECT_EQ(resolveMeasuredPath("/home/a/designs/b.json", measuredReferencePath("/home/a/designs/b.json", "/home/a/tests/rig.csv")),
+    EXPECT_EQ(resolveMeasuredPath(
+                  "/home/a/designs/b.json",
+                  measuredReferencePath("/home/a/designs/b.json", "/home/a/tests/rig.csv")),
               "/home/a/tests/rig.csv");
 }
 
 // A rig that writes force in kN and displacement in m without saying so: the unit
 // overrides give the same test as a file in N and mm.
 TEST(MeasuredUnits, OverridesConvertUnlabelledColumns) {
-    const RubberDesign d = test::defaultRubber();
+    const DirectionDesign d = test::defaultRubber();
     SyntheticLoopSpec s;
     s.amplitudesMm = {0.5};
     s.frequenciesHz = {15.0};
@@ -99,7 +107,8 @@ TEST(MeasuredUnits, OverridesConvertUnlabelledColumns) {
     std::string text = "time,disp,force\n";
     for (std::size_t k = 0; k < l.timeS.size(); ++k) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "%.12g,%.12g,%.12g\n", l.timeS[k], l.displacementMm[k] / 1000.0, l.forceN[k] / 1000.0);
+        std::snprintf(buf, sizeof buf, "%.12g,%.12g,%.12g\n", l.timeS[k],
+                      l.displacementMm[k] / 1000.0, l.forceN[k] / 1000.0);
         text += buf;
     }
     ImportOptions o;
@@ -108,11 +117,13 @@ TEST(MeasuredUnits, OverridesConvertUnlabelledColumns) {
     const MeasuredData m = importMeasured(text, "rig.csv", o);
     ASSERT_EQ(m.loops.size(), 1u);
     EXPECT_NEAR(m.loops[0].amplitudeMm, l.amplitudeMm, 1e-6 * l.amplitudeMm);
-    EXPECT_NEAR(m.loops[0].harmonic.kDynNPerMm, l.harmonic.kDynNPerMm, 1e-6 * l.harmonic.kDynNPerMm);
+    EXPECT_NEAR(m.loops[0].harmonic.kDynNPerMm, l.harmonic.kDynNPerMm,
+                1e-6 * l.harmonic.kDynNPerMm);
     EXPECT_EQ(m.columns[2].unit, "kN");
     EXPECT_DOUBLE_EQ(m.columns[2].scale, 1000.0);
     // without the overrides the same file reads as a 1000x smaller test
-    EXPECT_NEAR(importMeasured(text, "rig.csv").loops[0].amplitudeMm, l.amplitudeMm / 1000.0, 1e-6 * l.amplitudeMm);
+    EXPECT_NEAR(importMeasured(text, "rig.csv").loops[0].amplitudeMm, l.amplitudeMm / 1000.0,
+                1e-6 * l.amplitudeMm);
     o.units.force = "furlong";
     try {
         importMeasured(text, "rig.csv", o);
@@ -148,16 +159,19 @@ TEST(MeasuredReference, RebaseKeepsTheFiles) {
     rel.path = "data/rig.csv";
     abs.path = "/srv/tests/table.csv";
     d.measured = {rel, abs};
-    const Design moved = rebaseMeasuredReferences(d, "/home/a/designs/b.json", "/home/a/other/c.json");
+    const Design moved =
+        rebaseMeasuredReferences(d, "/home/a/designs/b.json", "/home/a/other/c.json");
     EXPECT_EQ(moved.measured[0].path, "../designs/data/rig.csv");
-    EXPECT_EQ(resolveMeasuredPath("/home/a/other/c.json", moved.measured[0].path), "/home/a/designs/data/rig.csv");
+    EXPECT_EQ(resolveMeasuredPath("/home/a/other/c.json", moved.measured[0].path),
+              "/home/a/designs/data/rig.csv");
     EXPECT_EQ(moved.measured[1].path, "/srv/tests/table.csv");  // only the root in common: absolute
     // a first save: absolute paths become relative to the new folder
     Design fresh = defaultDesign();
     Design::MeasuredReference a;
     a.path = "/home/a/designs/data/rig.csv";
     fresh.measured = {a};
-    EXPECT_EQ(rebaseMeasuredReferences(fresh, "", "/home/a/designs/b.json").measured[0].path, "data/rig.csv");
+    EXPECT_EQ(rebaseMeasuredReferences(fresh, "", "/home/a/designs/b.json").measured[0].path,
+              "data/rig.csv");
 }
 
 }  // namespace

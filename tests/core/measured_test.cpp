@@ -17,8 +17,9 @@ using bushing::core::test::relNear;
 namespace {
 
 // A sine test from the default model, with optional run-in and noise, as CSV text.
-std::string sineCsv(double a, double f, int runIn, int steady, double noise, const std::string& header = "time_s,displacement_mm,force_n",
-                    char delim = ',', double timeScale = 1.0, double dispScale = 1.0, double forceScale = 1.0) {
+std::string sineCsv(double a, double f, int runIn, int steady, double noise,
+                    const std::string& header = "time_s,displacement_mm,force_n", char delim = ',',
+                    double timeScale = 1.0, double dispScale = 1.0, double forceScale = 1.0) {
     SyntheticLoopSpec s;
     s.amplitudesMm = {a};
     s.frequenciesHz = {f};
@@ -30,8 +31,8 @@ std::string sineCsv(double a, double f, int runIn, int steady, double noise, con
     std::string out = "# rig export\n" + header + "\n";
     for (std::size_t k = 0; k < l.timeS.size(); ++k) {
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%.12g%c%.12g%c%.12g\n", l.timeS[k] * timeScale, delim, l.displacementMm[k] * dispScale, delim,
-                      l.forceN[k] * forceScale);
+        std::snprintf(buf, sizeof buf, "%.12g%c%.12g%c%.12g\n", l.timeS[k] * timeScale, delim,
+                      l.displacementMm[k] * dispScale, delim, l.forceN[k] * forceScale);
         out += buf;
     }
     return out;
@@ -47,7 +48,8 @@ TEST(MeasuredImport, DetectsFrequencyAmplitudeAndRunInWithTwoPercentNoise) {
         s.runInCycles = 2;
         s.steadyCycles = 4;
         s.noise = 0.02;
-        const MeasuredData d = importMeasured(synthesizeLoopCsv(test::defaultRubber(), s), "noisy.csv");
+        const MeasuredData d =
+            importMeasured(synthesizeLoopCsv(test::defaultRubber(), s), "noisy.csv");
         ASSERT_EQ(d.loops.size(), 1u);
         const MeasuredLoop& l = d.loops[0];
         EXPECT_TRUE(relNear(l.frequencyHz, f, 0.01)) << l.frequencyHz;
@@ -70,7 +72,8 @@ TEST(MeasuredImport, DialectsAndUnitsGiveTheSameTest) {
         std::string text;
     };
     const std::string semicolonComma = [&] {
-        std::string s = sineCsv(0.5, 15.0, 1, 3, 0.0, "Time [ms];Disp (m);Force [kN]", ';', 1000.0, 1e-3, 1e-3);
+        std::string s =
+            sineCsv(0.5, 15.0, 1, 3, 0.0, "Time [ms];Disp (m);Force [kN]", ';', 1000.0, 1e-3, 1e-3);
         // decimal commas in the data rows only
         std::string out;
         bool header = true;
@@ -84,7 +87,8 @@ TEST(MeasuredImport, DialectsAndUnitsGiveTheSameTest) {
     for (const std::string& text : {semicolonComma, tabs}) {
         const MeasuredData d = importMeasured(text, "b.csv");
         ASSERT_EQ(d.loops.size(), 1u);
-        EXPECT_TRUE(relNear(d.loops[0].harmonic.kDynNPerMm, base.loops[0].harmonic.kDynNPerMm, 1e-6));
+        EXPECT_TRUE(
+            relNear(d.loops[0].harmonic.kDynNPerMm, base.loops[0].harmonic.kDynNPerMm, 1e-6));
         EXPECT_TRUE(relNear(d.loops[0].frequencyHz, 15.0, 1e-3));
         EXPECT_TRUE(relNear(d.loops[0].amplitudeMm, 0.5, 1e-3));
     }
@@ -99,7 +103,8 @@ TEST(MeasuredImport, SeveralTestsInOneFileByTestColumn) {
 
 TEST(MeasuredImport, ExplicitMappingAndMissingMappedColumn) {
     const std::string full = sineCsv(0.5, 15.0, 0, 2, 0.0);
-    const std::string text = "a,b,c\n" + full.substr(full.find('\n', full.find('\n') + 1) + 1);  // new header
+    const std::string text =
+        "a,b,c\n" + full.substr(full.find('\n', full.find('\n') + 1) + 1);  // new header
     ImportOptions o;
     o.mapping.time = "a";
     o.mapping.displacement = "b";
@@ -115,7 +120,8 @@ TEST(MeasuredImport, ExplicitMappingAndMissingMappedColumn) {
 }
 
 TEST(MeasuredImport, TriangleStaticTest) {
-    const std::string csv = synthesizeTriangleCsv(test::defaultRubber(), 3.5, 10.0, 2, 5.0, 0.005, 3);
+    const std::string csv =
+        synthesizeTriangleCsv(test::defaultRubber(), 3.5, 10.0, 2, 5.0, 0.005, 3);
     const MeasuredData d = importMeasured(csv, "static.csv");
     ASSERT_EQ(d.loops.size(), 1u);
     const MeasuredLoop& l = d.loops[0];
@@ -126,7 +132,9 @@ TEST(MeasuredImport, TriangleStaticTest) {
 }
 
 TEST(MeasuredImport, StiffnessTable) {
-    const std::string csv = "# table\nFrequency [Hz],Amplitude [mm],Stiffness [kN/mm],Phase [rad]\n1,0.5,0.95,0.1\n15,0.5,1.1,0.157\n";
+    const std::string csv =
+        "# table\nFrequency [Hz],Amplitude [mm],Stiffness [kN/mm],Phase "
+        "[rad]\n1,0.5,0.95,0.1\n15,0.5,1.1,0.157\n";
     const MeasuredData d = importMeasured(csv, "t.csv");
     ASSERT_EQ(d.kind, MeasuredData::Kind::Table);
     ASSERT_EQ(d.table.size(), 2u);
@@ -139,7 +147,9 @@ struct BadMeasured {
     std::string text;
     const char* where;
 };
-void PrintTo(const BadMeasured& b, std::ostream* os) { *os << b.name; }
+void PrintTo(const BadMeasured& b, std::ostream* os) {
+    *os << b.name;
+}
 class BadMeasuredFiles : public ::testing::TestWithParam<BadMeasured> {};
 
 TEST_P(BadMeasuredFiles, ErrorNamesFileLineAndColumn) {
@@ -155,27 +165,32 @@ TEST_P(BadMeasuredFiles, ErrorNamesFileLineAndColumn) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadMeasuredFiles,
-    ::testing::Values(BadMeasured{"non_numeric", "time,disp,force\n0,0,0\n0.1,x,1\n", "rig.csv:3:2"},
-                      BadMeasured{"ragged", "time,disp,force\n0,0,0\n0.1,1\n", "rig.csv:3"},
-                      BadMeasured{"empty", "", "empty"},
-                      BadMeasured{"too_few", "time,disp,force\n0,0,0\n0.1,1,1\n0.2,0,0\n", "too few samples"},
-                      BadMeasured{"no_cycle", [] {
-                                      std::string s = "time,disp,force\n";
-                                      for (int k = 0; k < 50; ++k) s += std::to_string(k * 0.01) + "," + std::to_string(std::sin(k * 0.05)) + ",1\n";
-                                      return s;
-                                  }(), "less than one complete cycle"},
-                      BadMeasured{"time_back", "time,disp,force\n0,0,0\n0.2,1,1\n0.1,0,0\n", "rig.csv:4:1"},
-                      BadMeasured{"nan", "time,disp,force\n0,0,0\n0.1,nan,1\n", "rig.csv:3:2"},
-                      BadMeasured{"inf", "time,disp,force\n0,0,inf\n", "rig.csv:2:3"},
-                      BadMeasured{"binary", std::string("time,disp,force\n0,0,\0\n", 22), "binary"},
-                      BadMeasured{"unknown_unit", "time [fortnight],disp,force\n0,0,0\n", "unknown unit"},
-                      BadMeasured{"no_roles", "a,b\n1,2\n", "neither a time series"},
-                      BadMeasured{"mapping_missing", "time,disp,force\n0,0,0\n", "kraft"}),
+    ::testing::Values(
+        BadMeasured{"non_numeric", "time,disp,force\n0,0,0\n0.1,x,1\n", "rig.csv:3:2"},
+        BadMeasured{"ragged", "time,disp,force\n0,0,0\n0.1,1\n", "rig.csv:3"},
+        BadMeasured{"empty", "", "empty"},
+        BadMeasured{"too_few", "time,disp,force\n0,0,0\n0.1,1,1\n0.2,0,0\n", "too few samples"},
+        BadMeasured{"no_cycle",
+                    [] {
+                        std::string s = "time,disp,force\n";
+                        for (int k = 0; k < 50; ++k)
+                            s += std::to_string(k * 0.01) + "," +
+                                 std::to_string(std::sin(k * 0.05)) + ",1\n";
+                        return s;
+                    }(),
+                    "less than one complete cycle"},
+        BadMeasured{"time_back", "time,disp,force\n0,0,0\n0.2,1,1\n0.1,0,0\n", "rig.csv:4:1"},
+        BadMeasured{"nan", "time,disp,force\n0,0,0\n0.1,nan,1\n", "rig.csv:3:2"},
+        BadMeasured{"inf", "time,disp,force\n0,0,inf\n", "rig.csv:2:3"},
+        BadMeasured{"binary", std::string("time,disp,force\n0,0,\0\n", 22), "binary"},
+        BadMeasured{"unknown_unit", "time [fortnight],disp,force\n0,0,0\n", "unknown unit"},
+        BadMeasured{"no_roles", "a,b\n1,2\n", "neither a time series"},
+        BadMeasured{"mapping_missing", "time,disp,force\n0,0,0\n", "kraft"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(Deviation, ModelAgainstItsOwnSteadyLoopsIsNearZero) {
     // "measurements" = three periods of the model's own steady loop at each (x0, f)
-    const RubberDesign d = test::defaultRubber();
+    const DirectionDesign d = test::defaultRubber();
     const Model model(calibrate(d).parameters);
     std::string csv = "test,time_s,displacement_mm,force_n\n";
     for (double f : {0.03, 15.0})
@@ -183,8 +198,10 @@ TEST(Deviation, ModelAgainstItsOwnSteadyLoopsIsNearZero) {
             const LoopResult l = simulateSteadyLoop(model, a, f, 512);
             for (int c = 0; c < 3; ++c)
                 for (std::size_t k = (c == 0 ? 0 : 1); k < l.timeS.size(); ++k)
-                    csv += std::to_string(a) + "_" + std::to_string(f) + "," + formatNumber(l.timeS[k] + c / f) + "," +
-                           formatNumber(l.displacementMm[k]) + "," + formatNumber(l.forceN[k]) + "\n";
+                    csv += std::to_string(a) + "_" + std::to_string(f) + "," +
+                           formatNumber(l.timeS[k] + c / f) + "," +
+                           formatNumber(l.displacementMm[k]) + "," + formatNumber(l.forceN[k]) +
+                           "\n";
         }
     const MeasuredData m = importMeasured(csv, "self.csv");
     const DeviationTable t = compareWithMeasured(d, {m});
@@ -202,12 +219,14 @@ TEST(Deviation, ModelAgainstItsOwnSteadyLoopsIsNearZero) {
 
 TEST(Deviation, NoisyRigLikeDataOfTheModelDeviatesOnlyByTheNoise) {
     SyntheticLoopSpec s;  // 1 % noise, one run-in cycle, three steady cycles
-    const RubberDesign d = test::defaultRubber();
-    const DeviationTable t = compareWithMeasured(d, {importMeasured(synthesizeLoopCsv(d, s), "rig.csv")});
+    const DirectionDesign d = test::defaultRubber();
+    const DeviationTable t =
+        compareWithMeasured(d, {importMeasured(synthesizeLoopCsv(d, s), "rig.csv")});
     for (const auto& r : t.rows) {
         EXPECT_LT(std::abs(r.kDynDeviationPct), 0.5) << r.test;
         EXPECT_LT(std::abs(r.lossDifferenceDeg), 0.3) << r.test;
-        EXPECT_LT(r.rmsForceErrorPct, 4.0) << r.test;  // ~ the 1 % force noise plus 1 % displacement noise
+        EXPECT_LT(r.rmsForceErrorPct, 4.0)
+            << r.test;  // ~ the 1 % force noise plus 1 % displacement noise
     }
 }
 
@@ -216,13 +235,13 @@ TEST(Deviation, AnotherRoutineShowsItsKnownBias) {
     SyntheticLoopSpec s;
     s.noise = 0.0;
     s.amplitudesMm = {0.5};
-    RubberDesign exact = test::defaultRubber();
+    DirectionDesign exact = test::defaultRubber();
     const MeasuredData m = importMeasured(synthesizeLoopCsv(exact, s), "exact.csv");
-    RubberDesign qs = exact;
+    DirectionDesign qs = exact;
     qs.routine = Routine::QsPhase;
     const DeviationTable t = compareWithMeasured(qs, {m});
     ASSERT_EQ(t.rows.size(), 2u);
-    EXPECT_GT(t.rows[0].kDynDeviationPct, 1.0);      // 0.03 Hz
+    EXPECT_GT(t.rows[0].kDynDeviationPct, 1.0);  // 0.03 Hz
     // 15 Hz: both match the dynamic point (up to the run-in transient of the short record)
     EXPECT_LT(std::abs(t.rows[1].kDynDeviationPct), 0.3);
     EXPECT_FALSE(formatDeviationTable(t).empty());

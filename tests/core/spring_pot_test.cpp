@@ -88,11 +88,12 @@ TEST(SpringPot, TruncatedMemoryErrorAgainstTheExactLawIsBoundedByTheTailWeight) 
         }
         const HarmonicResult hr = analyseCycle(t, x, force, f);
         const double err = std::abs(hr.kStarNPerMm - exact);
-        const double bound = p.bNPerMm * std::pow(h, -p.alpha) * gl.memoryTailWeight() * 2.0 + 0.02 * std::abs(exact);
+        const double bound = p.bNPerMm * std::pow(h, -p.alpha) * gl.memoryTailWeight() * 2.0 +
+                             0.02 * std::abs(exact);
         EXPECT_LT(err, bound) << "L = " << L;
         EXPECT_LT(err, lastErr) << "L = " << L;
-        std::printf("GL memory %zu samples: |K - b(iw)^a| / |b(iw)^a| = %.3g (tail weight %.3g)\n", L, err / std::abs(exact),
-                    gl.memoryTailWeight());
+        std::printf("GL memory %zu samples: |K - b(iw)^a| / |b(iw)^a| = %.3g (tail weight %.3g)\n",
+                    L, err / std::abs(exact), gl.memoryTailWeight());
         lastErr = err;
     }
 }

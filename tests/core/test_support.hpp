@@ -12,14 +12,16 @@ namespace bushing::core::test {
 inline ::testing::AssertionResult relNear(double actual, double expected, double relTol) {
     const double err = std::abs(actual - expected) / std::max(std::abs(expected), 1e-300);
     if (err <= relTol) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "actual " << actual << " vs expected " << expected << ": relative error "
-                                         << err << " > " << relTol;
+    return ::testing::AssertionFailure() << "actual " << actual << " vs expected " << expected
+                                         << ": relative error " << err << " > " << relTol;
 }
 
-inline RubberDesign defaultRubber() { return defaultDesign().directions.at("x"); }
+inline DirectionDesign defaultRubber() {
+    return defaultDesign().directions.at("x");
+}
 
 // A design with one direction x.
-inline Design designWith(const RubberDesign& x) {
+inline Design designWith(const DirectionDesign& x) {
     Design d;
     d.name = "n";
     d.directions["x"] = x;

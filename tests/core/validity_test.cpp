@@ -16,7 +16,9 @@ namespace {
 
 bool hasIssue(const std::vector<Issue>& issues, Severity sev, const std::string& input) {
     for (const auto& i : issues)
-        if (i.severity == sev && std::find(i.inputs.begin(), i.inputs.end(), input) != i.inputs.end()) return true;
+        if (i.severity == sev &&
+            std::find(i.inputs.begin(), i.inputs.end(), input) != i.inputs.end())
+            return true;
     return false;
 }
 
@@ -39,17 +41,19 @@ double numberAfter(const std::vector<Issue>& issues, const std::string& prefix) 
 struct Rule {
     const char* name;
     Routine routine;
-    std::function<void(RubberDesign&)> breakIt;
+    std::function<void(DirectionDesign&)> breakIt;
     const char* input;  // an input the error must name
 };
 
-void PrintTo(const Rule& r, std::ostream* os) { *os << r.name; }
+void PrintTo(const Rule& r, std::ostream* os) {
+    *os << r.name;
+}
 
 }  // namespace
 
 TEST(Validity, DefaultDesignPassesEveryCheckInEveryRoutine) {
     for (Routine r : allRoutines()) {
-        RubberDesign d = test::defaultRubber();
+        DirectionDesign d = test::defaultRubber();
         d.routine = r;
         const auto issues = validate(d);
         EXPECT_TRUE(issues.empty()) << routineName(r) << ":\n" << messages(issues);
@@ -60,13 +64,14 @@ class Rules : public ::testing::TestWithParam<Rule> {};
 
 TEST_P(Rules, FailingCaseIsAnErrorNamingTheInputAndTheDefaultPasses) {
     const Rule& rule = GetParam();
-    RubberDesign good = test::defaultRubber();
+    DirectionDesign good = test::defaultRubber();
     good.routine = rule.routine;
     EXPECT_FALSE(hasErrors(validate(good)));
-    RubberDesign bad = good;
+    DirectionDesign bad = good;
     rule.breakIt(bad);
     const auto issues = validate(bad);
-    EXPECT_TRUE(hasIssue(issues, Severity::Error, rule.input)) << rule.name << ":\n" << messages(issues);
+    EXPECT_TRUE(hasIssue(issues, Severity::Error, rule.input)) << rule.name << ":\n"
+                                                               << messages(issues);
     EXPECT_FALSE(calibrate(bad).ok());
     for (const auto& i : issues) EXPECT_FALSE(i.message.empty());
 }
@@ -76,35 +81,88 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 INSTANTIATE_TEST_SUITE_P(
     AllRules, Rules,
     ::testing::Values(
-        Rule{"fcal_positive", Routine::Exact, [](RubberDesign& d) { d.calibration.frequencyHz = -15.0; }, "calibration.frequency_hz"},
-        Rule{"fqs_finite", Routine::Exact, [](RubberDesign& d) { d.calibration.qsFrequencyHz = kNaN; }, "calibration.qs_frequency_hz"},
-        Rule{"amplitude_positive", Routine::Exact, [](RubberDesign& d) { d.calibration.amplitudeMm = 0.0; }, "calibration.amplitude"},
-        Rule{"kqs_positive", Routine::Exact, [](RubberDesign& d) { d.calibration.kQsNPerMm = -1.0; }, "calibration.k_qs"},
-        Rule{"kdyn_finite", Routine::Exact, [](RubberDesign& d) { d.calibration.kDynNPerMm = INFINITY; }, "calibration.k_dyn"},
-        Rule{"phase_range", Routine::Exact, [](RubberDesign& d) { d.calibration.phaseQsDeg = 95.0; }, "calibration.phase_qs_deg"},
-        Rule{"ffmax_positive", Routine::Kmax, [](RubberDesign& d) { d.calibration.ffmaxN = 0.0; }, "calibration.ffmax"},
-        Rule{"kmaxf_positive", Routine::Kmax, [](RubberDesign& d) { d.calibration.kmaxFrictionNPerMm = kNaN; }, "calibration.kmax_friction"},
-        Rule{"elastic_k_positive", Routine::Exact, [](RubberDesign& d) { d.elastic.kNPerMm = 0.0; }, "elastic.k"},
-        Rule{"c1_nonnegative", Routine::Exact, [](RubberDesign& d) { d.elastic.c1NPerMm3 = -2.0; }, "elastic.c1"},
-        Rule{"fqs_below_fcal", Routine::Exact, [](RubberDesign& d) { d.calibration.qsFrequencyHz = 20.0; }, "calibration.qs_frequency_hz"},
-        Rule{"x1_below_x2", Routine::Exact, [](RubberDesign& d) { d.elastic.x1Mm = 3.0; }, "elastic.x1"},
-        Rule{"kmax_at_least_k", Routine::Exact, [](RubberDesign& d) { d.elastic.kmaxNPerMm = 500.0; }, "elastic.kmax"},
-        Rule{"phase_dyn_above_qs", Routine::Exact, [](RubberDesign& d) { d.calibration.phaseDynDeg = 3.0; }, "calibration.phase_dyn_deg"},
-        Rule{"phase_dyn_above_qs_qsphase", Routine::QsPhase, [](RubberDesign& d) { d.calibration.phaseDynDeg = 3.0; }, "calibration.phase_qs_deg"},
-        Rule{"kdyn_above_kqs", Routine::Exact, [](RubberDesign& d) { d.calibration.kDynNPerMm = 850.0; }, "calibration.k_dyn"},
-        Rule{"kdyn_above_kqs_original", Routine::Original, [](RubberDesign& d) { d.calibration.kDynNPerMm = 850.0; }, "calibration.k_qs"},
-        Rule{"ke_below_inphase_kqs", Routine::Exact, [](RubberDesign& d) { d.elastic.kNPerMm = 899.0; d.elastic.kmaxNPerMm = 3000.0; }, "elastic.k"},
-        Rule{"qsphase_friction_bound", Routine::QsPhase, [](RubberDesign& d) { d.elastic.kNPerMm = 850.0; d.calibration.phaseQsDeg = 5.0; }, "calibration.phase_qs_deg"},
-        Rule{"original_ffmax_bound", Routine::Original, [](RubberDesign& d) { d.calibration.ffmaxN = 40.0; }, "calibration.ffmax"},
-        Rule{"kmax_friction_above_ke", Routine::Kmax, [](RubberDesign& d) { d.calibration.kmaxFrictionNPerMm = 590.0; }, "calibration.kmax_friction"},
-        Rule{"kmax_friction_leaves_room", Routine::Kmax, [](RubberDesign& d) { d.calibration.ffmaxN = 5000.0; d.calibration.kmaxFrictionNPerMm = 5000.0; }, "calibration.ffmax"},
-        Rule{"exact_leaves_room", Routine::Exact, [](RubberDesign& d) { d.calibration.kDynNPerMm = 1500.0; d.calibration.phaseDynDeg = 4.6; }, "calibration.phase_dyn_deg"},
-        Rule{"viscous_realisable", Routine::Exact, [](RubberDesign& d) { d.calibration.kDynNPerMm = 910.0; d.calibration.phaseDynDeg = 30.0; }, "calibration.k_dyn"},
-        Rule{"branches_range", Routine::Exact, [](RubberDesign& d) { d.viscousBranches = 1; }, "viscous.branches"}),
+        Rule{"fcal_positive", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.frequencyHz = -15.0; },
+             "calibration.frequency_hz"},
+        Rule{"fqs_finite", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.qsFrequencyHz = kNaN; },
+             "calibration.qs_frequency_hz"},
+        Rule{"amplitude_positive", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.amplitudeMm = 0.0; }, "calibration.amplitude"},
+        Rule{"kqs_positive", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.kQsNPerMm = -1.0; }, "calibration.k_qs"},
+        Rule{"kdyn_finite", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.kDynNPerMm = INFINITY; }, "calibration.k_dyn"},
+        Rule{"phase_range", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.phaseQsDeg = 95.0; },
+             "calibration.phase_qs_deg"},
+        Rule{"ffmax_positive", Routine::Kmax,
+             [](DirectionDesign& d) { d.calibration.ffmaxN = 0.0; }, "calibration.ffmax"},
+        Rule{"kmaxf_positive", Routine::Kmax,
+             [](DirectionDesign& d) { d.calibration.kmaxFrictionNPerMm = kNaN; },
+             "calibration.kmax_friction"},
+        Rule{"elastic_k_positive", Routine::Exact,
+             [](DirectionDesign& d) { d.elastic.kNPerMm = 0.0; }, "elastic.k"},
+        Rule{"c1_nonnegative", Routine::Exact,
+             [](DirectionDesign& d) { d.elastic.c1NPerMm3 = -2.0; }, "elastic.c1"},
+        Rule{"fqs_below_fcal", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.qsFrequencyHz = 20.0; },
+             "calibration.qs_frequency_hz"},
+        Rule{"x1_below_x2", Routine::Exact, [](DirectionDesign& d) { d.elastic.x1Mm = 3.0; },
+             "elastic.x1"},
+        Rule{"kmax_at_least_k", Routine::Exact,
+             [](DirectionDesign& d) { d.elastic.kmaxNPerMm = 500.0; }, "elastic.kmax"},
+        Rule{"phase_dyn_above_qs", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.phaseDynDeg = 3.0; },
+             "calibration.phase_dyn_deg"},
+        Rule{"phase_dyn_above_qs_qsphase", Routine::QsPhase,
+             [](DirectionDesign& d) { d.calibration.phaseDynDeg = 3.0; },
+             "calibration.phase_qs_deg"},
+        Rule{"kdyn_above_kqs", Routine::Exact,
+             [](DirectionDesign& d) { d.calibration.kDynNPerMm = 850.0; }, "calibration.k_dyn"},
+        Rule{"kdyn_above_kqs_original", Routine::Original,
+             [](DirectionDesign& d) { d.calibration.kDynNPerMm = 850.0; }, "calibration.k_qs"},
+        Rule{"ke_below_inphase_kqs", Routine::Exact,
+             [](DirectionDesign& d) {
+                 d.elastic.kNPerMm = 899.0;
+                 d.elastic.kmaxNPerMm = 3000.0;
+             },
+             "elastic.k"},
+        Rule{"qsphase_friction_bound", Routine::QsPhase,
+             [](DirectionDesign& d) {
+                 d.elastic.kNPerMm = 850.0;
+                 d.calibration.phaseQsDeg = 5.0;
+             },
+             "calibration.phase_qs_deg"},
+        Rule{"original_ffmax_bound", Routine::Original,
+             [](DirectionDesign& d) { d.calibration.ffmaxN = 40.0; }, "calibration.ffmax"},
+        Rule{"kmax_friction_above_ke", Routine::Kmax,
+             [](DirectionDesign& d) { d.calibration.kmaxFrictionNPerMm = 590.0; },
+             "calibration.kmax_friction"},
+        Rule{"kmax_friction_leaves_room", Routine::Kmax,
+             [](DirectionDesign& d) {
+                 d.calibration.ffmaxN = 5000.0;
+                 d.calibration.kmaxFrictionNPerMm = 5000.0;
+             },
+             "calibration.ffmax"},
+        Rule{"exact_leaves_room", Routine::Exact,
+             [](DirectionDesign& d) {
+                 d.calibration.kDynNPerMm = 1500.0;
+                 d.calibration.phaseDynDeg = 4.6;
+             },
+             "calibration.phase_dyn_deg"},
+        Rule{"viscous_realisable", Routine::Exact,
+             [](DirectionDesign& d) {
+                 d.calibration.kDynNPerMm = 910.0;
+                 d.calibration.phaseDynDeg = 30.0;
+             },
+             "calibration.k_dyn"},
+        Rule{"branches_range", Routine::Exact, [](DirectionDesign& d) { d.viscousBranches = 1; },
+             "viscous.branches"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(Validity, QsPhaseBoundIsExactAndReported) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = Routine::QsPhase;
     d.elastic.kNPerMm = 850.0;
     const double ke = calibrationElasticStiffness(d);
@@ -117,11 +175,12 @@ TEST(Validity, QsPhaseBoundIsExactAndReported) {
     EXPECT_NEAR(numberAfter(issues, "to below"), bound, 1e-3 * bound);
     d.calibration.phaseQsDeg = bound * 0.98;
     d.calibration.phaseDynDeg = 9.0;
-    EXPECT_FALSE(hasIssue(validate(d), Severity::Error, "calibration.phase_qs_deg")) << messages(validate(d));
+    EXPECT_FALSE(hasIssue(validate(d), Severity::Error, "calibration.phase_qs_deg"))
+        << messages(validate(d));
 }
 
 TEST(Validity, OriginalFfmaxBoundIsReportedAndSufficient) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = Routine::Original;
     d.calibration.ffmaxN = 40.0;
     const auto issues = validate(d);
@@ -132,7 +191,7 @@ TEST(Validity, OriginalFfmaxBoundIsReportedAndSufficient) {
 }
 
 TEST(Validity, ExactRoomSuggestionsActuallyFixTheDesign) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.calibration.kDynNPerMm = 1500.0;
     d.calibration.phaseDynDeg = 4.6;
     const auto issues = validate(d);
@@ -141,26 +200,34 @@ TEST(Validity, ExactRoomSuggestionsActuallyFixTheDesign) {
     const double kdyn = numberAfter(issues, "lower K_dyn to at most");
     ASSERT_TRUE(std::isfinite(phase)) << messages(issues);
     ASSERT_TRUE(std::isfinite(kdyn)) << messages(issues);
-    RubberDesign byPhase = d;
+    DirectionDesign byPhase = d;
     byPhase.calibration.phaseDynDeg = phase;
     EXPECT_FALSE(hasErrors(validate(byPhase))) << messages(validate(byPhase));
-    RubberDesign byStiffness = d;
+    DirectionDesign byStiffness = d;
     byStiffness.calibration.kDynNPerMm = kdyn;
     EXPECT_FALSE(hasErrors(validate(byStiffness))) << messages(validate(byStiffness));
 }
 
 TEST(Validity, UsualRangeWarnings) {
-    struct W { std::function<void(RubberDesign&)> f; const char* input; };
+    struct W {
+        std::function<void(DirectionDesign&)> f;
+        const char* input;
+    };
     const W cases[] = {
-        {[](RubberDesign& d) { d.calibration.phaseDynDeg = 35.0; d.calibration.kDynNPerMm = 1300.0; }, "calibration.phase_dyn_deg"},
-        {[](RubberDesign& d) { d.calibration.frequencyHz = 40.0; }, "calibration.frequency_hz"},
-        {[](RubberDesign& d) { d.calibration.frequencyHz = 4.0; }, "calibration.frequency_hz"},
-        {[](RubberDesign& d) { d.calibration.amplitudeMm = 0.03; }, "calibration.amplitude"},
+        {[](DirectionDesign& d) {
+             d.calibration.phaseDynDeg = 35.0;
+             d.calibration.kDynNPerMm = 1300.0;
+         },
+         "calibration.phase_dyn_deg"},
+        {[](DirectionDesign& d) { d.calibration.frequencyHz = 40.0; }, "calibration.frequency_hz"},
+        {[](DirectionDesign& d) { d.calibration.frequencyHz = 4.0; }, "calibration.frequency_hz"},
+        {[](DirectionDesign& d) { d.calibration.amplitudeMm = 0.03; }, "calibration.amplitude"},
     };
     for (const auto& c : cases) {
-        RubberDesign d = test::defaultRubber();
+        DirectionDesign d = test::defaultRubber();
         EXPECT_FALSE(hasIssue(validate(d), Severity::Warning, c.input));
         c.f(d);
-        EXPECT_TRUE(hasIssue(validate(d), Severity::Warning, c.input)) << c.input << "\n" << messages(validate(d));
+        EXPECT_TRUE(hasIssue(validate(d), Severity::Warning, c.input)) << c.input << "\n"
+                                                                       << messages(validate(d));
     }
 }

@@ -49,9 +49,11 @@ TEST(VariableFrequency, EstimateWithinOnePercentAfterOneCycleOnPureSines) {
         const int n = 400;  // samples per cycle
         for (int k = 1; k <= n; ++k) {
             const double t = k / (f * n);
-            m.step(s, t, 0.5 * std::sin(2 * kPi * f * t), 0.5 * 2 * kPi * f * std::cos(2 * kPi * f * t));
+            m.step(s, t, 0.5 * std::sin(2 * kPi * f * t),
+                   0.5 * 2 * kPi * f * std::cos(2 * kPi * f * t));
         }
-        EXPECT_TRUE(relNear(radPerSToHz(s.extra[2]), f, 0.01)) << f << " Hz: estimate " << radPerSToHz(s.extra[2]);
+        EXPECT_TRUE(relNear(radPerSToHz(s.extra[2]), f, 0.01))
+            << f << " Hz: estimate " << radPerSToHz(s.extra[2]);
     }
 }
 
@@ -64,7 +66,8 @@ TEST(VariableFrequency, FollowsTheDominantFrequencyOfATwoToneDisturbance) {
     for (int k = 1; k <= 4000; ++k) {
         const double t = k * h;
         const double x = 1.0 * std::sin(2 * kPi * 2.0 * t) + 0.25 * std::sin(2 * kPi * 9.0 * t);
-        const double v = 2 * kPi * 2.0 * std::cos(2 * kPi * 2.0 * t) + 0.25 * 2 * kPi * 9.0 * std::cos(2 * kPi * 9.0 * t);
+        const double v = 2 * kPi * 2.0 * std::cos(2 * kPi * 2.0 * t) +
+                         0.25 * 2 * kPi * 9.0 * std::cos(2 * kPi * 9.0 * t);
         m.step(s, t, x, v);
         if (t > 0.5) est.push_back(radPerSToHz(s.extra[2]));
     }
@@ -90,7 +93,7 @@ TEST(VariableFrequency, SteadyLoopHasTheLawsStiffnessAtEveryFrequency) {
 }
 
 TEST(VariableFrequency, RoutineReproducesAllFourCalibrationNumbersAndRunsInTheSolverLibrary) {
-    RubberDesign d = test::defaultRubber();
+    DirectionDesign d = test::defaultRubber();
     d.routine = Routine::VariableFrequency;
     const CalibrationResult c = calibrate(d);
     ASSERT_TRUE(c.ok());
@@ -108,7 +111,8 @@ TEST(VariableFrequency, RoutineReproducesAllFourCalibrationNumbersAndRunsInTheSo
     for (int k = 0; k <= 3000; ++k) {
         const double t = k * 1e-3;
         disp[0] = 0.5 * std::sin(2 * kPi * 3.0 * t) + 0.1 * std::sin(2 * kPi * 17.0 * t);
-        velo[0] = 0.5 * 2 * kPi * 3.0 * std::cos(2 * kPi * 3.0 * t) + 0.1 * 2 * kPi * 17.0 * std::cos(2 * kPi * 17.0 * t);
+        velo[0] = 0.5 * 2 * kPi * 3.0 * std::cos(2 * kPi * 3.0 * t) +
+                  0.1 * 2 * kPi * 17.0 * std::cos(2 * kPi * 17.0 * t);
         fi.evaluate(t, disp, velo, false, 0, field, dfd, dfv);
         worst = std::max(worst, std::abs(-field[0] - m.step(s, t, disp[0], velo[0])));
     }
@@ -126,7 +130,8 @@ TEST(VariableFrequency, RunInFromRestReachesTheSteadyLoop) {
     }
     const auto force = simulateHistory(m, t, x);
     const std::size_t s0 = static_cast<std::size_t>((cycles - 1) * n);
-    const HarmonicResult h = analyseCycle({t.begin() + s0, t.end()}, {x.begin() + s0, x.end()}, {force.begin() + s0, force.end()}, f);
+    const HarmonicResult h = analyseCycle({t.begin() + s0, t.end()}, {x.begin() + s0, x.end()},
+                                          {force.begin() + s0, force.end()}, f);
     const LoopResult l = simulateSteadyLoop(m, a, f, n);
     EXPECT_TRUE(relNear(h.kDynNPerMm, l.harmonic.kDynNPerMm, 5e-3));
     EXPECT_NEAR(h.lossAngleDeg, l.harmonic.lossAngleDeg, 0.1);

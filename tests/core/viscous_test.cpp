@@ -41,7 +41,8 @@ TEST_P(MaxwellEnergy, TimeDomainLoopFromRestDissipatesPiX0SquaredImKv) {
     }
     const auto force = simulateHistory(m, t, x);
     const std::size_t s0 = static_cast<std::size_t>((cycles - 1) * n);
-    const std::vector<double> tt(t.begin() + s0, t.end()), xx(x.begin() + s0, x.end()), ff(force.begin() + s0, force.end());
+    const std::vector<double> tt(t.begin() + s0, t.end()), xx(x.begin() + s0, x.end()),
+        ff(force.begin() + s0, force.end());
     const HarmonicResult h = analyseCycle(tt, xx, ff, f);
     const std::complex<double> kv = viscousStiffnessNPerMm(ViscousNetwork{{{k, c}}, 0.0}, w);
     EXPECT_TRUE(relNear(h.energyNmm, kPi * x0 * x0 * kv.imag(), 2e-3));
@@ -63,7 +64,8 @@ TEST(Maxwell, ExactUpdateIsStableAndExactForARampAtAnyStep) {
         for (int i = 1; i <= 50; ++i) {
             const double t = i * h;
             const double f = m.step(s, t, v * t, v);
-            EXPECT_NEAR(f, c * v * (1.0 - std::exp(-t / tau)), 1e-9 * c * v) << "h/tau = " << h / tau;
+            EXPECT_NEAR(f, c * v * (1.0 - std::exp(-t / tau)), 1e-9 * c * v)
+                << "h/tau = " << h / tau;
         }
     }
 }
@@ -99,16 +101,20 @@ TEST_P(Realisation, StaysWithinOnePercentOfTheLawAcrossTheBandAndIsExactAtTheAnc
         double worst = 0.0;
         for (double f : logSpace(spec.fLowHz, spec.fHighHz, 400)) {
             const auto w = hzToRadPerS(f);
-            const double e = std::abs(viscousStiffnessNPerMm(n, w) - fractionalLawNPerMm(law, w)) / std::abs(fractionalLawNPerMm(law, w));
+            const double e = std::abs(viscousStiffnessNPerMm(n, w) - fractionalLawNPerMm(law, w)) /
+                             std::abs(fractionalLawNPerMm(law, w));
             worst = std::max(worst, e);
         }
-        EXPECT_LT(worst, 0.01) << "alpha " << law.alpha << " band " << spec.fLowHz << "-" << spec.fHighHz;
+        EXPECT_LT(worst, 0.01) << "alpha " << law.alpha << " band " << spec.fLowHz << "-"
+                               << spec.fHighHz;
         const double wa = hzToRadPerS(spec.anchorHz);
-        EXPECT_LT(std::abs(viscousStiffnessNPerMm(n, wa) - fractionalLawNPerMm(law, wa)), 1e-10 * std::abs(fractionalLawNPerMm(law, wa)));
+        EXPECT_LT(std::abs(viscousStiffnessNPerMm(n, wa) - fractionalLawNPerMm(law, wa)),
+                  1e-10 * std::abs(fractionalLawNPerMm(law, wa)));
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Alphas, Realisation, ::testing::Values(0.02, 0.1, 0.2, 0.33, 0.5, 0.7, 0.85, 0.95, 1.0));
+INSTANTIATE_TEST_SUITE_P(Alphas, Realisation,
+                         ::testing::Values(0.02, 0.1, 0.2, 0.33, 0.5, 0.7, 0.85, 0.95, 1.0));
 
 TEST(Realisation, IsDeterministicBitForBit) {
     const FractionalLaw law{0.3343, 54.5};

@@ -26,7 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (i == text.size() || text[i] == '\n') {
             std::size_t len = i - lineStart;
             if (len > 0 && text[i - 1] == '\r') --len;
-            if (len > 80) violated("fuzz_adm", "accepted a line of " + std::to_string(len) + " characters");
+            if (len > 80)
+                violated("fuzz_adm", "accepted a line of " + std::to_string(len) + " characters");
             if (i < text.size()) ++lines;
             lineStart = i + 1;
         }
@@ -36,13 +37,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (st.name.empty() || !std::isalpha(static_cast<unsigned char>(st.name[0])))
             violated("fuzz_adm", "statement without a name at line " + std::to_string(st.line));
         for (char c : st.name)
-            if (!(std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_'))
+            if (!(std::isupper(static_cast<unsigned char>(c)) ||
+                  std::isdigit(static_cast<unsigned char>(c)) || c == '_'))
                 violated("fuzz_adm", "statement name '" + st.name + "' is not an upper-case word");
         if (st.id <= 0) violated("fuzz_adm", "non-positive id accepted");
-        if (st.line <= previousLine || st.line > lines) violated("fuzz_adm", "statement line out of order");
+        if (st.line <= previousLine || st.line > lines)
+            violated("fuzz_adm", "statement line out of order");
         previousLine = st.line;
         if (st.userConstants.size() > static_cast<std::size_t>(kMaxUserConstants))
-            violated("fuzz_adm", "accepted " + std::to_string(st.userConstants.size()) + " USER constants");
+            violated("fuzz_adm",
+                     "accepted " + std::to_string(st.userConstants.size()) + " USER constants");
         for (double v : st.userConstants)
             if (!std::isfinite(v)) violated("fuzz_adm", "accepted a non-finite USER constant");
         if (!st.userConstants.empty() && !st.arguments.count("FUNCTION"))

@@ -14,7 +14,9 @@ using bushing::fuzz::violated;
 
 namespace {
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 }  // namespace
 
@@ -29,7 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         violated("fuzz_csv", "accepted " + std::to_string(h.timeS.size()) + " times and " +
                                  std::to_string(h.displacementMm.size()) + " displacements");
     for (std::size_t i = 0; i < h.timeS.size(); ++i) {
-        if (!std::isfinite(h.timeS[i]) || !std::isfinite(h.displacementMm[i])) violated("fuzz_csv", "non-finite value");
+        if (!std::isfinite(h.timeS[i]) || !std::isfinite(h.displacementMm[i]))
+            violated("fuzz_csv", "non-finite value");
         if (i > 0 && !(h.timeS[i] > h.timeS[i - 1])) violated("fuzz_csv", "time does not increase");
     }
     std::string out = "time_s,displacement\n";
@@ -41,9 +44,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError& e) {
         violated("fuzz_csv", std::string("the re-written history does not parse: ") + e.what());
     }
-    if (back.timeS.size() != h.timeS.size()) violated("fuzz_csv", "round trip changed the row count");
+    if (back.timeS.size() != h.timeS.size())
+        violated("fuzz_csv", "round trip changed the row count");
     for (std::size_t i = 0; i < h.timeS.size(); ++i)
-        if (!sameBits(back.timeS[i], h.timeS[i]) || !sameBits(back.displacementMm[i], h.displacementMm[i]))
+        if (!sameBits(back.timeS[i], h.timeS[i]) ||
+            !sameBits(back.displacementMm[i], h.displacementMm[i]))
             violated("fuzz_csv", "round trip changed row " + std::to_string(i + 1));
     return 0;
 }

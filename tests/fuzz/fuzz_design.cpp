@@ -19,15 +19,19 @@ void checkRanges(const Design& d) {
         if (!known) violated("fuzz_design", "accepted direction '" + name + "'");
         const CalibrationInputs& c = r.calibration;
         const ElasticParameters& e = r.elastic;
-        for (double v : {c.frequencyHz, c.qsFrequencyHz, c.amplitudeMm, c.kQsNPerMm, c.kDynNPerMm, c.ffmaxN,
-                         c.kmaxFrictionNPerMm, e.kNPerMm, e.x2Mm, e.kmaxNPerMm})
-            if (!(std::isfinite(v) && v > 0.0)) violated("fuzz_design", name + ": accepted a non-positive value");
+        for (double v : {c.frequencyHz, c.qsFrequencyHz, c.amplitudeMm, c.kQsNPerMm, c.kDynNPerMm,
+                         c.ffmaxN, c.kmaxFrictionNPerMm, e.kNPerMm, e.x2Mm, e.kmaxNPerMm})
+            if (!(std::isfinite(v) && v > 0.0))
+                violated("fuzz_design", name + ": accepted a non-positive value");
         for (double v : {e.x1Mm, e.c1NPerMm3, e.c2NPerMm3})
-            if (!(std::isfinite(v) && v >= 0.0)) violated("fuzz_design", name + ": accepted a negative value");
+            if (!(std::isfinite(v) && v >= 0.0))
+                violated("fuzz_design", name + ": accepted a negative value");
         for (double v : {c.phaseQsDeg, c.phaseDynDeg})
-            if (!(v > 0.0 && v < 90.0)) violated("fuzz_design", name + ": accepted a phase outside (0, 90)");
+            if (!(v > 0.0 && v < 90.0))
+                violated("fuzz_design", name + ": accepted a phase outside (0, 90)");
         if (r.viscousBranches < 2 || r.viscousBranches > 40)  // the documented 2..40
-            violated("fuzz_design", name + ": accepted branches " + std::to_string(r.viscousBranches));
+            violated("fuzz_design",
+                     name + ": accepted branches " + std::to_string(r.viscousBranches));
     }
 }
 
@@ -46,9 +50,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         again = parseDesign(once, "roundtrip.json");
     } catch (const InputError& e) {
-        violated("fuzz_design", std::string("the re-serialised design does not parse: ") + e.what());
+        violated("fuzz_design",
+                 std::string("the re-serialised design does not parse: ") + e.what());
     }
     const std::string twice = designToJson(again);
-    if (twice != once) violated("fuzz_design", "round trip changed the design:\n" + once + "\nbecame\n" + twice);
+    if (twice != once)
+        violated("fuzz_design", "round trip changed the design:\n" + once + "\nbecame\n" + twice);
     return 0;
 }

@@ -28,7 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     for (const DetectedColumn& c : m.columns)
-        if (!(std::isfinite(c.scale) && c.scale > 0.0)) violated("fuzz_measured", "column '" + c.header + "' has scale " + std::to_string(c.scale));
+        if (!(std::isfinite(c.scale) && c.scale > 0.0))
+            violated("fuzz_measured",
+                     "column '" + c.header + "' has scale " + std::to_string(c.scale));
     if (m.kind == MeasuredData::Kind::Table) {
         if (m.table.empty()) violated("fuzz_measured", "accepted an empty table");
         for (const StiffnessPoint& p : m.table) {
@@ -36,22 +38,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             finite(p.amplitudeMm, "amplitude");
             finite(p.kDynNPerMm, "stiffness");
             finite(p.lossAngleDeg, "loss angle");
-            if (!(p.frequencyHz > 0.0)) violated("fuzz_measured", "table point with frequency " + std::to_string(p.frequencyHz));
+            if (!(p.frequencyHz > 0.0))
+                violated("fuzz_measured",
+                         "table point with frequency " + std::to_string(p.frequencyHz));
         }
         return 0;
     }
     if (m.loops.empty()) violated("fuzz_measured", "accepted a time series without loops");
     for (const MeasuredLoop& l : m.loops) {
         const std::size_t n = l.timeS.size();
-        if (n < 2 || l.displacementMm.size() != n || l.forceN.size() != n) violated("fuzz_measured", "ragged loop columns");
+        if (n < 2 || l.displacementMm.size() != n || l.forceN.size() != n)
+            violated("fuzz_measured", "ragged loop columns");
         for (std::size_t i = 0; i < n; ++i) {
             finite(l.timeS[i], "time");
             finite(l.displacementMm[i], "displacement");
             finite(l.forceN[i], "force");
-            if (i > 0 && !(l.timeS[i] > l.timeS[i - 1])) violated("fuzz_measured", "time does not increase");
+            if (i > 0 && !(l.timeS[i] > l.timeS[i - 1]))
+                violated("fuzz_measured", "time does not increase");
         }
-        if (!(l.frequencyHz > 0.0) || !std::isfinite(l.frequencyHz)) violated("fuzz_measured", "loop frequency " + std::to_string(l.frequencyHz));
-        if (!(l.steadyBegin <= l.steadyEnd && l.steadyEnd < n)) violated("fuzz_measured", "steady range outside the record");
+        if (!(l.frequencyHz > 0.0) || !std::isfinite(l.frequencyHz))
+            violated("fuzz_measured", "loop frequency " + std::to_string(l.frequencyHz));
+        if (!(l.steadyBegin <= l.steadyEnd && l.steadyEnd < n))
+            violated("fuzz_measured", "steady range outside the record");
         finite(l.amplitudeMm, "amplitude");
         finite(l.offsetMm, "offset");
         finite(l.harmonic.kStarNPerMm.real(), "K*");
@@ -60,7 +68,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         finite(l.harmonic.energyNmm, "energy");
         finite(l.secantStiffnessNPerMm, "secant stiffness");
         finite(l.peakForceN, "peak force");
-        if (l.periodTimeS.size() != l.periodDisplacementMm.size()) violated("fuzz_measured", "ragged reconstructed period");
+        if (l.periodTimeS.size() != l.periodDisplacementMm.size())
+            violated("fuzz_measured", "ragged reconstructed period");
         for (double v : l.periodDisplacementMm) finite(v, "reconstructed displacement");
     }
     return 0;

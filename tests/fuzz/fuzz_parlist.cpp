@@ -68,10 +68,18 @@ std::vector<double> patched(const std::uint8_t* data, std::size_t size) {
                 v = readDouble(data + i);
                 i += 8;
                 break;
-            case 1: v *= std::pow(10.0, arg); break;
-            case 2: v = arg; break;
-            case 3: v = -v; break;
-            case 4: v = 0.0; break;
+            case 1:
+                v *= std::pow(10.0, arg);
+                break;
+            case 2:
+                v = arg;
+                break;
+            case 3:
+                v = -v;
+                break;
+            case 4:
+                v = 0.0;
+                break;
             case 5: {
                 const double special[] = {std::numeric_limits<double>::quiet_NaN(),
                                           std::numeric_limits<double>::infinity(),
@@ -84,15 +92,21 @@ std::vector<double> patched(const std::uint8_t* data, std::size_t size) {
                 v = special[static_cast<unsigned>(arg) % 8];
                 break;
             }
-            case 6: v = std::nextafter(v, arg >= 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity()); break;
-            default: v *= 1.0 + arg / 128.0; break;
+            case 6:
+                v = std::nextafter(v, arg >= 0 ? std::numeric_limits<double>::infinity()
+                                               : -std::numeric_limits<double>::infinity());
+                break;
+            default:
+                v *= 1.0 + arg / 128.0;
+                break;
         }
     }
     return par;
 }
 
 void requireFinite(double v, const char* what) {
-    if (!std::isfinite(v)) violated("fuzz_parlist", std::string("accepted par-list gives non-finite ") + what);
+    if (!std::isfinite(v))
+        violated("fuzz_parlist", std::string("accepted par-list gives non-finite ") + what);
 }
 
 }  // namespace
@@ -117,16 +131,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const ModelParameters& p = field->parameters();
     const int direction = field->direction();
     if (direction < 0 || direction > 5) violated("fuzz_parlist", "direction out of range");
-    for (double v : {p.elastic.kNPerMm, p.elastic.x1Mm, p.elastic.x2Mm, p.elastic.c1NPerMm3, p.elastic.c2NPerMm3,
-                     p.elastic.kmaxNPerMm, p.friction.ffmaxN, p.friction.x2Mm, p.viscousLaw.alpha,
-                     p.viscousLaw.bNPerMm})
+    for (double v : {p.elastic.kNPerMm, p.elastic.x1Mm, p.elastic.x2Mm, p.elastic.c1NPerMm3,
+                     p.elastic.c2NPerMm3, p.elastic.kmaxNPerMm, p.friction.ffmaxN, p.friction.x2Mm,
+                     p.viscousLaw.alpha, p.viscousLaw.bNPerMm})
         requireFinite(v, "model parameter");
     for (const MaxwellBranch& br : p.viscous.branches) {
-        if (!(std::isfinite(br.kNPerMm) && br.kNPerMm > 0.0 && std::isfinite(br.cNsPerMm) && br.cNsPerMm > 0.0))
-            violated("fuzz_parlist", "accepted par-list realises a branch with k = " + std::to_string(br.kNPerMm) +
-                                         ", c = " + std::to_string(br.cNsPerMm));
+        if (!(std::isfinite(br.kNPerMm) && br.kNPerMm > 0.0 && std::isfinite(br.cNsPerMm) &&
+              br.cNsPerMm > 0.0))
+            violated("fuzz_parlist",
+                     "accepted par-list realises a branch with k = " + std::to_string(br.kNPerMm) +
+                         ", c = " + std::to_string(br.cNsPerMm));
         const double tau = br.tauS();
-        if (!(std::isfinite(tau) && tau > 0.0)) violated("fuzz_parlist", "branch relaxation time not finite positive");
+        if (!(std::isfinite(tau) && tau > 0.0))
+            violated("fuzz_parlist", "branch relaxation time not finite positive");
     }
     if (!(std::isfinite(p.viscous.cvNsPerMm) && p.viscous.cvNsPerMm >= 0.0))
         violated("fuzz_parlist", "parallel damper not finite non-negative");

@@ -52,9 +52,10 @@ using namespace bushing::core;
 
 namespace {
 
-using FiesubC = void (*)(const sAdamsField*, double, double*, double*, int, int, double*, double*, double*);
-using FiesubF = void (*)(const int*, const double*, const double*, const int*, const double*, const double*,
-                         const int*, const int*, double*, double*, double*);
+using FiesubC = void (*)(const sAdamsField*, double, double*, double*, int, int, double*, double*,
+                         double*);
+using FiesubF = void (*)(const int*, const double*, const double*, const int*, const double*,
+                         const double*, const int*, const int*, double*, double*, double*);
 using ResetFn = void (*)();
 
 struct Library {
@@ -89,13 +90,14 @@ double logUniform(std::mt19937_64& g, double lo, double hi) {
 // the closed-cycle blocks taken out): a multisine plus stroke pulses. Deterministic in
 // time, so a solver may evaluate it at any time, in any order.
 class Road {
-public:
+  public:
     Road(double travelMm, std::uint64_t seed) : travel_(travelMm), g_(seed) {
         const double base = 0.3 * travel_;
         double sum = 0.0;
         for (int i = 0; i < 12; ++i) {
             const double f = logUniform(g_, 0.3, 25.0);
-            tones_.push_back({2 * kPi * f, 1.0 / f, std::uniform_real_distribution<double>(0.0, 2 * kPi)(g_)});
+            tones_.push_back(
+                {2 * kPi * f, 1.0 / f, std::uniform_real_distribution<double>(0.0, 2 * kPi)(g_)});
             sum += 1.0 / f;
         }
         for (Tone& t : tones_) t.amplitude *= base / sum;  // |multisine| <= 30 % of travel
@@ -121,7 +123,7 @@ public:
 
     double travel() const { return travel_; }
 
-private:
+  private:
     struct Tone {
         double omega, amplitude, phase;
     };
@@ -162,13 +164,13 @@ private:
 struct Segment {
     double t0 = 0.0, t1 = 0.0;  // [t0, t1)
     bool cycle = false;
-    double roadTime0 = 0.0;     // road time at t0 (road segments)
-    double omega = 0.0;         // cycle blocks
+    double roadTime0 = 0.0;                 // road time at t0 (road segments)
+    double omega = 0.0;                     // cycle blocks
     std::vector<double> center, amplitude;  // per direction
 };
 
 class Excitation {
-public:
+  public:
     Excitation(std::vector<Road> roads, std::uint64_t seed) : roads_(std::move(roads)), g_(seed) {
         Segment s;
         s.t1 = std::exponential_distribution<double>(1.0)(g_) + 0.2;
@@ -197,7 +199,7 @@ public:
         v = s.amplitude[dir] * s.omega * std::cos(ph);
     }
 
-private:
+  private:
     void addSegment() {
         const Segment& last = segments_.back();
         Segment s;
@@ -215,7 +217,8 @@ private:
             s.t1 = s.t0 + periods / f;
             for (std::size_t d = 0; d < roads_.size(); ++d) {
                 double x, v;
-                roads_[d].at(last.roadTime0 + (s.t0 - last.t0), x, v);  // as the road segment gives it at t0
+                roads_[d].at(last.roadTime0 + (s.t0 - last.t0), x,
+                             v);  // as the road segment gives it at t0
                 s.center.push_back(x);
                 const double room = std::max(0.01, roads_[d].travel() - std::abs(x));
                 s.amplitude.push_back(logUniform(g_, 0.005, room));
@@ -244,27 +247,35 @@ struct Field {
     std::vector<double> par;  // USER(...) constants, as the FIELD statement carries them
     Model model;
     ElasticCurve elastic;
-    double sumK = 0.0;  // sum of branch springs [N/mm]
+    double sumK = 0.0;                // sum of branch springs [N/mm]
     std::deque<AcceptedStep> recent;  // newest last; the last is the library's pending state
 
     // envelope of everything passed to the library
     double xMin = 0.0, xMax = 0.0, vMaxAbs = 0.0;
     double acceptedMaxAbsX = 0.0;
     // statistics and findings
-    long long calls = 0, accepted = 0, nonFinite = 0, outOfBound = 0, badPartials = 0, referenceUnbounded = 0;
+    long long calls = 0, accepted = 0, nonFinite = 0, outOfBound = 0, badPartials = 0,
+              referenceUnbounded = 0;
     double worstDiffN = 0.0, peakN = 0.0;
     std::string firstProblem;
     // closed cycle in progress
     bool inCycle = false;
     std::size_t cycleSegment = 0;
-    double cycleWork = 0.0, cycleStored0 = 0.0, cycleFMin = 0.0, cycleFMax = 0.0, cycleXMin = 0.0, cycleXMax = 0.0;
+    double cycleWork = 0.0, cycleStored0 = 0.0, cycleFMin = 0.0, cycleFMax = 0.0, cycleXMin = 0.0,
+           cycleXMax = 0.0;
     long long cycles = 0, cyclesNegativeW = 0, cyclesNegativeD = 0;
     double worstRelativeD = 1e300;  // min over cycles of D / scale
 
     double travelMm = 0.0;
 
-    Field(int id_, int dir, bool fortran_, std::vector<double> par_, const ModelParameters& p, double travel)
-        : id(id_), direction(dir), fortran(fortran_), par(std::move(par_)), model(p), elastic(p.elastic),
+    Field(int id_, int dir, bool fortran_, std::vector<double> par_, const ModelParameters& p,
+          double travel)
+        : id(id_),
+          direction(dir),
+          fortran(fortran_),
+          par(std::move(par_)),
+          model(p),
+          elastic(p.elastic),
           travelMm(travel) {
         for (const auto& b : p.viscous.branches) sumK += b.kNPerMm;
     }
@@ -276,13 +287,14 @@ struct Field {
     double storedEnergy(const ModelState& s) const {
         double e = 0.0;
         const auto& br = model.parameters().viscous.branches;
-        for (std::size_t i = 0; i < br.size(); ++i) e += s.branchForceN[i] * s.branchForceN[i] / (2.0 * br[i].kNPerMm);
+        for (std::size_t i = 0; i < br.size(); ++i)
+            e += s.branchForceN[i] * s.branchForceN[i] / (2.0 * br[i].kNPerMm);
         return e;
     }
 };
 
 class Solver {
-public:
+  public:
     Solver(Library& lib, std::vector<Field>& fields, Excitation& ex, std::uint64_t seed)
         : lib_(lib), fields_(fields), ex_(ex), g_(seed) {}
 
@@ -346,7 +358,8 @@ public:
                 double x, v;
                 ex_.at(i, tt, x, v);
                 const double pred = last.x + last.v * (tt - last.t);
-                for (int k = 0; k < tries; ++k) call(f, tt, pred + (x - pred) * (k + 1.0) / (tries + 1.0), v, k == 0, 0);
+                for (int k = 0; k < tries; ++k)
+                    call(f, tt, pred + (x - pred) * (k + 1.0) / (tries + 1.0), v, k == 0, 0);
             }
             ++rejected;
         }
@@ -361,7 +374,8 @@ public:
             double x, v;
             ex_.at(i, tn, x, v);
             call(f, tn, last.x + last.v * (tn - last.t), v, true, 0);
-            for (int k = 0; k < correctors; ++k) call(f, tn, x + noise * std::pow(0.1, k), v, false, 0);
+            for (int k = 0; k < correctors; ++k)
+                call(f, tn, x + noise * std::pow(0.1, k), v, false, 0);
             if (dependency) {
                 call(f, tn, x + 0.5 * (u01(g_) - 0.5), 0.0, true, 1);
                 ++dependencyCalls;
@@ -378,7 +392,7 @@ public:
         ++steps;
     }
 
-private:
+  private:
     double call(Field& f, double t, double x, double v, bool dflag, int iflag) {
         double disp[6] = {}, velo[6] = {}, field[6], dfd[36], dfv[36];
         disp[f.direction] = x;
@@ -409,17 +423,20 @@ private:
             return force;
         }
         const ModelParameters& p = f.model.parameters();
-        const double bound = f.elastic.forceN(std::max(std::abs(f.xMin), std::abs(f.xMax))) + p.friction.ffmaxN +
-                             f.sumK * (f.xMax - f.xMin) + p.viscous.cvNsPerMm * f.vMaxAbs;
+        const double bound = f.elastic.forceN(std::max(std::abs(f.xMin), std::abs(f.xMax))) +
+                             p.friction.ffmaxN + f.sumK * (f.xMax - f.xMin) +
+                             p.viscous.cvNsPerMm * f.vMaxAbs;
         if (std::abs(force) > bound * (1.0 + 1e-12) + 1e-9) {
             ++f.outOfBound;
-            f.problem("force " + std::to_string(force) + " N beyond the bound " + std::to_string(bound) + " N");
+            f.problem("force " + std::to_string(force) + " N beyond the bound " +
+                      std::to_string(bound) + " N");
         }
         if (dflag) {
             const int d = f.direction * 6 + f.direction;
             if (!std::isfinite(dfd[d]) || dfv[d] != -p.viscous.cvNsPerMm) {
                 ++f.badPartials;
-                f.problem("partials: dfddis " + std::to_string(dfd[d]) + ", dfdvel " + std::to_string(dfv[d]));
+                f.problem("partials: dfddis " + std::to_string(dfd[d]) + ", dfdvel " +
+                          std::to_string(dfv[d]));
             }
         }
         return force;
@@ -434,9 +451,11 @@ private:
         const ModelParameters& p = f.model.parameters();
         const double range = f.xMax - f.xMin;
         for (std::size_t i = 0; i < p.viscous.branches.size(); ++i)
-            if (!(std::abs(a.reference.branchForceN[i]) <= p.viscous.branches[i].kNPerMm * range * (1 + 1e-12) + 1e-9))
+            if (!(std::abs(a.reference.branchForceN[i]) <=
+                  p.viscous.branches[i].kNPerMm * range * (1 + 1e-12) + 1e-9))
                 ++f.referenceUnbounded;
-        if (!(std::abs(a.reference.friction.ffsN) <= p.friction.ffmaxN * (1 + 1e-12))) ++f.referenceUnbounded;
+        if (!(std::abs(a.reference.friction.ffsN) <= p.friction.ffmaxN * (1 + 1e-12)))
+            ++f.referenceUnbounded;
         // closed cycles
         const std::size_t seg = ex_.segmentAt(a.t);
         if (f.inCycle) {
@@ -454,7 +473,8 @@ private:
                 // trapezoidal error with >= 200 samples per period: far below 1e-4 of the scale
                 if (d < -1e-4 * scale) {
                     ++f.cyclesNegativeD;
-                    f.problem("closed cycle at t = " + std::to_string(a.t) + " dissipates " + std::to_string(d) + " N mm");
+                    f.problem("closed cycle at t = " + std::to_string(a.t) + " dissipates " +
+                              std::to_string(d) + " N mm");
                 }
                 if (scale > 0.0) f.worstRelativeD = std::min(f.worstRelativeD, d / scale);
                 f.inCycle = false;
@@ -485,10 +505,10 @@ private:
 Design soakDesign() {
     Design d;  // x, y, z rubber: the default design's x and two variants
     d.directions["x"] = defaultDesign().directions.at("x");
-    RubberDesign y = d.directions.at("x");
+    DirectionDesign y = d.directions.at("x");
     y.routine = Routine::QsPhase;
     y.calibration.amplitudeMm = 0.8;
-    RubberDesign z = d.directions.at("x");
+    DirectionDesign z = d.directions.at("x");
     z.elastic.kNPerMm = 300.0;
     z.elastic.kmaxNPerMm = 2500.0;
     z.elastic.x2Mm = 4.0;
@@ -516,7 +536,7 @@ TEST(FiesubSoak, TenMillionSolverCallsStayFiniteBoundedDissipativeAndEqualToTheC
     std::uint64_t seed = 20260101;
     for (const AdmStatement& st : parseAdm(exportFieldStatements(d, o), "soak.adm")) {
         const int dir = static_cast<int>(st.userConstants.at(3)) - 1;
-        const RubberDesign& r = d.directions.at(kDirectionNames[dir]);
+        const DirectionDesign& r = d.directions.at(kDirectionNames[dir]);
         const CalibrationResult c = calibrate(r);
         ASSERT_TRUE(c.ok()) << kDirectionNames[dir];
         const double travel = 1.25 * std::max({3.0, r.elastic.x2Mm, r.calibration.amplitudeMm});
@@ -531,18 +551,24 @@ TEST(FiesubSoak, TenMillionSolverCallsStayFiniteBoundedDissipativeAndEqualToTheC
     const auto t0 = std::chrono::steady_clock::now();
     solver.start();
     while (solver.calls() < target) solver.step();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    std::printf("[ soak     ] %lld calls in %.1f s (%.0f ns per call incl. the reference), %.0f s simulated, "
-                "%lld steps, %lld rejected, %lld restarts, %lld dependency passes\n",
-                solver.calls(), seconds, 1e9 * seconds / static_cast<double>(solver.calls()), solver.time(),
-                solver.steps, solver.rejected, solver.restarts, solver.dependencyCalls);
+    std::printf(
+        "[ soak     ] %lld calls in %.1f s (%.0f ns per call incl. the reference), %.0f s "
+        "simulated, "
+        "%lld steps, %lld rejected, %lld restarts, %lld dependency passes\n",
+        solver.calls(), seconds, 1e9 * seconds / static_cast<double>(solver.calls()), solver.time(),
+        solver.steps, solver.rejected, solver.restarts, solver.dependencyCalls);
     for (const Field& f : fields) {
-        std::printf("[ soak     ] FIELD/%d (%s): %lld calls, %lld accepted, |x| up to %.3f mm (travel %.3f), peak %.0f N, "
-                    "worst difference to the core %.3g N, %lld closed cycles (%lld with W < 0 before the stored-energy "
-                    "correction), min dissipation / scale %.3g\n",
-                    f.id, kDirectionNames[f.direction], f.calls, f.accepted, f.acceptedMaxAbsX, f.travelMm, f.peakN, f.worstDiffN,
-                    f.cycles, f.cyclesNegativeW, f.worstRelativeD);
+        std::printf(
+            "[ soak     ] FIELD/%d (%s): %lld calls, %lld accepted, |x| up to %.3f mm (travel "
+            "%.3f), peak %.0f N, "
+            "worst difference to the core %.3g N, %lld closed cycles (%lld with W < 0 before the "
+            "stored-energy "
+            "correction), min dissipation / scale %.3g\n",
+            f.id, kDirectionNames[f.direction], f.calls, f.accepted, f.acceptedMaxAbsX, f.travelMm,
+            f.peakN, f.worstDiffN, f.cycles, f.cyclesNegativeW, f.worstRelativeD);
         SCOPED_TRACE("FIELD/" + std::to_string(f.id) + ": " + f.firstProblem);
         EXPECT_EQ(f.nonFinite, 0);
         EXPECT_EQ(f.outOfBound, 0);

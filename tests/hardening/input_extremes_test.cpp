@@ -39,31 +39,36 @@ const double kExtremes[] = {0.0, -1.0, 1e300, 1e-300, kNaN, kInf};
 
 struct Field {
     std::string key;
-    std::function<double*(RubberDesign&)> at;
+    std::function<double*(DirectionDesign&)> at;
 };
 
 // Every number a direction of the given type reads.
-std::vector<Field> fieldsOf(const RubberDesign& d) {
+std::vector<Field> fieldsOf(const DirectionDesign& d) {
     std::vector<Field> out;
     if (d.type == BushingType::Linear) {
-        out.push_back({"linear.k", [](RubberDesign& r) { return &r.linear.kNPerMm; }});
+        out.push_back({"linear.k", [](DirectionDesign& r) { return &r.linear.kNPerMm; }});
         if (d.linear.byLossAngle) {
-            out.push_back({"linear.loss_angle_deg", [](RubberDesign& r) { return &r.linear.lossAngleDeg; }});
-            out.push_back({"linear.frequency_hz", [](RubberDesign& r) { return &r.linear.frequencyHz; }});
+            out.push_back({"linear.loss_angle_deg",
+                           [](DirectionDesign& r) { return &r.linear.lossAngleDeg; }});
+            out.push_back(
+                {"linear.frequency_hz", [](DirectionDesign& r) { return &r.linear.frequencyHz; }});
         } else {
-            out.push_back({"linear.c", [](RubberDesign& r) { return &r.linear.cNsPerMm; }});
+            out.push_back({"linear.c", [](DirectionDesign& r) { return &r.linear.cNsPerMm; }});
         }
         return out;
     }
     if (d.type == BushingType::Hydro) {
-        out.push_back({"hydro.k_static", [](RubberDesign& r) { return &r.hydro.kStaticNPerMm; }});
-        out.push_back({"hydro.peak_frequency_hz", [](RubberDesign& r) { return &r.hydro.peakFrequencyHz; }});
-        out.push_back({"hydro.peak_loss_angle_deg", [](RubberDesign& r) { return &r.hydro.peakLossAngleDeg; }});
-        out.push_back({"hydro.k_high", [](RubberDesign& r) { return &r.hydro.kHighNPerMm; }});
+        out.push_back(
+            {"hydro.k_static", [](DirectionDesign& r) { return &r.hydro.kStaticNPerMm; }});
+        out.push_back({"hydro.peak_frequency_hz",
+                       [](DirectionDesign& r) { return &r.hydro.peakFrequencyHz; }});
+        out.push_back({"hydro.peak_loss_angle_deg",
+                       [](DirectionDesign& r) { return &r.hydro.peakLossAngleDeg; }});
+        out.push_back({"hydro.k_high", [](DirectionDesign& r) { return &r.hydro.kHighNPerMm; }});
         return out;  // the main spring is linear (k_static): the rubber inputs are not read
     }
     for (const std::string& key : routineInputs(d.routine))
-        out.push_back({key, [key](RubberDesign& r) { return designInput(r, key); }});
+        out.push_back({key, [key](DirectionDesign& r) { return designInput(r, key); }});
     return out;
 }
 
@@ -80,15 +85,19 @@ bool allFinite(const std::vector<double>& v) {
 }
 
 // What a design that calibrates must give: finite loops, sweeps and FIELD text.
-void expectFiniteOutputs(const RubberDesign& d, const CalibrationResult& cal, const std::string& what) {
+void expectFiniteOutputs(const DirectionDesign& d, const CalibrationResult& cal,
+                         const std::string& what) {
     const Model model(cal.parameters);
     const double x0 = d.type == BushingType::Rubber ? d.calibration.amplitudeMm : 0.5;
     const double f = d.type == BushingType::Rubber ? d.calibration.frequencyHz : 15.0;
     const LoopResult loop = simulateSteadyLoop(model, x0, f, 256);
     EXPECT_TRUE(allFinite(loop.forceN)) << what << ": loop force not finite";
-    EXPECT_TRUE(std::isfinite(loop.harmonic.kDynNPerMm) && std::isfinite(loop.harmonic.lossAngleDeg)) << what;
+    EXPECT_TRUE(std::isfinite(loop.harmonic.kDynNPerMm) &&
+                std::isfinite(loop.harmonic.lossAngleDeg))
+        << what;
     for (const SweepPoint& p : frequencySweep(model, x0, logSpace(0.1, 100.0, 15)))
-        EXPECT_TRUE(std::isfinite(p.kDynNPerMm) && std::isfinite(p.lossAngleDeg)) << what << " at " << p.frequencyHz << " Hz";
+        EXPECT_TRUE(std::isfinite(p.kDynNPerMm) && std::isfinite(p.lossAngleDeg))
+            << what << " at " << p.frequencyHz << " Hz";
     Design design;
     design.directions = {{"x", d}};
     std::string text;
@@ -101,28 +110,29 @@ void expectFiniteOutputs(const RubberDesign& d, const CalibrationResult& cal, co
         return;
     }
     for (const char* bad : {"nan", "NaN", "inf", "INF"})
-        EXPECT_EQ(text.find(bad), std::string::npos) << what << ": export holds " << bad << "\n" << text;
+        EXPECT_EQ(text.find(bad), std::string::npos) << what << ": export holds " << bad << "\n"
+                                                     << text;
 }
 
 struct TypeCase {
     const char* name;
-    RubberDesign design;
+    DirectionDesign design;
 };
 
 std::vector<TypeCase> typeCases() {
     std::vector<TypeCase> out;
     for (Routine r : allRoutines()) {
-        RubberDesign d;
+        DirectionDesign d;
         d.routine = r;
         out.push_back({"rubber", d});
     }
-    RubberDesign lin;
+    DirectionDesign lin;
     lin.type = BushingType::Linear;
     lin.linear.cNsPerMm = 2.0;
     out.push_back({"linear-c", lin});
     lin.linear.byLossAngle = true;
     out.push_back({"linear-loss", lin});
-    RubberDesign hy;
+    DirectionDesign hy;
     hy.type = BushingType::Hydro;
     out.push_back({"hydro", hy});
     return out;
@@ -136,19 +146,22 @@ TEST(InputExtremes, EveryInputOfEveryTypeGivesAMessageOrFiniteNumbers) {
         ASSERT_TRUE(calibrate(tc.design).ok()) << tc.name << " " << routineName(tc.design.routine);
         for (const Field& field : fieldsOf(tc.design)) {
             for (double v : kExtremes) {
-                RubberDesign d = tc.design;
+                DirectionDesign d = tc.design;
                 double* p = field.at(d);
                 ASSERT_NE(p, nullptr) << field.key;
                 *p = v;
-                const std::string what = std::string(tc.name) + "/" + std::string(routineName(d.routine)) + " " +
-                                         field.key + " = " + shortNumber(v);
+                const std::string what = std::string(tc.name) + "/" +
+                                         std::string(routineName(d.routine)) + " " + field.key +
+                                         " = " + shortNumber(v);
                 CalibrationResult cal;
                 ASSERT_NO_THROW(cal = calibrate(d)) << what;
                 if (!cal.ok()) {
                     ++errors;
                     bool named = false;
                     for (const Issue& i : cal.issues)
-                        if (i.severity == Severity::Error && !i.message.empty() && !i.inputs.empty()) named = true;
+                        if (i.severity == Severity::Error && !i.message.empty() &&
+                            !i.inputs.empty())
+                            named = true;
                     EXPECT_TRUE(named) << what << ": an error that names no input";
                     continue;
                 }
@@ -273,7 +286,8 @@ TEST(ReaderExtremes, OneGigabyteFileIsRefusedBySize) {
             r.read(p.string());
             ADD_FAILURE() << r.name << " read a 1 GB file";
         } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("bytes"), std::string::npos) << r.name << ": " << e.what();
+            EXPECT_NE(std::string(e.what()).find("bytes"), std::string::npos)
+                << r.name << ": " << e.what();
         }
     }
     fs::remove(p);
@@ -295,5 +309,6 @@ TEST(ReaderExtremes, SavingIntoAReadOnlyFolderKeepsThePreviousFile) {
     EXPECT_THROW(saveDesign(d, p.string()), InputError);
     ::chmod(dir.c_str(), 0755);
     EXPECT_EQ(readTextFile(p.string()), before);
-    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "design.json") << "left behind: " << e.path();
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename(), "design.json") << "left behind: " << e.path();
 }

@@ -17,7 +17,7 @@ using namespace bushing::core;
 namespace {
 
 std::vector<double> defaultParList() {
-    const RubberDesign r = defaultDesign().directions.at("x");
+    const DirectionDesign r = defaultDesign().directions.at("x");
     return encodeParList(calibrate(r).parameters, r.routine, 0, UnitSystem::MmNS);
 }
 
@@ -62,7 +62,8 @@ TEST(ParListRegression, ZeroViscousLawGivesNoBranchesAndFiniteForces) {
     // without a viscous part the force on a virgin monotonic path is elastic + friction
     const double force = forceAfterSteps(f, {0.0, 0.1, 0.2, 0.3});  // virgin at x = 0
     const ModelParameters& m = p.parameters;
-    const double expected = ElasticCurve(m.elastic).forceN(0.3) + bergForceN(m.friction, 0.0, 0.0, 0.3);
+    const double expected =
+        ElasticCurve(m.elastic).forceN(0.3) + bergForceN(m.friction, 0.0, 0.0, 0.3);
     EXPECT_NEAR(force, expected, 1e-9 * std::abs(expected));
 }
 
@@ -102,7 +103,8 @@ TEST(ParListRegression, HydroTrackResonanceAboveOneMegahertzIsRefused) {
                                  "hydro.json");
     FieldExportOptions o;
     o.timestamp = "2026-01-01T00:00:00Z";
-    const std::vector<double> good = parseAdm(exportFieldStatements(d, o), "hydro.adm").at(0).userConstants;
+    const std::vector<double> good =
+        parseAdm(exportFieldStatements(d, o), "hydro.adm").at(0).userConstants;
     ASSERT_EQ(good.size(), 9u);
     ASSERT_EQ(good[1], 3.0);  // model code: hydro
     std::vector<double> par = good;

@@ -37,8 +37,8 @@ TEST(AdamsExportDialog, FieldPreviewParsesBackWithTheOptionsAndTheParList) {
     const std::vector<double>& par = st[0].userConstants;
     ASSERT_EQ(par.size(), static_cast<std::size_t>(core::kParListLength));
     EXPECT_EQ(par[0], core::kParListVersion);
-    EXPECT_EQ(par[3], 1.0);  // direction x
-    EXPECT_EQ(par[4], 1.0);  // mm-N-s
+    EXPECT_EQ(par[3], 1.0);                                 // direction x
+    EXPECT_EQ(par[4], 1.0);                                 // mm-N-s
     EXPECT_EQ(par[5], presenter.rubber().elastic.kNPerMm);  // elastic K [N/mm]
     const core::ParList decoded = core::decodeParList(par.data(), static_cast<int>(par.size()));
     EXPECT_EQ(decoded.units, core::UnitSystem::MmNS);

@@ -13,8 +13,8 @@ namespace {
 
 using test::waitUntil;
 
-core::RubberDesign withKDyn(double k) {
-    core::RubberDesign d;
+core::DirectionDesign withKDyn(double k) {
+    core::DirectionDesign d;
     d.calibration.kDynNPerMm = k;
     return d;
 }
@@ -22,10 +22,11 @@ core::RubberDesign withKDyn(double k) {
 TEST(EvaluationRunner, DeliversTheResultOffTheGuiThread) {
     std::atomic<bool> onGuiThread{true};
     QThread* gui = QThread::currentThread();
-    EvaluationRunner runner(nullptr, [&](const core::RubberDesign& d, std::uint64_t seq, const PlotOptions&) {
-        onGuiThread = QThread::currentThread() == gui;
-        return evaluate(d, seq);
-    });
+    EvaluationRunner runner(
+        nullptr, [&](const core::DirectionDesign& d, std::uint64_t seq, const PlotOptions&) {
+            onGuiThread = QThread::currentThread() == gui;
+            return evaluate(d, seq);
+        });
     std::shared_ptr<const Evaluation> got;
     QObject::connect(&runner, &EvaluationRunner::evaluated,
                      [&](std::shared_ptr<const Evaluation> e) { got = std::move(e); });
@@ -41,10 +42,11 @@ TEST(EvaluationRunner, DeliversTheResultOffTheGuiThread) {
 // A burst within one event-loop pass is coalesced by the timer into one evaluation.
 TEST(EvaluationRunner, CoalescesABurstIntoOneEvaluation) {
     std::atomic<int> runs{0};
-    EvaluationRunner runner(nullptr, [&](const core::RubberDesign& d, std::uint64_t seq, const PlotOptions&) {
-        ++runs;
-        return evaluate(d, seq);
-    });
+    EvaluationRunner runner(
+        nullptr, [&](const core::DirectionDesign& d, std::uint64_t seq, const PlotOptions&) {
+            ++runs;
+            return evaluate(d, seq);
+        });
     std::vector<double> delivered;
     QObject::connect(&runner, &EvaluationRunner::evaluated,
                      [&](std::shared_ptr<const Evaluation> e) {
@@ -63,7 +65,7 @@ TEST(EvaluationRunner, NewestRequestWinsAndStaleResultsAreDropped) {
     std::atomic<int> runs{0};
     EvaluationRunner runner(
         nullptr,
-        [&](const core::RubberDesign& d, std::uint64_t seq, const PlotOptions&) {
+        [&](const core::DirectionDesign& d, std::uint64_t seq, const PlotOptions&) {
             ++runs;
             QThread::msleep(60);
             return evaluate(d, seq);
@@ -93,7 +95,7 @@ TEST(EvaluationRunner, NewestRequestWinsAndStaleResultsAreDropped) {
 TEST(EvaluationRunner, KeepsDeliveringDuringALongBurst) {
     EvaluationRunner runner(
         nullptr,
-        [&](const core::RubberDesign& d, std::uint64_t seq, const PlotOptions&) {
+        [&](const core::DirectionDesign& d, std::uint64_t seq, const PlotOptions&) {
             QThread::msleep(30);
             return evaluate(d, seq);
         },

@@ -18,7 +18,7 @@ namespace {
 
 using test::relativeError;
 
-core::RubberDesign defaultRubber() {
+core::DirectionDesign defaultRubber() {
     return core::defaultDesign().directions.at("x");
 }
 
@@ -55,7 +55,7 @@ void expectFinite(const Evaluation& e, const std::string& what) {
 }
 
 TEST(Evaluation, PlotOptionsChooseTheLoopsAndSweepsAndTheLoopAtX0HitsKDyn) {
-    const core::RubberDesign d = defaultRubber();
+    const core::DirectionDesign d = defaultRubber();
     const Evaluation e = evaluate(d);
     ASSERT_TRUE(e.ok());
     ASSERT_EQ(e.curves.loops.size(), 4u);
@@ -66,8 +66,7 @@ TEST(Evaluation, PlotOptionsChooseTheLoopsAndSweepsAndTheLoopAtX0HitsKDyn) {
         EXPECT_EQ(e.curves.loops[i].frequencyHz, d.calibration.frequencyHz);  // default f_cal
     }
     // 0.5 mm at f_cal is the calibration point of the exact routine.
-    EXPECT_LT(relativeError(e.curves.loops[1].harmonic.kDynNPerMm, d.calibration.kDynNPerMm),
-              1e-3);
+    EXPECT_LT(relativeError(e.curves.loops[1].harmonic.kDynNPerMm, d.calibration.kDynNPerMm), 1e-3);
     EXPECT_FALSE(e.compare.has_value());
 
     PlotOptions o;
@@ -99,7 +98,7 @@ TEST(Evaluation, LoopPointsAreTheCalibrationPointAndItsAmplitudeNeighbours) {
 // The exact routine's loops reproduce all four calibration numbers (thesis Table 4.4
 // inputs), and the frequency-domain sweep agrees with them at f_qs and f_cal.
 TEST(Evaluation, DefaultDesignReproducesItsCalibrationPoint) {
-    const core::RubberDesign d = defaultRubber();
+    const core::DirectionDesign d = defaultRubber();
     const Evaluation e = evaluate(d, 7);
     ASSERT_TRUE(e.ok());
     EXPECT_EQ(e.sequence, 7u);
@@ -128,7 +127,7 @@ TEST(Evaluation, DefaultDesignReproducesItsCalibrationPoint) {
 }
 
 TEST(Evaluation, ElasticCurveIsOddWithSlopeKAtZeroAndCappedAtKmax) {
-    const core::RubberDesign d = defaultRubber();
+    const core::DirectionDesign d = defaultRubber();
     const Evaluation e = evaluate(d);
     const StaticCurveData& c = e.staticCurve;
     ASSERT_EQ(c.displacementMm.size(), c.elasticForceN.size());
@@ -167,7 +166,7 @@ TEST(Evaluation, BackboneAddsBergsVirginCurve) {
 
 // Equivalent-linear amplitude sweeps agree with the time-domain loops at x0.
 TEST(Evaluation, AmplitudeSweepsPassThroughTheCalibrationLoops) {
-    const core::RubberDesign d = defaultRubber();
+    const core::DirectionDesign d = defaultRubber();
     const Evaluation e = evaluate(d);
     ASSERT_TRUE(e.ok());
     ASSERT_EQ(e.amplitudeSweeps.size(), 2u);
@@ -199,7 +198,7 @@ TEST(Evaluation, AmplitudeSweepsPassThroughTheCalibrationLoops) {
 }
 
 TEST(Evaluation, PhiDynBelowPhiQsIsAnErrorNamingBothAndNoModelCurves) {
-    core::RubberDesign d = defaultRubber();
+    core::DirectionDesign d = defaultRubber();
     d.calibration.phaseDynDeg = 3.0;  // phi_qs = 4
     const Evaluation e = evaluate(d);
     EXPECT_FALSE(e.ok());
@@ -221,7 +220,7 @@ TEST(Evaluation, PhiDynBelowPhiQsIsAnErrorNamingBothAndNoModelCurves) {
 }
 
 TEST(Evaluation, TargetsFollowTheRoutineInputs) {
-    core::RubberDesign d = defaultRubber();
+    core::DirectionDesign d = defaultRubber();
     auto t = calibrationTargets(d);
     ASSERT_EQ(t.size(), 2u);
     EXPECT_EQ(t[0].frequencyHz, d.calibration.qsFrequencyHz);
@@ -251,13 +250,13 @@ TEST(Evaluation, FrequencyRangeIsPointOneToOneHundredHzWidenedOnlyForTheInputs) 
     EXPECT_EQ(sweepRangeHz(c), std::make_pair(0.03, 150.0));
     c.frequencyHz = std::numeric_limits<double>::quiet_NaN();  // nonsense does not widen
     EXPECT_EQ(sweepRangeHz(c), std::make_pair(0.03, 100.0));
-    core::RubberDesign h;
+    core::DirectionDesign h;
     h.type = core::BushingType::Hydro;
     EXPECT_EQ(sweepRangeHz(h), std::make_pair(0.1, 100.0));
     h.hydro.peakFrequencyHz = 160.0;
     h.hydro.kHighNPerMm = 2000.0;
     EXPECT_EQ(sweepRangeHz(h), std::make_pair(0.1, 160.0));
-    core::RubberDesign rubber = defaultRubber();
+    core::DirectionDesign rubber = defaultRubber();
     rubber.calibration.qsFrequencyHz = 0.2;
     const Evaluation e = evaluate(rubber);
     ASSERT_TRUE(e.ok());
@@ -268,8 +267,8 @@ TEST(Evaluation, FrequencyRangeIsPointOneToOneHundredHzWidenedOnlyForTheInputs) 
     }
 }
 
-core::RubberDesign linearDirection(bool byLossAngle) {
-    core::RubberDesign d;
+core::DirectionDesign linearDirection(bool byLossAngle) {
+    core::DirectionDesign d;
     d.type = core::BushingType::Linear;
     d.linear.kNPerMm = 1500.0;
     d.linear.byLossAngle = byLossAngle;
@@ -283,7 +282,7 @@ core::RubberDesign linearDirection(bool byLossAngle) {
 // in-phase stiffness is k and its loss angle at the loss-angle frequency is the input;
 // |K*| = k / cos(delta). The stiffness curve rises as sqrt(k^2 + (w c)^2).
 TEST(Evaluation, LinearDirectionLoopIsAnEllipseWithTheInputStiffnessAndLossAngle) {
-    const core::RubberDesign d = linearDirection(true);
+    const core::DirectionDesign d = linearDirection(true);
     PlotOptions o;
     o.direction = "rx";
     const Evaluation e = evaluate(d, 1, o);
@@ -305,7 +304,8 @@ TEST(Evaluation, LinearDirectionLoopIsAnEllipseWithTheInputStiffnessAndLossAngle
     double worst = 0.0;
     for (std::size_t i = 0; i < loop.timeS.size(); ++i) {
         const double v = loop.amplitudeMm * w * std::cos(w * loop.timeS[i]);
-        worst = std::max(worst, std::abs(loop.forceN[i] - (d.linear.kNPerMm * loop.displacementMm[i] + c * v)));
+        worst = std::max(
+            worst, std::abs(loop.forceN[i] - (d.linear.kNPerMm * loop.displacementMm[i] + c * v)));
     }
     EXPECT_LT(worst, 0.01 * loop.peakForceN);
     // The plotted targets sit on the curves.
@@ -331,8 +331,8 @@ TEST(Evaluation, LinearDirectionLoopIsAnEllipseWithTheInputStiffnessAndLossAngle
     const Evaluation byC = evaluate(linearDirection(false));
     ASSERT_TRUE(byC.ok());
     const core::HarmonicResult& h = byC.loops[kCalLoopIndex].harmonic;
-    EXPECT_NEAR(std::tan(core::degToRad(h.lossAngleDeg)),
-                core::hzToRadPerS(20.0) * 0.9 / 1500.0, 1e-4);
+    EXPECT_NEAR(std::tan(core::degToRad(h.lossAngleDeg)), core::hzToRadPerS(20.0) * 0.9 / 1500.0,
+                1e-4);
 }
 
 // A hydro direction: the plotted loss angle peaks at the input peak frequency (within
@@ -340,23 +340,23 @@ TEST(Evaluation, LinearDirectionLoopIsAnEllipseWithTheInputStiffnessAndLossAngle
 // k_high, and the peak is the marked target.
 TEST(Evaluation, HydroLossAnglePeaksAtTheInputPeakFrequency) {
     for (double peakHz : {8.0, 12.0, 30.0}) {
-        core::RubberDesign d;
+        core::DirectionDesign d;
         d.type = core::BushingType::Hydro;
         d.hydro.peakFrequencyHz = peakHz;
         const Evaluation e = evaluate(d);
         ASSERT_TRUE(e.ok()) << peakHz;
         for (const auto& sweep : e.curves.sweeps) {
-            const auto peak = std::max_element(sweep.begin(), sweep.end(), [](const auto& a, const auto& b) {
-                return a.lossAngleDeg < b.lossAngleDeg;
-            });
+            const auto peak = std::max_element(
+                sweep.begin(), sweep.end(),
+                [](const auto& a, const auto& b) { return a.lossAngleDeg < b.lossAngleDeg; });
             EXPECT_LT(relativeError(peak->frequencyHz, peakHz), 0.01) << peakHz;
             EXPECT_NEAR(peak->lossAngleDeg, d.hydro.peakLossAngleDeg, 0.2) << peakHz;
             EXPECT_LT(relativeError(sweep.front().kDynNPerMm, d.hydro.kStaticNPerMm), 0.05);
             // The stiffness rise: past the peak the column locks and |K*| nears k_high
             // (a lightly damped track overshoots it just above the peak).
-            const auto stiffest = std::max_element(sweep.begin(), sweep.end(), [](const auto& a, const auto& b) {
-                return a.kDynNPerMm < b.kDynNPerMm;
-            });
+            const auto stiffest = std::max_element(
+                sweep.begin(), sweep.end(),
+                [](const auto& a, const auto& b) { return a.kDynNPerMm < b.kDynNPerMm; });
             EXPECT_GT(stiffest->kDynNPerMm, 0.9 * d.hydro.kHighNPerMm);
             EXPECT_GT(stiffest->frequencyHz, peakHz);
             EXPECT_GT(sweep.back().kDynNPerMm, 2.0 * d.hydro.kStaticNPerMm);
@@ -372,12 +372,12 @@ TEST(Evaluation, HydroLossAnglePeaksAtTheInputPeakFrequency) {
 
 // The validity issues of linear and hydro directions name the inputs the panel shows.
 TEST(Evaluation, LinearAndHydroIssuesNameCatalogueInputs) {
-    core::RubberDesign l = linearDirection(true);
+    core::DirectionDesign l = linearDirection(true);
     l.linear.kNPerMm = -5.0;
-    core::RubberDesign h;
+    core::DirectionDesign h;
     h.type = core::BushingType::Hydro;
     h.hydro.kHighNPerMm = 300.0;  // below k_static
-    for (const core::RubberDesign& d : {l, h}) {
+    for (const core::DirectionDesign& d : {l, h}) {
         const Evaluation e = evaluate(d);
         EXPECT_FALSE(e.ok());
         bool named = false;
@@ -391,7 +391,11 @@ TEST(Evaluation, LinearAndHydroIssuesNameCatalogueInputs) {
 // Extreme inputs never put a NaN or an infinity into a curve: an error instead.
 TEST(Evaluation, ExtremeInputsGiveAnErrorNotANonFiniteCurve) {
     const double bad[] = {std::numeric_limits<double>::quiet_NaN(),
-                          std::numeric_limits<double>::infinity(), 1e300, 1e-300, 0.0, -3.0};
+                          std::numeric_limits<double>::infinity(),
+                          1e300,
+                          1e-300,
+                          0.0,
+                          -3.0};
     const std::vector<std::pair<core::BushingType, std::vector<std::string>>> cases = {
         {core::BushingType::Rubber,
          {"calibration.frequency_hz", "calibration.qs_frequency_hz", "calibration.amplitude",
@@ -400,12 +404,14 @@ TEST(Evaluation, ExtremeInputsGiveAnErrorNotANonFiniteCurve) {
           "elastic.c2", "elastic.kmax"}},
         {core::BushingType::Linear, {"linear.k", "linear.loss_angle_deg", "linear.frequency_hz"}},
         {core::BushingType::Hydro,
-         {"hydro.k_static", "hydro.peak_frequency_hz", "hydro.peak_loss_angle_deg", "hydro.k_high"}},
+         {"hydro.k_static", "hydro.peak_frequency_hz", "hydro.peak_loss_angle_deg",
+          "hydro.k_high"}},
     };
     for (const auto& [type, keys] : cases) {
         for (const std::string& key : keys) {
             for (double v : bad) {
-                core::RubberDesign d = type == core::BushingType::Rubber ? defaultRubber() : core::RubberDesign{};
+                core::DirectionDesign d =
+                    type == core::BushingType::Rubber ? defaultRubber() : core::DirectionDesign{};
                 d.type = type;
                 d.linear.byLossAngle = true;
                 setInputValue(d, key, v);
@@ -423,7 +429,7 @@ class EvaluationPerRoutine : public ::testing::TestWithParam<core::Routine> {};
 
 // Every routine calibrates the default design and hits the dynamic point it is given.
 TEST_P(EvaluationPerRoutine, HitsTheDynamicPoint) {
-    core::RubberDesign d = defaultRubber();
+    core::DirectionDesign d = defaultRubber();
     d.routine = GetParam();
     const Evaluation e = evaluate(d);
     ASSERT_TRUE(e.ok()) << core::routineName(d.routine);

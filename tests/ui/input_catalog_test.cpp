@@ -36,13 +36,13 @@ TEST(InputCatalog, KeysAreUniqueAndRangesSane) {
 // Every default value lies inside the spin-box range (it would be clamped otherwise) and
 // setInputValue writes exactly the field inputValue reads.
 TEST(InputCatalog, ReadWriteRoundTripOnTheDefaultDesign) {
-    const core::RubberDesign base = core::defaultDesign().directions.at("x");
+    const core::DirectionDesign base = core::defaultDesign().directions.at("x");
     for (const InputSpec& s : inputCatalog()) {
         const double v = inputValue(base, s.key);
         ASSERT_TRUE(std::isfinite(v)) << s.key;
         EXPECT_GE(v, s.editMin) << s.key;
         EXPECT_LE(v, s.editMax) << s.key;
-        core::RubberDesign d = base;
+        core::DirectionDesign d = base;
         const double changed = s.decimals == 0 ? v + 1.0 : v * 1.25 + 0.5;
         setInputValue(d, s.key, changed);
         EXPECT_DOUBLE_EQ(inputValue(d, s.key), changed) << s.key;
@@ -60,7 +60,7 @@ TEST(InputCatalog, EditLimitsAreAcceptedByTheDesignFile) {
     for (const InputSpec& s : inputCatalog()) {
         for (double v : {s.editMin, s.editMax}) {
             core::Design d = core::defaultDesign();
-            core::RubberDesign& x = d.directions.at("x");
+            core::DirectionDesign& x = d.directions.at("x");
             x.type = s.type;  // the block of the input's type is written
             x.linear.byLossAngle = s.key != "linear.c";
             setInputValue(x, s.key, v);
@@ -109,7 +109,7 @@ TEST(InputCatalog, CoversTheLinearAndHydroInputs) {
 }
 
 TEST(InputCatalog, InputUsedFollowsTheTypeAndTheDampingForm) {
-    core::RubberDesign d;
+    core::DirectionDesign d;
     EXPECT_TRUE(inputUsed(d, "calibration.k_dyn"));
     EXPECT_FALSE(inputUsed(d, "linear.k"));
     d.type = core::BushingType::Linear;
@@ -145,7 +145,7 @@ TEST(InputCatalog, RotationalUnits) {
 }
 
 TEST(InputCatalog, BranchCountIsWrittenAsAnInteger) {
-    core::RubberDesign d;
+    core::DirectionDesign d;
     setInputValue(d, "viscous.branches", 11.6);
     EXPECT_EQ(d.viscousBranches, 12);
 }

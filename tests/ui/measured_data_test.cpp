@@ -322,8 +322,9 @@ TEST(MeasuredPersistence, SaveAsIntoAnotherFolderKeepsTheFilesFound) {
         ASSERT_EQ(s.measured()->files().size(), 1u);
         EXPECT_TRUE(s.measured()->files()[0].ok()) << s.measured()->files()[0].error.toStdString();
     }
-    for (const auto& [design, expected] : {std::pair{first, QByteArray("\"path\": \"data/rig.csv\"")},
-                                           std::pair{second, QByteArray("\"path\": \"../../a/data/rig.csv\"")}}) {
+    for (const auto& [design, expected] :
+         {std::pair{first, QByteArray("\"path\": \"data/rig.csv\"")},
+          std::pair{second, QByteArray("\"path\": \"../../a/data/rig.csv\"")}}) {
         QFile f(design);
         ASSERT_TRUE(f.open(QIODevice::ReadOnly));
         const QByteArray json = f.readAll();
@@ -332,8 +333,8 @@ TEST(MeasuredPersistence, SaveAsIntoAnotherFolderKeepsTheFilesFound) {
         ASSERT_TRUE(s.w.openFile(design));
         s.settle();
         ASSERT_EQ(s.measured()->files().size(), 1u);
-        EXPECT_TRUE(s.measured()->files()[0].ok()) << design.toStdString() << ": "
-                                                   << s.measured()->files()[0].error.toStdString();
+        EXPECT_TRUE(s.measured()->files()[0].ok())
+            << design.toStdString() << ": " << s.measured()->files()[0].error.toStdString();
     }
 }
 
@@ -359,13 +360,16 @@ TEST(MeasuredPersistence, AFileChangedOnDiskIsReRead) {
         f.write(bytes);
     };
     write("time,displacement,force\n0,0,0\n0.1,abc,1\n");
-    EXPECT_TRUE(waitUntil([&] { return !s.measured()->files()[0].ok(); }, 5000)) << "a broken file not noticed";
+    EXPECT_TRUE(waitUntil([&] { return !s.measured()->files()[0].ok(); }, 5000))
+        << "a broken file not noticed";
     EXPECT_TRUE(s.measured()->files()[0].error.contains(QStringLiteral("rig.csv:3:2")))
         << s.measured()->files()[0].error.toStdString();
     write(good);
-    EXPECT_TRUE(waitUntil([&] { return s.measured()->files()[0].ok(); }, 5000)) << "the fixed file not re-read";
+    EXPECT_TRUE(waitUntil([&] { return s.measured()->files()[0].ok(); }, 5000))
+        << "the fixed file not re-read";
     ASSERT_TRUE(QFile::remove(csv));
-    EXPECT_TRUE(waitUntil([&] { return !s.measured()->files()[0].ok(); }, 5000)) << "a deleted file not noticed";
+    EXPECT_TRUE(waitUntil([&] { return !s.measured()->files()[0].ok(); }, 5000))
+        << "a deleted file not noticed";
     EXPECT_EQ(s.measured()->files().size(), 1u);  // still listed, with the reason
 }
 

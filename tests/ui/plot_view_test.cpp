@@ -109,8 +109,7 @@ TEST(PlotView, SavesPngPdfSvgAndCopiesItsDataAsCsv) {
         EXPECT_TRUE(head.contains(magic)) << name;
     }
     const QString csv = view.curvesCsv();
-    EXPECT_TRUE(csv.startsWith(QStringLiteral("curve,x_label,y_label,x,y")))
-        << csv.toStdString();
+    EXPECT_TRUE(csv.startsWith(QStringLiteral("curve,x_label,y_label,x,y"))) << csv.toStdString();
     EXPECT_EQ(csv.count(QStringLiteral("t: model,")), 3);
     EXPECT_TRUE(csv.contains(QStringLiteral(",0.5")));
     view.copyCurvesToClipboard();

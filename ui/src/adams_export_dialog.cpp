@@ -48,15 +48,19 @@ AdamsExportDialog::AdamsExportDialog(DesignPresenter* presenter, Format format, 
     auto* form = new QFormLayout;
     if (field) {
         const core::FieldExportOptions d;
-        fieldId_ = idSpin(d.fieldId, QStringLiteral(
-            "FIELD id of the first modelled direction; the next directions count up from it."));
+        fieldId_ = idSpin(
+            d.fieldId,
+            QStringLiteral(
+                "FIELD id of the first modelled direction; the next directions count up from it."));
         iMarker_ = idSpin(d.iMarker, QStringLiteral("Marker I: the force acts at I, on the "
                                                     "part the bushing's inner sleeve is on."));
-        jMarker_ = idSpin(d.jMarker, QStringLiteral(
-            "Marker J: displacements are of I relative to J, in J's axes."));
+        jMarker_ =
+            idSpin(d.jMarker,
+                   QStringLiteral("Marker J: displacements are of I relative to J, in J's axes."));
         library_ = new QLineEdit(QString::fromStdString(d.library));
-        library_->setToolTip(QStringLiteral("User library holding the FIESUB routine "
-                                            "(ROUTINE = library::routine)."));
+        library_->setToolTip(
+            QStringLiteral("User library holding the FIESUB routine "
+                           "(ROUTINE = library::routine)."));
         routine_ = new QLineEdit(QString::fromStdString(d.routine));
         routine_->setToolTip(QStringLiteral("Name of the FIESUB entry in the library."));
         units_ = new QComboBox;
@@ -86,7 +90,8 @@ AdamsExportDialog::AdamsExportDialog(DesignPresenter* presenter, Format format, 
         points_->setRange(3, 1001);
         points_->setSingleStep(2);
         points_->setValue(core::BusExportOptions{}.points);
-        points_->setToolTip(QStringLiteral("Points per force-deflection curve (odd, so 0 is one)."));
+        points_->setToolTip(
+            QStringLiteral("Points per force-deflection curve (odd, so 0 is one)."));
         form->addRow(QStringLiteral("Travel [mm]"), travel_);
         form->addRow(QStringLiteral("Curve points"), points_);
         connect(travel_, &QDoubleSpinBox::valueChanged, this, &AdamsExportDialog::refresh);
@@ -160,9 +165,11 @@ void AdamsExportDialog::saveDialog() {
     const bool field = format_ == Format::Field;
     const QString suffix = field ? QStringLiteral(".adm") : QStringLiteral(".bus");
     const QFileInfo design(presenter_->filePath());
-    const QString start = QDir(design.path()).filePath(
-        (design.completeBaseName().isEmpty() ? QStringLiteral("bushing") : design.completeBaseName()) +
-        suffix);
+    const QString start =
+        QDir(design.path())
+            .filePath((design.completeBaseName().isEmpty() ? QStringLiteral("bushing")
+                                                           : design.completeBaseName()) +
+                      suffix);
     QString path = QFileDialog::getSaveFileName(
         this, windowTitle(), start,
         field ? QStringLiteral("Adams dataset fragments (*.adm);;All files (*)")

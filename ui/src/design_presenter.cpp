@@ -34,7 +34,7 @@ QString qs(const std::string& s) {
 
 // Fills the inputs of the type a direction switches to from the stiffness it has now,
 // unless they were set before (differ from the struct defaults).
-void seedType(core::RubberDesign& d, core::BushingType to) {
+void seedType(core::DirectionDesign& d, core::BushingType to) {
     const auto stiffness = [&] {
         switch (d.type) {
             case core::BushingType::Rubber:  // in-phase stiffness: dynamic for a linear
@@ -95,8 +95,8 @@ DesignPresenter::DesignPresenter(QObject* parent)
 
 DesignPresenter::~DesignPresenter() = default;
 
-core::RubberDesign DesignPresenter::defaultDirection(const std::string& direction) {
-    static const std::vector<std::pair<std::string, core::RubberDesign>> defaults =
+core::DirectionDesign DesignPresenter::defaultDirection(const std::string& direction) {
+    static const std::vector<std::pair<std::string, core::DirectionDesign>> defaults =
         core::modelledDirections(core::defaultDesign());
     for (const auto& [name, d] : defaults)
         if (name == direction) return d;
@@ -127,7 +127,7 @@ std::vector<std::string> DesignPresenter::sameAsCandidates(const std::string& di
     return out;
 }
 
-const core::RubberDesign& DesignPresenter::rubber() const {
+const core::DirectionDesign& DesignPresenter::rubber() const {
     switch (directionState(direction_)) {
         case DirectionState::Modelled:
             return design_.directions.at(direction_);
@@ -139,7 +139,7 @@ const core::RubberDesign& DesignPresenter::rubber() const {
     return shownDefault_;
 }
 
-core::RubberDesign* DesignPresenter::editableRubber() {
+core::DirectionDesign* DesignPresenter::editableRubber() {
     const auto it = design_.directions.find(direction_);
     return it == design_.directions.end() ? nullptr : &it->second;
 }
@@ -320,7 +320,7 @@ bool DesignPresenter::writeTextFile(const QString& path, const QString& text, QS
 void DesignPresenter::setValue(const std::string& key, double value) {
     if (!findInput(key) || !editableRubber()) return;
     const double before = this->value(key);
-    core::RubberDesign probe = rubber();
+    core::DirectionDesign probe = rubber();
     setInputValue(probe, key, value);
     const double after = inputValue(probe, key);
     if (after == before || (std::isnan(after) && std::isnan(before))) return;
@@ -399,10 +399,10 @@ void DesignPresenter::updateOtherIssues() {
 }
 
 void DesignPresenter::setDirectionType(core::BushingType type) {
-    core::RubberDesign* d = editableRubber();
+    core::DirectionDesign* d = editableRubber();
     if (!d || d->type == type) return;
     core::Design after = design_;
-    core::RubberDesign& r = after.directions.at(direction_);
+    core::DirectionDesign& r = after.directions.at(direction_);
     seedType(r, type);
     r.type = type;
     pushDesign(std::move(after),
@@ -458,7 +458,7 @@ void DesignPresenter::makeIndependent() {
 }
 
 void DesignPresenter::setLinearByLossAngle(bool byLossAngle) {
-    core::RubberDesign* d = editableRubber();
+    core::DirectionDesign* d = editableRubber();
     if (!d || d->type != core::BushingType::Linear || d->linear.byLossAngle == byLossAngle) return;
     core::Design after = design_;
     core::LinearInputs& l = after.directions.at(direction_).linear;
@@ -486,13 +486,13 @@ void DesignPresenter::applyDesign(const core::Design& design, const std::string&
 void DesignPresenter::applyValue(const std::string& direction, const std::string& key,
                                  double value) {
     showDirection(direction);
-    if (core::RubberDesign* d = editableRubber()) setInputValue(*d, key, value);
+    if (core::DirectionDesign* d = editableRubber()) setInputValue(*d, key, value);
     changed();
 }
 
 void DesignPresenter::applyRoutine(const std::string& direction, core::Routine routine) {
     showDirection(direction);
-    if (core::RubberDesign* d = editableRubber()) d->routine = routine;
+    if (core::DirectionDesign* d = editableRubber()) d->routine = routine;
     changed();
 }
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <complex>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <string>
 
@@ -26,11 +26,11 @@ double niceCeil(double v) {
 }
 
 // The straight main spring of a linear or hydro direction [N/mm].
-double springStiffnessNPerMm(const core::RubberDesign& d) {
+double springStiffnessNPerMm(const core::DirectionDesign& d) {
     return d.type == core::BushingType::Linear ? d.linear.kNPerMm : d.hydro.kStaticNPerMm;
 }
 
-StaticCurveData staticCurve(const core::RubberDesign& d) {
+StaticCurveData staticCurve(const core::DirectionDesign& d) {
     StaticCurveData out;
     if (d.type != core::BushingType::Rubber) {
         out.rubber = false;
@@ -68,7 +68,7 @@ AmplitudeSweep amplitudeSweep(const core::Model& model, double frequencyHz,
 // The sweep frequencies: log-spaced over sweepRangeHz, plus the direction's own
 // frequencies (f_qs, f_cal, the loss-angle peak) as exact samples, so a peak or a target
 // is never missed between two samples.
-std::vector<double> sweepFrequencies(const core::RubberDesign& d) {
+std::vector<double> sweepFrequencies(const core::DirectionDesign& d) {
     const auto [fLo, fHi] = sweepRangeHz(d);
     std::vector<double> f = core::logSpace(fLo, fHi, kSweepPoints);
     const auto add = [&](double v) {
@@ -94,13 +94,13 @@ std::vector<double> sweepFrequencies(const core::RubberDesign& d) {
 }
 
 // The two frequencies of the amplitude plot: the quasi-static one, then the dynamic one.
-std::pair<double, double> amplitudeSweepFrequenciesHz(const core::RubberDesign& d) {
+std::pair<double, double> amplitudeSweepFrequenciesHz(const core::DirectionDesign& d) {
     if (d.type == core::BushingType::Rubber)
         return {d.calibration.qsFrequencyHz, d.calibration.frequencyHz};
     return {kLowFrequencyHz, characteristicFrequencyHz(d)};
 }
 
-ModelCurves modelCurves(const core::Model& model, const core::RubberDesign& design,
+ModelCurves modelCurves(const core::Model& model, const core::DirectionDesign& design,
                         const PlotOptions& options) {
     ModelCurves out;
     out.routine = design.routine;
@@ -140,7 +140,7 @@ bool curvesFinite(const ModelCurves& m) {
 
 double plotLoopFrequencyHz(const PlotOptions& o, const core::CalibrationInputs& c) {
     return o.loopFrequencyHz > 0.0 && std::isfinite(o.loopFrequencyHz) ? o.loopFrequencyHz
-                                                                        : c.frequencyHz;
+                                                                       : c.frequencyHz;
 }
 
 AxisTitles axisTitles(const core::DirectionUnits& units) {
@@ -153,7 +153,7 @@ AxisTitles axisTitles(const core::DirectionUnits& units) {
             .displacementUnit = "deg"};
 }
 
-double characteristicFrequencyHz(const core::RubberDesign& d) {
+double characteristicFrequencyHz(const core::DirectionDesign& d) {
     switch (d.type) {
         case core::BushingType::Rubber:
             return d.calibration.frequencyHz;
@@ -165,13 +165,13 @@ double characteristicFrequencyHz(const core::RubberDesign& d) {
     return d.calibration.frequencyHz;
 }
 
-double plotLoopFrequencyHz(const PlotOptions& o, const core::RubberDesign& d) {
+double plotLoopFrequencyHz(const PlotOptions& o, const core::DirectionDesign& d) {
     return o.loopFrequencyHz > 0.0 && std::isfinite(o.loopFrequencyHz)
                ? o.loopFrequencyHz
                : characteristicFrequencyHz(d);
 }
 
-double referenceAmplitudeMm(const core::RubberDesign& d) {
+double referenceAmplitudeMm(const core::DirectionDesign& d) {
     return d.type == core::BushingType::Rubber ? d.calibration.amplitudeMm : 0.5;
 }
 
@@ -183,7 +183,7 @@ std::vector<LoopPoint> loopPoints(const core::CalibrationInputs& c) {
             {2.0 * x0, c.frequencyHz}};
 }
 
-std::vector<CalibrationTarget> calibrationTargets(const core::RubberDesign& d) {
+std::vector<CalibrationTarget> calibrationTargets(const core::DirectionDesign& d) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (d.type == core::BushingType::Linear) {
         const core::LinearInputs& l = d.linear;
@@ -219,7 +219,7 @@ std::vector<CalibrationTarget> calibrationTargets(const core::RubberDesign& d) {
     return out;
 }
 
-double staticCurveRangeMm(const core::RubberDesign& d) {
+double staticCurveRangeMm(const core::DirectionDesign& d) {
     if (d.type != core::BushingType::Rubber)
         return niceCeil(std::max(2.0 * referenceAmplitudeMm(d), 1.0));
     const core::ElasticCurve curve(d.elastic);
@@ -247,7 +247,7 @@ std::pair<double, double> sweepRangeHz(const core::CalibrationInputs& c) {
     return range;
 }
 
-std::pair<double, double> sweepRangeHz(const core::RubberDesign& d) {
+std::pair<double, double> sweepRangeHz(const core::DirectionDesign& d) {
     if (d.type == core::BushingType::Rubber) return sweepRangeHz(d.calibration);
     std::pair<double, double> range{0.1, 100.0};
     widen(range, characteristicFrequencyHz(d));
@@ -261,12 +261,12 @@ std::pair<double, double> amplitudeRangeMm(const core::CalibrationInputs& c) {
     return {std::min(0.02, x0 / 5.0), std::max(3.0, 4.0 * x0)};
 }
 
-std::pair<double, double> amplitudeRangeMm(const core::RubberDesign& d) {
+std::pair<double, double> amplitudeRangeMm(const core::DirectionDesign& d) {
     if (d.type == core::BushingType::Rubber) return amplitudeRangeMm(d.calibration);
     return {0.02, 3.0};
 }
 
-Evaluation evaluate(const core::RubberDesign& design, std::uint64_t sequence,
+Evaluation evaluate(const core::DirectionDesign& design, std::uint64_t sequence,
                     const PlotOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     Evaluation e;
@@ -312,9 +312,9 @@ Evaluation evaluate(const core::RubberDesign& design, std::uint64_t sequence,
         StaticCurveData& sc = e.staticCurve;
         if (design.type == core::BushingType::Rubber)
             for (std::size_t i = 0; i < sc.displacementMm.size(); ++i)
-                sc.backboneForceN.push_back(sc.elasticForceN[i] +
-                                            core::bergForceN(p.friction, 0.0, 0.0,
-                                                             sc.displacementMm[i]));
+                sc.backboneForceN.push_back(
+                    sc.elasticForceN[i] +
+                    core::bergForceN(p.friction, 0.0, 0.0, sc.displacementMm[i]));
         bool finite = curvesFinite(e.curves) && allFinite(sc.backboneForceN);
         for (const core::LoopResult& l : e.loops) finite = finite && allFinite(l.forceN);
         if (!finite) {
@@ -337,7 +337,7 @@ Evaluation evaluate(const core::RubberDesign& design, std::uint64_t sequence,
     }
     if (options.compareRoutine && *options.compareRoutine != design.routine &&
         design.type == core::BushingType::Rubber) {
-        core::RubberDesign other = design;
+        core::DirectionDesign other = design;
         other.routine = *options.compareRoutine;
         core::CalibrationResult r = core::calibrate(other);
         if (r.ok()) {

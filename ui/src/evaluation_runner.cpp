@@ -22,12 +22,12 @@ EvaluationRunner::~EvaluationRunner() {
 }
 
 EvaluationRunner::Evaluator EvaluationRunner::defaultEvaluator() {
-    return [](const core::RubberDesign& d, std::uint64_t sequence, const PlotOptions& o) {
+    return [](const core::DirectionDesign& d, std::uint64_t sequence, const PlotOptions& o) {
         return evaluate(d, sequence, o);
     };
 }
 
-std::uint64_t EvaluationRunner::request(const core::RubberDesign& design,
+std::uint64_t EvaluationRunner::request(const core::DirectionDesign& design,
                                         const PlotOptions& options) {
     pending_ = design;
     pendingOptions_ = options;
@@ -42,7 +42,7 @@ bool EvaluationRunner::busy() const {
 
 void EvaluationRunner::startPending() {
     if (!pending_) return;
-    const core::RubberDesign design = std::move(*pending_);
+    const core::DirectionDesign design = std::move(*pending_);
     const std::uint64_t sequence = pendingSequence_;
     const PlotOptions options = pendingOptions_;
     pending_.reset();

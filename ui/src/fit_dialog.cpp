@@ -211,7 +211,7 @@ FitDialog::~FitDialog() {
 void FitDialog::fillInputs() {
     const std::vector<core::FreeInput> free = core::defaultFreeInputs(start_);
     inputs_->setRowCount(static_cast<int>(free.size()));
-    core::RubberDesign probe = start_;
+    core::DirectionDesign probe = start_;
     for (std::size_t i = 0; i < free.size(); ++i) {
         const int row = static_cast<int>(i);
         auto* key = readOnly(QString::fromStdString(free[i].key));
@@ -348,8 +348,8 @@ void FitDialog::showResult() {
     before_->setTable(r.before);
     after_->setTable(r.after);
     changes_->setRowCount(static_cast<int>(r.free.size()));
-    core::RubberDesign start = start_;
-    core::RubberDesign fitted = r.design;
+    core::DirectionDesign start = start_;
+    core::DirectionDesign fitted = r.design;
     for (std::size_t i = 0; i < r.free.size(); ++i) {
         const core::FreeInput& f = r.free[i];
         const double* a = core::designInput(start, f.key);
@@ -448,7 +448,7 @@ bool FitDialog::applyKelvinVoigt() {
     if (!kv_) return false;
     try {
         std::string note;
-        const core::RubberDesign fitted = core::applyKelvinVoigtFit(start_, *kv_, &note);
+        const core::DirectionDesign fitted = core::applyKelvinVoigtFit(start_, *kv_, &note);
         core::Design d = controller_->presenter()->design();
         d.directions[inputsDirection(d)] = fitted;
         controller_->presenter()->setDesign(std::move(d),

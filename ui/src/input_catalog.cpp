@@ -408,13 +408,13 @@ const InputSpec* findInput(std::string_view key) {
     return nullptr;
 }
 
-double inputValue(const core::RubberDesign& d, std::string_view key) {
+double inputValue(const core::DirectionDesign& d, std::string_view key) {
     if (key == kBranches) return d.viscousBranches;
     if (const double* v = field(d, key)) return *v;
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-void setInputValue(core::RubberDesign& d, std::string_view key, double value) {
+void setInputValue(core::DirectionDesign& d, std::string_view key, double value) {
     if (key == kBranches) {
         // A non-finite count cannot be rounded: keep the current one.
         if (std::isfinite(value) && std::abs(value) < 1e9)
@@ -431,7 +431,7 @@ bool routineUses(core::Routine r, std::string_view key) {
     return false;
 }
 
-bool inputUsed(const core::RubberDesign& d, std::string_view key) {
+bool inputUsed(const core::DirectionDesign& d, std::string_view key) {
     const InputSpec* spec = findInput(key);
     if (!spec || spec->type != d.type) return false;
     switch (d.type) {
@@ -463,7 +463,8 @@ QString unitText(UnitKind kind, bool rotational) {
         case UnitKind::Stiffness:
             return rotational ? QStringLiteral("N\u00b7mm/deg") : QStringLiteral("N/mm");
         case UnitKind::Cubic:
-            return rotational ? QStringLiteral("N\u00b7mm/deg\u00b3") : QStringLiteral("N/mm\u00b3");
+            return rotational ? QStringLiteral("N\u00b7mm/deg\u00b3")
+                              : QStringLiteral("N/mm\u00b3");
         case UnitKind::Damping:
             return rotational ? QStringLiteral("N\u00b7mm\u00b7s/deg")
                               : QStringLiteral("N\u00b7s/mm");

@@ -120,7 +120,7 @@ void InputPanel::focusInput(const std::string& key) {
 }
 
 void InputPanel::refresh() {
-    const core::RubberDesign& d = presenter_->rubber();
+    const core::DirectionDesign& d = presenter_->rubber();
     const DirectionState state = presenter_->directionState();
     const std::string& direction = presenter_->directionName();
     const bool rotational = core::isRotational(direction);

@@ -24,16 +24,16 @@
 
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"
-#include "bushing/ui/loop_plot.hpp"
 #include "bushing/ui/curve_csv.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/fit_dialog.hpp"
 #include "bushing/ui/input_panel.hpp"
+#include "bushing/ui/issue_list.hpp"
+#include "bushing/ui/loop_plot.hpp"
 #include "bushing/ui/measured_data.hpp"
 #include "bushing/ui/measured_import_dialog.hpp"
 #include "bushing/ui/measured_panel.hpp"
-#include "bushing/ui/issue_list.hpp"
 #include "bushing/ui/model_summary.hpp"
 #include "bushing/ui/plot_options_bar.hpp"
 #include "bushing/ui/plot_panel.hpp"
@@ -263,12 +263,11 @@ void MainWindow::onEvaluated(const std::shared_ptr<const Evaluation>& e) {
     for (const core::Issue& i : e->calibration.issues)
         errors += i.severity == core::Severity::Error;
     QString text =
-        e->ok()
-            ? QStringLiteral("Model calibrated and simulated in %1 ms")
-                  .arg(QString::number(e->computeMs, 'f', 1))
-            : QStringLiteral("No valid model: %1 error%2 \u2014 export disabled until fixed")
-                  .arg(errors)
-                  .arg(errors == 1 ? "" : "s");
+        e->ok() ? QStringLiteral("Model calibrated and simulated in %1 ms")
+                      .arg(QString::number(e->computeMs, 'f', 1))
+                : QStringLiteral("No valid model: %1 error%2 \u2014 export disabled until fixed")
+                      .arg(errors)
+                      .arg(errors == 1 ? "" : "s");
     if (e->ok() && e->options.compareRoutine && !e->compare)
         text += QStringLiteral("; %1 (compare) does not calibrate this design: %2")
                     .arg(routineLabel(*e->options.compareRoutine),
@@ -281,8 +280,8 @@ void MainWindow::onEvaluated(const std::shared_ptr<const Evaluation>& e) {
     status_->setText(text);
     // Export needs every modelled direction free of errors; the direction shown being
     // not modelled does not block exporting the others.
-    std::vector<core::Issue> exportIssues = e->modelled ? e->calibration.issues
-                                                        : std::vector<core::Issue>{};
+    std::vector<core::Issue> exportIssues =
+        e->modelled ? e->calibration.issues : std::vector<core::Issue>{};
     const std::vector<core::Issue>& others = presenter_->otherDirectionIssues();
     exportIssues.insert(exportIssues.end(), others.begin(), others.end());
     updateExportActions(exportIssues);
@@ -294,17 +293,18 @@ void MainWindow::updateExportActions(const std::vector<core::Issue>& issues) {
     });
     for (const auto& [action, tip] : exportActions_) {
         action->setEnabled(error == issues.end());
-        action->setToolTip(error == issues.end()
-                               ? tip
-                               : QStringLiteral("Export is disabled while the design has errors: %1")
-                                     .arg(QString::fromStdString(error->message)));
+        action->setToolTip(
+            error == issues.end()
+                ? tip
+                : QStringLiteral("Export is disabled while the design has errors: %1")
+                      .arg(QString::fromStdString(error->message)));
     }
 }
 
 void MainWindow::exportAdamsDialog(bool field) {
-    AdamsExportDialog dialog(presenter_,
-                             field ? AdamsExportDialog::Format::Field : AdamsExportDialog::Format::Bus,
-                             this);
+    AdamsExportDialog dialog(
+        presenter_, field ? AdamsExportDialog::Format::Field : AdamsExportDialog::Format::Bus,
+        this);
     if (dialog.exec() == QDialog::Accepted)
         statusBar()->showMessage(QStringLiteral("Exported %1").arg(dialog.windowTitle()), 4000);
 }
@@ -450,7 +450,8 @@ void MainWindow::createMeasuredUi() {
     addDockWidget(Qt::BottomDockWidgetArea, dock);
     resizeDocks({dock}, {fontMetrics().lineSpacing() * 8}, Qt::Vertical);
     dock->setVisible(!presenter_->design().measured.empty());
-    connect(measuredPanel_, &MeasuredPanel::importRequested, this, [this] { importMeasuredDialog(); });
+    connect(measuredPanel_, &MeasuredPanel::importRequested, this,
+            [this] { importMeasuredDialog(); });
     connect(measured_, &MeasuredController::filesChanged, this, [this, dock] {
         if (!measured_->files().empty()) dock->setVisible(true);
         const auto failed = std::count_if(measured_->files().begin(), measured_->files().end(),
@@ -467,9 +468,12 @@ void MainWindow::createMeasuredUi() {
     QMenu* file = menuBar()->actions().isEmpty() ? nullptr : menuBar()->actions().front()->menu();
     auto* import = new QAction(QStringLiteral("Import &Measured Data…"), this);
     import->setObjectName(QStringLiteral("action:importMeasured"));
-    import->setToolTip(QStringLiteral("Overlay test-rig loops or a stiffness table (CSV) on the model"));
+    import->setToolTip(
+        QStringLiteral("Overlay test-rig loops or a stiffness table (CSV) on the model"));
     connect(import, &QAction::triggered, this, [this] { importMeasuredDialog(); });
-    if (file) file->insertAction(file->actions().value(file->actions().indexOf(saveAsAction_) + 1), import);
+    if (file)
+        file->insertAction(file->actions().value(file->actions().indexOf(saveAsAction_) + 1),
+                           import);
 
     QMenu* m = new QMenu(QStringLiteral("&Measured"), this);
     menuBar()->insertMenu(menuBar()->actions().value(menuBar()->actions().size() - 1), m);
@@ -479,7 +483,8 @@ void MainWindow::createMeasuredUi() {
         deviationTableWindow()->raise();
     });
     table->setObjectName(QStringLiteral("action:deviationTable"));
-    QAction* fit = m->addAction(QStringLiteral("&Fit to Measured Data…"), this, &MainWindow::fitDialog);
+    QAction* fit =
+        m->addAction(QStringLiteral("&Fit to Measured Data…"), this, &MainWindow::fitDialog);
     fit->setObjectName(QStringLiteral("action:fit"));
     m->addSeparator();
     m->addAction(dock->toggleViewAction());
@@ -500,9 +505,9 @@ void MainWindow::showMeasuredOnPlots() {
 void MainWindow::importMeasuredDialog(const QString& given) {
     QString path = given;
     if (path.isEmpty())
-        path = QFileDialog::getOpenFileName(this, QStringLiteral("Import measured data"),
-                                            QFileInfo(presenter_->filePath()).path(),
-                                            QStringLiteral("CSV files (*.csv *.txt *.tsv);;All files (*)"));
+        path = QFileDialog::getOpenFileName(
+            this, QStringLiteral("Import measured data"), QFileInfo(presenter_->filePath()).path(),
+            QStringLiteral("CSV files (*.csv *.txt *.tsv);;All files (*)"));
     if (path.isEmpty()) return;
     MeasuredImportDialog dialog(this);
     if (!dialog.load(path)) {
@@ -512,7 +517,8 @@ void MainWindow::importMeasuredDialog(const QString& given) {
     if (dialog.exec() != QDialog::Accepted || !dialog.model().ok()) return;
     measured_->addFile(path, dialog.model().mapping(), dialog.model().units(),
                        dialog.model().data());
-    statusBar()->showMessage(QStringLiteral("Imported %1").arg(QDir::toNativeSeparators(path)), 4000);
+    statusBar()->showMessage(QStringLiteral("Imported %1").arg(QDir::toNativeSeparators(path)),
+                             4000);
 }
 
 void MainWindow::fitDialog() {
@@ -530,7 +536,8 @@ void MainWindow::fitDialog() {
             this, QStringLiteral("Fit to measured data"),
             QStringLiteral("Direction %1 is a %2 direction; the fit moves the calibration "
                            "points of rubber directions. Change its type to rubber to fit it.")
-                .arg(name, QString::fromUtf8(core::bushingTypeName(presenter_->rubber().type).data())));
+                .arg(name,
+                     QString::fromUtf8(core::bushingTypeName(presenter_->rubber().type).data())));
         return;
     }
     FitDialog dialog(measured_, this);

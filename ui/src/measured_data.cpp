@@ -1,9 +1,9 @@
 #include "bushing/ui/measured_data.hpp"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QFileSystemWatcher>
 #include <QTimer>
-#include <QFileInfo>
 #include <QUndoStack>
 
 #include "bushing/ui/design_presenter.hpp"
@@ -134,7 +134,8 @@ void MeasuredController::watchFiles() {
     if (!watcher_->files().isEmpty()) watcher_->removePaths(watcher_->files());
     QStringList paths;
     for (const MeasuredFile& f : files_)
-        if (QFileInfo::exists(f.resolvedPath) && !paths.contains(f.resolvedPath)) paths << f.resolvedPath;
+        if (QFileInfo::exists(f.resolvedPath) && !paths.contains(f.resolvedPath))
+            paths << f.resolvedPath;
     if (!paths.isEmpty()) watcher_->addPaths(paths);
 }
 

@@ -86,10 +86,11 @@ QString modelParametersHtml(const Evaluation& e) {
     html += row.arg(QStringLiteral("Friction F<sub>f,max</sub>, x<sub>2</sub>"),
                     num(p.friction.ffmaxN) + " " + unitHtml(e.units.force) + ", " +
                         num(p.friction.x2Mm) + " " + unitHtml(e.units.displacement));
-    html += row.arg(QStringLiteral("Viscous law &alpha;, b"),
-                    num(p.viscousLaw.alpha) + QStringLiteral(", ") + num(p.viscousLaw.bNPerMm) +
-                        (e.units.rotational ? QStringLiteral(" N&middot;mm&middot;s<sup>&alpha;</sup>/deg")
-                                            : QStringLiteral(" N&middot;s<sup>&alpha;</sup>/mm")));
+    html += row.arg(
+        QStringLiteral("Viscous law &alpha;, b"),
+        num(p.viscousLaw.alpha) + QStringLiteral(", ") + num(p.viscousLaw.bNPerMm) +
+            (e.units.rotational ? QStringLiteral(" N&middot;mm&middot;s<sup>&alpha;</sup>/deg")
+                                : QStringLiteral(" N&middot;s<sup>&alpha;</sup>/mm")));
     html += row.arg(QStringLiteral("Maxwell branches"),
                     QStringLiteral("%1 active of %2, c<sub>v</sub> = %3 %4")
                         .arg(active)

@@ -65,7 +65,8 @@ PlotOptionsBar::PlotOptionsBar(DesignPresenter* presenter, QWidget* parent)
     auto* aLabel = new QLabel(QStringLiteral("Amplitudes x\u2080 [mm]:"));
     amplitudes_->setObjectName(QStringLiteral("plotOptions:amplitudes"));
     amplitudes_->setToolTip(kAmplitudeTip);
-    amplitudes_->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0.2, 0.5, 1, 1.5, 2.0")));
+    amplitudes_->setMinimumWidth(
+        fontMetrics().horizontalAdvance(QStringLiteral("0.2, 0.5, 1, 1.5, 2.0")));
     aLabel->setBuddy(amplitudes_);
 
     auto* cLabel = new QLabel(QStringLiteral("Compare with:"));
@@ -98,9 +99,10 @@ PlotOptionsBar::PlotOptionsBar(DesignPresenter* presenter, QWidget* parent)
     connect(compare_, &QComboBox::currentIndexChanged, this, [this](int index) {
         PlotOptions o = presenter_->plotOptions();
         const QVariant routine = compare_->itemData(index);
-        o.compareRoutine = routine.isValid()
-                               ? std::optional<core::Routine>(static_cast<core::Routine>(routine.toInt()))
-                               : std::nullopt;
+        o.compareRoutine =
+            routine.isValid()
+                ? std::optional<core::Routine>(static_cast<core::Routine>(routine.toInt()))
+                : std::nullopt;
         if (o.compareRoutine == presenter_->plotOptions().compareRoutine) return;
         presenter_->setPlotOptions(std::move(o));
     });
@@ -129,10 +131,11 @@ void PlotOptionsBar::applyAmplitudes() {
     const std::optional<std::vector<double>> list = parseAmplitudeList(amplitudes_->text());
     if (!list) {
         amplitudes_->setStyleSheet(QStringLiteral("QLineEdit { border: 2px solid #b00020; }"));
-        amplitudes_->setToolTip(QStringLiteral(
-            "Not a list of 1 to 8 positive amplitudes in mm (e.g. 0.2, 0.5, 1, 1.5); the "
-            "plots keep %1 mm.")
-                                    .arg(formatAmplitudeList(presenter_->plotOptions().amplitudesMm)));
+        amplitudes_->setToolTip(
+            QStringLiteral(
+                "Not a list of 1 to 8 positive amplitudes in mm (e.g. 0.2, 0.5, 1, 1.5); the "
+                "plots keep %1 mm.")
+                .arg(formatAmplitudeList(presenter_->plotOptions().amplitudesMm)));
         return;
     }
     amplitudes_->setStyleSheet(QString());
@@ -149,7 +152,8 @@ void PlotOptionsBar::showOptions() {
     const QSignalBlocker b2(compare_);
     frequency_->setValue(std::max(0.0, o.loopFrequencyHz));
     compare_->setCurrentIndex(
-        o.compareRoutine ? std::max(0, compare_->findData(static_cast<int>(*o.compareRoutine))) : 0);
+        o.compareRoutine ? std::max(0, compare_->findData(static_cast<int>(*o.compareRoutine)))
+                         : 0);
     if (parseAmplitudeList(amplitudes_->text()) != o.amplitudesMm) {
         amplitudes_->setText(formatAmplitudeList(o.amplitudesMm));
         amplitudes_->setStyleSheet(QString());

@@ -43,26 +43,27 @@ struct ParList {
     BushingType type = BushingType::Rubber;
     ModelParameters parameters;  // in the unit system below
     Routine routine = Routine::Exact;
-    int direction = 0;           // 0..5 (x..rz)
+    int direction = 0;  // 0..5 (x..rz)
     UnitSystem units = UnitSystem::MmNS;
 };
 
 // Converts mm-N-s model parameters into `units` and lays them out.
-std::vector<double> encodeParList(const ModelParameters& mmParameters, Routine routine, int direction,
-                                  UnitSystem units, BushingType type = BushingType::Rubber);
+std::vector<double> encodeParList(const ModelParameters& mmParameters, Routine routine,
+                                  int direction, UnitSystem units,
+                                  BushingType type = BushingType::Rubber);
 // Reads a par-list; InputError (key "USER(n)") for a wrong length, version, code or a
 // value out of range. Realises the viscous network.
 ParList decodeParList(const double* par, int npar);
 
 // ---- FIELD statements (.adm fragment) ----
 struct FieldExportOptions {
-    int fieldId = 1;          // FIELD id of the first modelled direction; the others follow
+    int fieldId = 1;  // FIELD id of the first modelled direction; the others follow
     int iMarker = 1;
     int jMarker = 2;
     std::string library = "bushing_fiesub";
     std::string routine = "Fiesub";
     UnitSystem units = UnitSystem::MmNS;
-    std::string timestamp;    // ISO 8601; empty: now (UTC)
+    std::string timestamp;  // ISO 8601; empty: now (UTC)
 };
 
 // One FIELD per modelled direction between the same markers. Throws InputError listing
@@ -73,7 +74,7 @@ std::string exportFieldStatements(const Design& d, const FieldExportOptions& o);
 struct AdmStatement {
     std::string name;  // upper case, e.g. "FIELD"
     int id = 0;
-    int line = 0;      // first line
+    int line = 0;                                  // first line
     std::map<std::string, std::string> arguments;  // upper-case key -> raw value text
     std::vector<double> userConstants;             // FUNCTION = USER(...)
 };
@@ -84,8 +85,8 @@ std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& s
 
 // ---- Adams/Car bushing property file (.bus, TeimOrbit) ----
 struct BusExportOptions {
-    double travelMm = 0.0;     // curve range +-travel; 0: 1.25 x the largest of 3 mm, x2 and x0
-    int points = 41;           // curve points (odd, so 0 is one of them)
+    double travelMm = 0.0;  // curve range +-travel; 0: 1.25 x the largest of 3 mm, x2 and x0
+    int points = 41;        // curve points (odd, so 0 is one of them)
     std::string timestamp;
 };
 // Static curve (elastic element + friction backbone, i.e. the virgin friction curve

@@ -13,10 +13,10 @@ struct FrictionParameters {
 // State of the element: the reference point (xs, Ffs) taken at the last reversal of the
 // direction of motion, and the direction since then. Virgin state: (0, 0).
 struct BergState {
-    double xsMm = 0.0;      // reference displacement
-    double ffsN = 0.0;      // reference force
-    int direction = 0;      // +1 moving up, -1 moving down, 0 not moved yet
-    double lastXMm = 0.0;   // displacement at the last accepted sample
+    double xsMm = 0.0;     // reference displacement
+    double ffsN = 0.0;     // reference force
+    int direction = 0;     // +1 moving up, -1 moving down, 0 not moved yet
+    double lastXMm = 0.0;  // displacement at the last accepted sample
     double lastForceN = 0.0;
 };
 

@@ -25,7 +25,7 @@ struct CurveOptions {
 // Curves of a calibrated direction: hysteresis loops, dynamic stiffness and loss angle vs
 // frequency, static curve (elastic and elastic + friction backbone), dynamic stiffness
 // and loss angle vs amplitude at f_cal. Empty when the design has errors.
-std::vector<Curve> designCurves(const RubberDesign& d, const CurveOptions& o = {});
+std::vector<Curve> designCurves(const DirectionDesign& d, const CurveOptions& o = {});
 
 // Long format: curve,x_label,y_label,x,y (one row per point).
 std::string curvesToCsv(const std::vector<Curve>& curves);

@@ -8,9 +8,9 @@
 //      "viscous": {"branches"}}}}
 // Missing optional keys take the defaults of CalibrationInputs / ElasticParameters.
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
-#include <string>
 
 #include "bushing/core/calibration.hpp"
 #include "bushing/core/errors.hpp"
@@ -23,7 +23,7 @@ inline constexpr const char* kDirectionNames[] = {"x", "y", "z", "rx", "ry", "rz
 
 struct Design {
     std::string name = "Front lower control arm bushing";
-    std::map<std::string, RubberDesign> directions;  // key: "x" .. "rz"
+    std::map<std::string, DirectionDesign> directions;  // key: "x" .. "rz"
     // "y": "x" means direction y is the same bushing as x (radial symmetry). The target is
     // a direction defined in `directions`, of the same kind (translational/rotational).
     std::map<std::string, std::string> sameAs;
@@ -52,10 +52,11 @@ std::string measuredReferencePath(const std::string& designPath, const std::stri
 // The references of `d` as they must be written into a design saved at `toDesignPath`
 // when they were relative to `fromDesignPath` (empty: not saved yet, paths absolute or
 // relative to the working directory): each file keeps pointing at the same file.
-Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath, const std::string& toDesignPath);
+Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath,
+                                const std::string& toDesignPath);
 
 // Every modelled direction with same_as resolved (copies of the targets), in file order.
-std::vector<std::pair<std::string, RubberDesign>> modelledDirections(const Design& d);
+std::vector<std::pair<std::string, DirectionDesign>> modelledDirections(const Design& d);
 bool isRotational(const std::string& direction);  // rx, ry, rz
 
 // Validity of the whole design: each direction's issues with inputs prefixed

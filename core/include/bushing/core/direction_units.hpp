@@ -10,12 +10,12 @@ namespace bushing::core {
 
 struct DirectionUnits {
     bool rotational = false;
-    std::string displacement = "mm";        // x, x0, x1, x2
-    std::string force = "N";                // F, Ffmax
-    std::string stiffness = "N/mm";         // K, K_qs, K_dyn, k
-    std::string damping = "N*s/mm";         // c of a linear direction
-    std::string cubic = "N/mm^3";           // elastic c1, c2
-    std::string displacementSymbol = "x";   // axis symbols
+    std::string displacement = "mm";       // x, x0, x1, x2
+    std::string force = "N";               // F, Ffmax
+    std::string stiffness = "N/mm";        // K, K_qs, K_dyn, k
+    std::string damping = "N*s/mm";        // c of a linear direction
+    std::string cubic = "N/mm^3";          // elastic c1, c2
+    std::string displacementSymbol = "x";  // axis symbols
     std::string forceSymbol = "F";
     std::string displacementName = "Displacement";
     std::string forceName = "Force";

@@ -21,16 +21,16 @@ struct ElasticParameters {
 
 // Evaluates the elastic curve; construction precomputes where the Kmax cap starts.
 class ElasticCurve {
-public:
+  public:
     explicit ElasticCurve(const ElasticParameters& p);
 
-    double forceN(double xMm) const;          // F_e(x)
-    double tangentNPerMm(double xMm) const;   // dF_e/dx
+    double forceN(double xMm) const;         // F_e(x)
+    double tangentNPerMm(double xMm) const;  // dF_e/dx
     // |x| from which the tangent equals Kmax; +infinity if the cap is never reached.
     double capStartMm() const { return capStartMm_; }
     const ElasticParameters& parameters() const { return p_; }
 
-private:
+  private:
     double gUncapped(double u) const;
     double gTangentUncapped(double u) const;
 

@@ -24,7 +24,7 @@
 namespace bushing::core {
 
 class FieldInstance {
-public:
+  public:
     static constexpr int kMaxBranches = 41;
     static constexpr int kHistory = 16;
 
@@ -34,13 +34,13 @@ public:
     // FIESUB: disp, velo are the 6 components of I relative to J in J's axes (model
     // units); field receives the 6 forces/torques on I (restoring: -F); dfddis/dfdvel
     // are 6x6 column-major (d field_i / d disp_j at [j*6+i]), filled when dflag.
-    void evaluate(double timeS, const double* disp, const double* velo, bool dflag, int iflag, double* field,
-                  double* dfddis, double* dfdvel);
+    void evaluate(double timeS, const double* disp, const double* velo, bool dflag, int iflag,
+                  double* field, double* dfddis, double* dfdvel);
 
     int direction() const { return direction_; }
     const ModelParameters& parameters() const { return model_.parameters(); }
 
-private:
+  private:
     explicit FieldInstance(ParList decoded);  // the par-list is decoded (and realised) once
 
     struct State {

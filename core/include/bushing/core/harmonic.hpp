@@ -15,7 +15,8 @@ struct HarmonicResult {
 
 // Samples (t_k, x_k, F_k), k = 0..N, covering exactly one period 1/f (t_N = t_0 + 1/f;
 // sample N closes the loop). Trapezoidal quadrature; times need not be uniform.
-HarmonicResult analyseCycle(const std::vector<double>& timeS, const std::vector<double>& displacementMm,
+HarmonicResult analyseCycle(const std::vector<double>& timeS,
+                            const std::vector<double>& displacementMm,
                             const std::vector<double>& forceN, double frequencyHz);
 
 // Summary numbers of a complex stiffness.

@@ -15,16 +15,16 @@ namespace bushing::core {
 
 // Designer inputs (design-file keys under "hydro").
 struct HydroInputs {
-    double kStaticNPerMm = 400.0;     // k_static: static (low-frequency) stiffness
-    double peakFrequencyHz = 12.0;    // frequency of the loss-angle peak
-    double peakLossAngleDeg = 35.0;   // peak loss angle
-    double kHighNPerMm = 1100.0;      // k_high: high-frequency dynamic stiffness, > k_static
+    double kStaticNPerMm = 400.0;    // k_static: static (low-frequency) stiffness
+    double peakFrequencyHz = 12.0;   // frequency of the loss-angle peak
+    double peakLossAngleDeg = 35.0;  // peak loss angle
+    double kHighNPerMm = 1100.0;     // k_high: high-frequency dynamic stiffness, > k_static
 };
 
 struct HydroParameters {
-    double kBulgeNPerMm = 0.0;        // k_b = k_high - k_static (0: no fluid branch)
-    double massNs2PerMm = 0.0;        // m [N s^2 / mm] (1 N s^2/mm = 1000 kg)
-    double dampingNsPerMm = 0.0;      // c [N s / mm]
+    double kBulgeNPerMm = 0.0;    // k_b = k_high - k_static (0: no fluid branch)
+    double massNs2PerMm = 0.0;    // m [N s^2 / mm] (1 N s^2/mm = 1000 kg)
+    double dampingNsPerMm = 0.0;  // c [N s / mm]
 };
 
 std::complex<double> hydroBranchStiffnessNPerMm(const HydroParameters& p, double omegaRadPerS);

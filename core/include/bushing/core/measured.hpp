@@ -14,9 +14,9 @@ namespace bushing::core {
 
 // Explicit column names (header text without unit); empty = find by alias.
 struct ColumnMapping {
-    std::string time, displacement, force;           // loops
+    std::string time, displacement, force;                   // loops
     std::string frequency, amplitude, stiffness, lossAngle;  // tables
-    std::string test;                                // tells tests apart in one file
+    std::string test;                                        // tells tests apart in one file
 };
 
 // Units to read a column in instead of its header's (a rig that writes force in kN
@@ -26,8 +26,8 @@ struct ColumnUnits {
     std::string time, displacement, force;
     std::string frequency, amplitude, stiffness, lossAngle;
     bool empty() const {
-        return time.empty() && displacement.empty() && force.empty() && frequency.empty() && amplitude.empty() &&
-               stiffness.empty() && lossAngle.empty();
+        return time.empty() && displacement.empty() && force.empty() && frequency.empty() &&
+               amplitude.empty() && stiffness.empty() && lossAngle.empty();
     }
 };
 
@@ -39,10 +39,11 @@ struct ImportOptions {
 
 // What the importer found in the header (for the preview).
 struct DetectedColumn {
-    std::string header;    // as in the file
-    std::string role;      // "time", "displacement", ..., or "" if unused
-    std::string unit;      // as read from the header ("kN", "m", ...) or the override; "" (default unit)
-    double scale = 1.0;    // multiplier to the core unit (N, mm, s, Hz, N/mm, deg)
+    std::string header;  // as in the file
+    std::string role;    // "time", "displacement", ..., or "" if unused
+    std::string
+        unit;  // as read from the header ("kN", "m", ...) or the override; "" (default unit)
+    double scale = 1.0;  // multiplier to the core unit (N, mm, s, Hz, N/mm, deg)
 };
 
 enum class LoopShape { Sine, Triangle };
@@ -52,15 +53,17 @@ struct MeasuredLoop {
     std::string name;  // file name, plus the test id when a file holds several
     std::vector<double> timeS, displacementMm, forceN;
     LoopShape shape = LoopShape::Sine;
-    double frequencyHz = 0.0;   // excitation frequency
-    double amplitudeMm = 0.0;   // half peak-to-peak over the steady cycles
-    double offsetMm = 0.0;      // mean displacement
-    int totalCycles = 0;        // complete cycles in the record
-    int skippedCycles = 0;      // run-in cycles left out
+    double frequencyHz = 0.0;                    // excitation frequency
+    double amplitudeMm = 0.0;                    // half peak-to-peak over the steady cycles
+    double offsetMm = 0.0;                       // mean displacement
+    int totalCycles = 0;                         // complete cycles in the record
+    int skippedCycles = 0;                       // run-in cycles left out
     std::size_t steadyBegin = 0, steadyEnd = 0;  // sample range [begin, end] of the steady cycles
-    double steadyBeginS = 0.0, steadyEndS = 0.0; // the same as times (cycle boundaries, interpolated)
-    HarmonicResult harmonic;    // over the steady cycles; energy per cycle
-    double secantStiffnessNPerMm = 0.0;  // (F at x max - F at x min) / (x max - x min), steady cycles
+    double steadyBeginS = 0.0,
+           steadyEndS = 0.0;  // the same as times (cycle boundaries, interpolated)
+    HarmonicResult harmonic;  // over the steady cycles; energy per cycle
+    double secantStiffnessNPerMm =
+        0.0;  // (F at x max - F at x min) / (x max - x min), steady cycles
     double peakForceN = 0.0;
     // One period of the excitation reconstructed from the steady cycles as a Fourier
     // series of the fundamental (up to 25 harmonics): the model is driven by this, so a
@@ -72,7 +75,7 @@ struct MeasuredLoop {
 // The model's periodic response to a test's reconstructed excitation, compared with the
 // measured steady cycles.
 struct ModelLoopResponse {
-    HarmonicResult harmonic;        // energy per cycle
+    HarmonicResult harmonic;  // energy per cycle
     double secantStiffnessNPerMm = 0.0;
     double rmsForceErrorPct = 0.0;  // RMS(model - measured) over the steady samples, % of peak
     // The model's periodic force [N] at MeasuredLoop::periodTimeS / periodDisplacementMm:
@@ -106,7 +109,8 @@ struct MeasuredData {
 // with ';'; UTF-8 BOM and '#' comment lines tolerated; units in headers ("force [kN]",
 // "disp (m)", "time [ms]", "stiffness [kN/mm]", "phase [rad]") converted. InputError
 // naming source, line and column for every malformed input.
-MeasuredData importMeasured(const std::string& text, const std::string& sourceName, const ImportOptions& o = {});
+MeasuredData importMeasured(const std::string& text, const std::string& sourceName,
+                            const ImportOptions& o = {});
 MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o = {});
 
 // The first rows of a CSV file as the importer splits them, for an import preview:
@@ -128,14 +132,14 @@ void analyseMeasuredLoop(MeasuredLoop& loop, const std::string& sourceName);
 // ---- deviation table ----
 struct DeviationRow {
     std::string test;
-    bool timeSeries = true;       // false for table points
+    bool timeSeries = true;  // false for table points
     LoopShape shape = LoopShape::Sine;
     double amplitudeMm = 0.0, frequencyHz = 0.0;
     double measuredKDyn = 0.0, modelKDyn = 0.0, kDynDeviationPct = 0.0;
     double measuredLossDeg = 0.0, modelLossDeg = 0.0, lossDifferenceDeg = 0.0;
     double measuredEnergyNmm = 0.0, modelEnergyNmm = 0.0, energyDeviationPct = 0.0;  // loops only
-    double rmsForceErrorPct = 0.0;                                                    // loops only, % of peak force
-    double measuredSecant = 0.0, modelSecant = 0.0;                                   // loops only
+    double rmsForceErrorPct = 0.0;                   // loops only, % of peak force
+    double measuredSecant = 0.0, modelSecant = 0.0;  // loops only
 };
 
 struct AmplitudeAverage {
@@ -151,10 +155,10 @@ struct DeviationTable {
 };
 
 // Loops: the model is driven by the test's reconstructed excitation (its periodic steady
-// response, see MeasuredLoop::periodDisplacementMm) and compared over the steady cycles. Table points: the
-// equivalent-linear model at the point's frequency and amplitude (the design's x0 when
+// response, see MeasuredLoop::periodDisplacementMm) and compared over the steady cycles. Table
+// points: the equivalent-linear model at the point's frequency and amplitude (the design's x0 when
 // the table has no amplitude). Throws InputError if the design cannot be calibrated.
-DeviationTable compareWithMeasured(const RubberDesign& d, const std::vector<MeasuredData>& data);
+DeviationTable compareWithMeasured(const DirectionDesign& d, const std::vector<MeasuredData>& data);
 // The same for a model already calibrated (the designer's current evaluation); table
 // points without an amplitude are taken at `defaultAmplitudeMm` (the design's x0).
 DeviationTable compareWithMeasured(const ModelParameters& calibrated, double defaultAmplitudeMm,

@@ -35,7 +35,8 @@ struct ModelParameters {
 // x^2 + (v/w)^2 = A^2 at both, so w^2 = (v2^2 - v1^2) / (x1^2 - x2^2). Returns the previous
 // estimate when that is numerically unsound (x1^2 ~ x2^2, around turning points and sign
 // changes of symmetric pairs) or outside [wMin, wMax].
-double estimateFrequencyRadPerS(double x1, double v1, double x2, double v2, double previous, double wMin, double wMax);
+double estimateFrequencyRadPerS(double x1, double v1, double x2, double v2, double previous,
+                                double wMin, double wMax);
 // The Maxwell branch (k, c) whose complex stiffness at w equals the law's.
 MaxwellBranch maxwellMatchingLaw(const FractionalLaw& law, double omegaRadPerS);
 
@@ -54,7 +55,7 @@ struct ModelState {
 // Precomputed evaluator; value state goes in and out, so a solver can keep, copy and
 // restore states at will (trial calls, rejected steps).
 class Model {
-public:
+  public:
     explicit Model(ModelParameters p);
 
     const ModelParameters& parameters() const { return p_; }
@@ -81,17 +82,18 @@ public:
     // fluid column's exact update matrices.
     void computeDecays(double hS, double* decays) const;
     HydroStep hydroStep(double hS) const { return hydroStepMatrices(p_.hydro, hS); }
-    double stepInPlace(BergState& friction, double* branchForceN, double* extraState, double hS, double xPrevMm,
-                       double xMm, double velocityMmPerS, const double* decays, const HydroStep* hydro,
-                       double* dFdx) const;
+    double stepInPlace(BergState& friction, double* branchForceN, double* extraState, double hS,
+                       double xPrevMm, double xMm, double velocityMmPerS, const double* decays,
+                       const HydroStep* hydro, double* dFdx) const;
 
     // Frequency-domain pieces.
-    std::complex<double> rateIndependentStiffnessNPerMm(double amplitudeMm) const;  // elastic + friction
-    std::complex<double> viscousStiffnessNPerMm(double omegaRadPerS) const;          // network + spring-pot
+    std::complex<double> rateIndependentStiffnessNPerMm(
+        double amplitudeMm) const;                                           // elastic + friction
+    std::complex<double> viscousStiffnessNPerMm(double omegaRadPerS) const;  // network + spring-pot
     // Equivalent-linear complex stiffness at (w, x0) (thesis §6.3).
     std::complex<double> equivalentStiffnessNPerMm(double omegaRadPerS, double amplitudeMm) const;
 
-private:
+  private:
     ModelParameters p_;
     ElasticCurve elastic_;
 };

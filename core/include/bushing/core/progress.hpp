@@ -6,7 +6,7 @@
 namespace bushing::core {
 
 class ProgressSink {
-public:
+  public:
     virtual ~ProgressSink() = default;
     // fraction in [0, 1]; stage is a short description ("global search", ...)
     virtual void progress(double fraction, const std::string& stage) = 0;

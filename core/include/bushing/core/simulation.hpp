@@ -38,7 +38,8 @@ std::vector<double> simulateHistory(const Model& model, const std::vector<double
 // solution of their exact update, friction runs `warmupCycles` periods before the one
 // returned (its loop converges geometrically), the damper sees a periodic 3-point derivative.
 std::vector<double> simulatePeriodic(const Model& model, const std::vector<double>& timeS,
-                                     const std::vector<double>& displacementMm, int warmupCycles = 4);
+                                     const std::vector<double>& displacementMm,
+                                     int warmupCycles = 4);
 
 struct SweepPoint {
     double frequencyHz = 0.0;

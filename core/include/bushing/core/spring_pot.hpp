@@ -22,7 +22,7 @@ struct SpringPotParameters {
 std::complex<double> springPotStiffnessNPerMm(const SpringPotParameters& p, double omegaRadPerS);
 
 class GrunwaldLetnikov {
-public:
+  public:
     // memory: number of past samples kept (>= 1).
     GrunwaldLetnikov(const SpringPotParameters& p, double stepS, std::size_t memory);
     // Pushes x_n and returns F_n = b * D^alpha x at t_n.
@@ -30,11 +30,11 @@ public:
     // sum_{j > memory} |w_j|: the truncated weight (error bound per unit displacement).
     double memoryTailWeight() const;
 
-private:
+  private:
     SpringPotParameters p_;
-    double scale_;               // b * h^-alpha
-    std::vector<double> w_;      // w_0..w_{L}
-    std::vector<double> hist_;   // ring buffer of the last L+1 samples
+    double scale_;              // b * h^-alpha
+    std::vector<double> w_;     // w_0..w_{L}
+    std::vector<double> hist_;  // ring buffer of the last L+1 samples
     std::size_t head_ = 0;
     std::size_t count_ = 0;
 };

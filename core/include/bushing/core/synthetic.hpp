@@ -11,23 +11,27 @@ namespace bushing::core {
 struct SyntheticLoopSpec {
     std::vector<double> amplitudesMm{0.2, 0.5, 1.0};
     std::vector<double> frequenciesHz{0.03, 15.0};
-    int runInCycles = 1;       // amplitude ramps from 0 over these cycles
+    int runInCycles = 1;  // amplitude ramps from 0 over these cycles
     int steadyCycles = 3;
     int pointsPerCycle = 256;
-    double noise = 0.01;       // Gaussian, as a fraction of peak force (and of amplitude on displacement)
+    double noise =
+        0.01;  // Gaussian, as a fraction of peak force (and of amplitude on displacement)
     unsigned seed = 1;
 };
 
 // CSV "test,time_s,displacement_mm,force_n", one test per (amplitude, frequency).
-std::string synthesizeLoopCsv(const RubberDesign& d, const SyntheticLoopSpec& s);
+std::string synthesizeLoopCsv(const DirectionDesign& d, const SyntheticLoopSpec& s);
 
 // A constant-speed (triangle) static test: speed [mm/min] over +-amplitude, `cycles`
 // cycles after a quarter-cycle start from 0, sampled at `sampleHz`.
-std::string synthesizeTriangleCsv(const RubberDesign& d, double amplitudeMm, double speedMmPerMin, int cycles,
-                                  double sampleHz, double noise, unsigned seed);
+std::string synthesizeTriangleCsv(const DirectionDesign& d, double amplitudeMm,
+                                  double speedMmPerMin, int cycles, double sampleHz, double noise,
+                                  unsigned seed);
 
 // CSV "frequency_hz,amplitude_mm,k_dyn_n_per_mm,loss_angle_deg" from the equivalent-linear model.
-std::string synthesizeStiffnessTableCsv(const RubberDesign& d, const std::vector<double>& amplitudesMm,
-                                        const std::vector<double>& frequenciesHz, double noise, unsigned seed);
+std::string synthesizeStiffnessTableCsv(const DirectionDesign& d,
+                                        const std::vector<double>& amplitudesMm,
+                                        const std::vector<double>& frequenciesHz, double noise,
+                                        unsigned seed);
 
 }  // namespace bushing::core

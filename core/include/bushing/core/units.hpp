@@ -16,18 +16,36 @@ namespace bushing::core {
 
 inline constexpr double kPi = std::numbers::pi;
 
-constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
-constexpr double radToDeg(double rad) { return rad * 180.0 / kPi; }
-constexpr double hzToRadPerS(double hz) { return 2.0 * kPi * hz; }
-constexpr double radPerSToHz(double w) { return w / (2.0 * kPi); }
+constexpr double degToRad(double deg) {
+    return deg * kPi / 180.0;
+}
+constexpr double radToDeg(double rad) {
+    return rad * 180.0 / kPi;
+}
+constexpr double hzToRadPerS(double hz) {
+    return 2.0 * kPi * hz;
+}
+constexpr double radPerSToHz(double w) {
+    return w / (2.0 * kPi);
+}
 
 // Length conversions for importers/exporters (m-N-s export, measured data in m).
-constexpr double mToMm(double m) { return m * 1000.0; }
-constexpr double mmToM(double mm) { return mm / 1000.0; }
+constexpr double mToMm(double m) {
+    return m * 1000.0;
+}
+constexpr double mmToM(double mm) {
+    return mm / 1000.0;
+}
 // Stiffness: 1 N/mm = 1000 N/m.
-constexpr double nPerMmToNPerM(double k) { return k * 1000.0; }
-constexpr double nPerMToNPerMm(double k) { return k / 1000.0; }
+constexpr double nPerMmToNPerM(double k) {
+    return k * 1000.0;
+}
+constexpr double nPerMToNPerMm(double k) {
+    return k / 1000.0;
+}
 // Force: 1 kN = 1000 N.
-constexpr double kNToN(double f) { return f * 1000.0; }
+constexpr double kNToN(double f) {
+    return f * 1000.0;
+}
 
 }  // namespace bushing::core

@@ -7,7 +7,7 @@
 
 namespace bushing::core {
 
-std::vector<Issue> validate(const RubberDesign& d);
+std::vector<Issue> validate(const DirectionDesign& d);
 
 // Individual bounds, exposed for messages and tests.
 // qs-phase: a Berg loop dissipates less than 4*Ff0*x0, so

@@ -39,7 +39,7 @@ class DesignPresenter : public QObject {
     const std::string& directionName() const { return direction_; }
     // The inputs shown: the direction's own, its same_as target's, or (not modelled) the
     // default the "Model this direction" action would add.
-    const core::RubberDesign& rubber() const;
+    const core::DirectionDesign& rubber() const;
     double value(const std::string& key) const;
     DirectionState directionState(const std::string& direction) const;
     DirectionState directionState() const { return directionState(direction_); }
@@ -56,7 +56,7 @@ class DesignPresenter : public QObject {
     const std::vector<core::Issue>& otherDirectionIssues() const { return otherIssues_; }
     // What "Model this direction" adds for a direction: the default design's own entry
     // for it when it has one, else a default of the direction's kind.
-    static core::RubberDesign defaultDirection(const std::string& direction);
+    static core::DirectionDesign defaultDirection(const std::string& direction);
 
     // What the plots show besides the design (amplitudes, loop frequency, compare
     // routine). Window state: not an undo step, not saved in the design file.
@@ -137,7 +137,7 @@ class DesignPresenter : public QObject {
     friend class SetDesignCommand;
 
     // The current direction's own inputs, or null when it is not Modelled.
-    core::RubberDesign* editableRubber();
+    core::DirectionDesign* editableRubber();
     void applyValue(const std::string& direction, const std::string& key, double value);
     void applyRoutine(const std::string& direction, core::Routine routine);
     void applyName(const std::string& name);
@@ -152,7 +152,7 @@ class DesignPresenter : public QObject {
 
     core::Design design_;
     std::string direction_;
-    core::RubberDesign shownDefault_;  // what a not-modelled direction shows
+    core::DirectionDesign shownDefault_;  // what a not-modelled direction shows
     std::vector<core::Issue> otherIssues_;
     QString filePath_;
     QFileSystemWatcher* watcher_;

@@ -62,9 +62,9 @@ struct PlotOptions {
 double plotLoopFrequencyHz(const PlotOptions& o, const core::CalibrationInputs& c);
 // The same for any direction type: f_cal (rubber), the loss-angle frequency (linear), the
 // loss-angle peak (hydro) unless the options give one.
-double plotLoopFrequencyHz(const PlotOptions& o, const core::RubberDesign& d);
+double plotLoopFrequencyHz(const PlotOptions& o, const core::DirectionDesign& d);
 // The frequency that characterises a direction (the default loop frequency above).
-double characteristicFrequencyHz(const core::RubberDesign& d);
+double characteristicFrequencyHz(const core::DirectionDesign& d);
 
 // Axis titles with units (UTF-8) for the plots of a direction: translational
 // "Displacement x [mm]", "Force F [N]", "|K*| [N/mm]"; rotational "Rotation \u03b8 [deg]",
@@ -85,24 +85,24 @@ struct ModelCurves {
     core::Routine routine = core::Routine::Exact;
     std::vector<core::LoopResult> loops;                // one per amplitude, at the loop frequency
     std::vector<std::vector<core::SweepPoint>> sweeps;  // one per amplitude, over sweepRangeHz
-    std::vector<AmplitudeSweep> amplitudeSweeps;    // at f_qs, then f_cal
+    std::vector<AmplitudeSweep> amplitudeSweeps;        // at f_qs, then f_cal
 };
 
 struct Evaluation {
     std::uint64_t sequence = 0;           // request number; newer requests are larger
-    core::RubberDesign design;            // the inputs evaluated
+    core::DirectionDesign design;         // the inputs evaluated
     core::CalibrationResult calibration;  // parameters valid only if ok()
     std::vector<core::LoopResult> loops;  // one per loopPoints(); empty unless ok()
     std::vector<core::SweepPoint> sweep;  // at x0 over the realisation band; empty unless ok()
     StaticCurveData staticCurve;
     std::vector<AmplitudeSweep> amplitudeSweeps;  // at f_qs, then f_cal; empty unless ok()
-    PlotOptions options;                            // what the curves below follow
+    PlotOptions options;                          // what the curves below follow
     ModelCurves curves;  // the design's routine at options' amplitudes; empty unless ok()
     // The compare routine's curves; null without one, and when it does not calibrate
     // (compareIssues then holds why).
     std::optional<ModelCurves> compare;
     std::vector<core::Issue> compareIssues;
-    double computeMs = 0.0;                       // wall time of evaluate()
+    double computeMs = 0.0;  // wall time of evaluate()
     // What is shown: the direction, whether it is modelled, and its unit labels. The plot
     // axes follow `units` (rotational: "Rotation theta [deg]", "Torque T [N*mm]").
     std::string direction = "x";
@@ -129,30 +129,30 @@ struct CalibrationTarget {
 // routine uses it. Linear: the loss angle at its frequency and |K*| = k / cos(delta) there
 // (with c: the |K*| and angle c gives at the loss-angle frequency). Hydro: the loss-angle
 // peak (peak frequency, peak angle; no |K*|).
-std::vector<CalibrationTarget> calibrationTargets(const core::RubberDesign& d);
+std::vector<CalibrationTarget> calibrationTargets(const core::DirectionDesign& d);
 
 inline constexpr int kLoopPointsPerCycle = 1024;
 inline constexpr int kSweepPoints = 200;
 inline constexpr int kAmplitudePoints = 100;
 
-Evaluation evaluate(const core::RubberDesign& design, std::uint64_t sequence = 0,
+Evaluation evaluate(const core::DirectionDesign& design, std::uint64_t sequence = 0,
                     const PlotOptions& options = {});
 
 // Deflection range [mm] of the static curve: past the cap start and x2, at least 2*x0,
 // rounded up to a 1-1.5-2-2.5-3-4-5-6-8 step.
-double staticCurveRangeMm(const core::RubberDesign& d);
+double staticCurveRangeMm(const core::DirectionDesign& d);
 // Frequency range [Hz] of the sweeps and of the frequency axes: 0.1-100 Hz (issue 3),
 // widened only to include f_qs and f_cal.
 std::pair<double, double> sweepRangeHz(const core::CalibrationInputs& c);
 // Per direction type: rubber as above; linear 0.1-100 Hz widened to its loss-angle
 // frequency; hydro widened to the loss-angle peak.
-std::pair<double, double> sweepRangeHz(const core::RubberDesign& d);
+std::pair<double, double> sweepRangeHz(const core::DirectionDesign& d);
 // Amplitude range [mm] of the amplitude sweeps: 0.02-3 mm (the usual range), widened to
 // x0/5 .. 4*x0.
 std::pair<double, double> amplitudeRangeMm(const core::CalibrationInputs& c);
-std::pair<double, double> amplitudeRangeMm(const core::RubberDesign& d);
+std::pair<double, double> amplitudeRangeMm(const core::DirectionDesign& d);
 // The amplitude of a direction's reference loop and targets: x0 (rubber), else 0.5.
-double referenceAmplitudeMm(const core::RubberDesign& d);
+double referenceAmplitudeMm(const core::DirectionDesign& d);
 // Frequency of the "quasi-static" curves of linear and hydro directions [Hz].
 inline constexpr double kLowFrequencyHz = 0.1;
 

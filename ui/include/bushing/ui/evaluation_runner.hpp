@@ -20,7 +20,7 @@ class EvaluationRunner : public QObject {
     Q_OBJECT
   public:
     using Evaluator =
-        std::function<Evaluation(const core::RubberDesign&, std::uint64_t, const PlotOptions&)>;
+        std::function<Evaluation(const core::DirectionDesign&, std::uint64_t, const PlotOptions&)>;
 
     // `evaluator` runs on a pool thread (default: evaluate).
     explicit EvaluationRunner(QObject* parent = nullptr, Evaluator evaluator = defaultEvaluator(),
@@ -29,7 +29,7 @@ class EvaluationRunner : public QObject {
     ~EvaluationRunner() override;  // waits for a running evaluation
 
     // Queues the design; returns the sequence number its Evaluation will carry.
-    std::uint64_t request(const core::RubberDesign& design, const PlotOptions& options = {});
+    std::uint64_t request(const core::DirectionDesign& design, const PlotOptions& options = {});
     // True while a request is queued or being evaluated.
     bool busy() const;
     // Results dropped because a newer request arrived while they ran.
@@ -48,7 +48,7 @@ class EvaluationRunner : public QObject {
     QTimer coalesce_;
     QElapsedTimer sinceDelivery_;
     QFutureWatcher<std::shared_ptr<const Evaluation>> watcher_;
-    std::optional<core::RubberDesign> pending_;
+    std::optional<core::DirectionDesign> pending_;
     PlotOptions pendingOptions_;
     bool running_ = false;  // started and its result not yet handled
     std::uint64_t pendingSequence_ = 0;

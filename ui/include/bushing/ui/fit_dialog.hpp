@@ -114,7 +114,7 @@ class FitDialog : public QDialog {
     QFutureWatcher<FitOutcome> watcher_;
     std::shared_ptr<FitProgress> sink_;
     std::optional<FitOutcome> outcome_;
-    core::RubberDesign start_;
+    core::DirectionDesign start_;
     std::string direction_;
     std::optional<core::KelvinVoigtFit> kv_;
     std::vector<core::StiffnessPoint> kvPoints_;

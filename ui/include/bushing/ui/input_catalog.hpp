@@ -48,14 +48,14 @@ const InputSpec* findInput(std::string_view key);
 
 // Reads / writes the field a key path names (viscous.branches is rounded to an integer).
 // Unknown keys read as NaN and are ignored on write.
-double inputValue(const core::RubberDesign& d, std::string_view key);
-void setInputValue(core::RubberDesign& d, std::string_view key, double value);
+double inputValue(const core::DirectionDesign& d, std::string_view key);
+void setInputValue(core::DirectionDesign& d, std::string_view key, double value);
 
 // Whether the routine reads the input (core::routineInputs; the branch count always).
 bool routineUses(core::Routine r, std::string_view key);
 // Whether the direction reads the input: its type's inputs only; for rubber the routine's
 // (routineUses); for linear k and either c or loss angle + frequency.
-bool inputUsed(const core::RubberDesign& d, std::string_view key);
+bool inputUsed(const core::DirectionDesign& d, std::string_view key);
 // The unit of an input in a direction (translational or rotational).
 QString inputUnit(const InputSpec& spec, bool rotational);
 
