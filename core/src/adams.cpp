@@ -138,7 +138,7 @@ std::vector<double> encodeParList(const ModelParameters& p, Routine routine, int
             p.friction.ffmaxN * s.f,
             p.friction.x2Mm * s.x,
             p.viscousLaw.alpha,
-            p.viscousLaw.bNPerMm * k,
+            p.viscousLaw.bNsAlphaPerMm * k,
             p.realization.fLowHz,
             p.realization.fHighHz,
             p.realization.anchorHz,

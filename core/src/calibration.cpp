@@ -311,7 +311,7 @@ void calibratePureLaw(const DirectionDesign& d, double ke, CalibrationResult& re
         return;
     FractionalLaw law;
     law.alpha = 2.0 * std::arg(dk) / kPi;
-    law.bNPerMm = std::abs(dk) / (std::pow(wc, law.alpha) - std::pow(wq, law.alpha));
+    law.bNsAlphaPerMm = std::abs(dk) / (std::pow(wc, law.alpha) - std::pow(wq, law.alpha));
     ModelParameters mp;
     mp.elastic = d.elastic;
     mp.viscousLaw = law;
@@ -321,7 +321,7 @@ void calibratePureLaw(const DirectionDesign& d, double ke, CalibrationResult& re
         mp.variableFrequency = true;
         mp.vfInitialFrequencyHz = c.frequencyHz;
     } else {
-        mp.springPot = {law.bNPerMm, law.alpha};
+        mp.springPot = {law.bNsAlphaPerMm, law.alpha};
     }
     res.viscousTargetNPerMm = fractionalLawNPerMm(law, wc);
     if (frictionFromRemainder(d, ke, fractionalLawNPerMm(law, wq), mp, res)) res.parameters = mp;

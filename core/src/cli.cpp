@@ -260,7 +260,7 @@ ojson parametersJson(const ModelParameters& p) {
         {"friction", {{"ffmax_n", p.friction.ffmaxN}, {"x2_mm", p.friction.x2Mm}}},
         {"viscous",
          {{"alpha", p.viscousLaw.alpha},
-          {"b_n_s_alpha_per_mm", p.viscousLaw.bNPerMm},
+          {"b_n_s_alpha_per_mm", p.viscousLaw.bNsAlphaPerMm},
           {"band_low_hz", p.realization.fLowHz},
           {"band_high_hz", p.realization.fHighHz},
           {"anchor_hz", p.realization.anchorHz},
@@ -304,7 +304,7 @@ int cmdCalibrate(const Args& a, std::ostream& out) {
     out << "friction: Ffmax = " << fixed(p.friction.ffmaxN, 4)
         << " N, x2 = " << fixed(p.friction.x2Mm, 6) << " mm\n";
     out << "viscous:  K_v(w) = b (i w)^alpha with alpha = " << fixed(p.viscousLaw.alpha, 6)
-        << ", b = " << fixed(p.viscousLaw.bNPerMm, 6) << " N s^alpha/mm\n";
+        << ", b = " << fixed(p.viscousLaw.bNsAlphaPerMm, 6) << " N s^alpha/mm\n";
     out << "          realised by " << p.viscous.branches.size() << " Maxwell branches over "
         << n(p.realization.fLowHz) << "-" << n(p.realization.fHighHz) << " Hz (exact at "
         << n(p.realization.anchorHz) << " Hz), cv = " << n(p.viscous.cvNsPerMm) << " N s/mm\n";
@@ -591,7 +591,7 @@ int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
     out << "fractional Kelvin-Voigt fit (eq 4.9, K complex) to " << fit.points << " points at "
         << formatNumber(fit.amplitudeMm) << " mm:\n  K' = " << formatNumber(fit.kNPerMm)
         << " N/mm, K'' = " << formatNumber(fit.lossNPerMm)
-        << " N/mm, b = " << formatNumber(fit.bNPerMm)
+        << " N/mm, b = " << formatNumber(fit.bNsAlphaPerMm)
         << " N*s^alpha/mm, alpha = " << formatNumber(fit.alpha) << ", residual "
         << formatNumber(fit.residual) << "\n";
     std::string note;

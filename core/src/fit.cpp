@@ -310,7 +310,7 @@ KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& point
     KelvinVoigtFit out;
     out.kNPerMm = best.k;
     out.lossNPerMm = best.loss;
-    out.bNPerMm = best.b;
+    out.bNsAlphaPerMm = best.b;
     out.alpha = bestAlpha;
     out.residual = best.e;
     double sum = 0.0;
@@ -339,7 +339,8 @@ std::vector<StiffnessPoint> stiffnessPoints(const std::vector<MeasuredData>& dat
 
 DirectionDesign applyKelvinVoigtFit(const DirectionDesign& start, const KelvinVoigtFit& fit,
                                     std::string* note) {
-    if (!(fit.kNPerMm > 0.0) || !(fit.bNPerMm >= 0.0) || !(fit.alpha > 0.0 && fit.alpha <= 1.0))
+    if (!(fit.kNPerMm > 0.0) || !(fit.bNsAlphaPerMm >= 0.0) ||
+        !(fit.alpha > 0.0 && fit.alpha <= 1.0))
         throw InputError(
             "", 0, 0, "",
             "the fractional Kelvin-Voigt fit has no positive K, b and alpha in (0, 1] to apply");
@@ -356,7 +357,7 @@ DirectionDesign applyKelvinVoigtFit(const DirectionDesign& start, const KelvinVo
     if (fit.amplitudeMm > 0.0) c.amplitudeMm = fit.amplitudeMm;
     const std::complex<double> kc(fit.kNPerMm, fit.lossNPerMm);
     auto law = [&](double hz) {
-        return kc + fit.bNPerMm * std::pow(hzToRadPerS(hz), fit.alpha) *
+        return kc + fit.bNsAlphaPerMm * std::pow(hzToRadPerS(hz), fit.alpha) *
                         std::polar(1.0, fit.alpha * kPi / 2);
     };
     const std::complex<double> kq = law(c.qsFrequencyHz), kd = law(c.frequencyHz);

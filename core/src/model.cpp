@@ -126,7 +126,7 @@ double estimateFrequencyRadPerS(double x1, double v1, double x2, double v2, doub
 
 MaxwellBranch maxwellMatchingLaw(const FractionalLaw& law, double w) {
     // branch phase atan(1 / (w tau)) = pi alpha / 2, |K| = k w tau / sqrt(1 + (w tau)^2)
-    const double mag = law.bNPerMm * std::pow(w, law.alpha);
+    const double mag = law.bNsAlphaPerMm * std::pow(w, law.alpha);
     if (law.alpha >= 1.0 - 1e-9) return {0.0, mag / w};  // a pure damper, c = b
     const double wt = 1.0 / std::tan(law.alpha * kPi / 2.0);
     const double k = mag * std::sqrt(1.0 + wt * wt) / wt;
@@ -138,7 +138,7 @@ std::complex<double> Model::viscousStiffnessNPerMm(double omegaRadPerS) const {
         (p_.variableFrequency ? fractionalLawNPerMm(p_.viscousLaw, omegaRadPerS)
                               : core::viscousStiffnessNPerMm(p_.viscous, omegaRadPerS)) +
         hydroBranchStiffnessNPerMm(p_.hydro, omegaRadPerS);
-    if (p_.springPot.bNPerMm > 0.0) k += springPotStiffnessNPerMm(p_.springPot, omegaRadPerS);
+    if (p_.springPot.bNsAlphaPerMm > 0.0) k += springPotStiffnessNPerMm(p_.springPot, omegaRadPerS);
     return k;
 }
 

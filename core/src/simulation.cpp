@@ -83,14 +83,14 @@ double uniformStepS(const std::vector<double>& t) {
 // steady loop uses at its fundamental. Needs uniform steps, as the GL sum does.
 void addSpringPotPeriodic(const SpringPotParameters& sp, const std::vector<double>& t,
                           const std::vector<double>& x, std::vector<double>& f) {
-    if (!(sp.bNPerMm > 0.0)) return;
+    if (!(sp.bNsAlphaPerMm > 0.0)) return;
     const std::size_t m = t.size() - 1;
     const double h = uniformStepS(t);
     Eigen::FFT<double> fft;
     const std::vector<double> period(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m));
     std::vector<std::complex<double>> spectrum;
     fft.fwd(spectrum, period);  // full length m
-    const double scale = sp.bNPerMm * std::pow(h, -sp.alpha);
+    const double scale = sp.bNsAlphaPerMm * std::pow(h, -sp.alpha);
     for (std::size_t q = 0; q < m; ++q) {
         const double th = 2.0 * kPi * static_cast<double>(q) / static_cast<double>(m);
         // (1 - e^{-i th})^alpha on the principal branch; conjugate-symmetric in q
@@ -159,8 +159,9 @@ LoopResult simulateSteadyLoop(const Model& model, double amplitudeMm, double fre
     addHydroPeriodic(model, r.timeS, r.displacementMm, r.forceN);
     // spring-pot: steady state of the Grunwald-Letnikov operator, transfer
     // b h^-alpha (1 - e^{-i w h})^alpha
-    if (p.springPot.bNPerMm > 0.0) {
-        const std::complex<double> hgl = p.springPot.bNPerMm * std::pow(h, -p.springPot.alpha) *
+    if (p.springPot.bNsAlphaPerMm > 0.0) {
+        const std::complex<double> hgl = p.springPot.bNsAlphaPerMm *
+                                         std::pow(h, -p.springPot.alpha) *
                                          std::pow(1.0 - std::polar(1.0, -w * h), p.springPot.alpha);
         for (int k = 0; k <= n; ++k)
             r.forceN[k] += std::imag(hgl * x0 * std::polar(1.0, 2.0 * kPi * k / n));
@@ -198,7 +199,7 @@ std::vector<double> simulateHistory(const Model& model, const std::vector<double
     for (std::size_t k = 0; k < n; ++k) f[k] = model.step(s, t[k], x[k], v[k]);
 
     const SpringPotParameters& sp = model.parameters().springPot;
-    if (sp.bNPerMm > 0.0 && n > 1) {
+    if (sp.bNsAlphaPerMm > 0.0 && n > 1) {
         GrunwaldLetnikov gl(sp, uniformStepS(t), n);
         for (std::size_t k = 0; k < n; ++k) f[k] += gl.step(x[k] - x[0]);
     }

@@ -9,11 +9,11 @@ namespace bushing::core {
 
 std::complex<double> springPotStiffnessNPerMm(const SpringPotParameters& p, double omegaRadPerS) {
     // eq 2.3-2.4: (i w)^alpha = w^alpha * exp(i pi alpha / 2)
-    return p.bNPerMm * std::pow(omegaRadPerS, p.alpha) * std::polar(1.0, p.alpha * kPi / 2.0);
+    return p.bNsAlphaPerMm * std::pow(omegaRadPerS, p.alpha) * std::polar(1.0, p.alpha * kPi / 2.0);
 }
 
 GrunwaldLetnikov::GrunwaldLetnikov(const SpringPotParameters& p, double stepS, std::size_t memory)
-    : p_(p), scale_(p.bNPerMm * std::pow(stepS, -p.alpha)) {
+    : p_(p), scale_(p.bNsAlphaPerMm * std::pow(stepS, -p.alpha)) {
     const std::size_t L = std::max<std::size_t>(memory, 1);
     w_.resize(L + 1);
     w_[0] = 1.0;

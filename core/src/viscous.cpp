@@ -19,13 +19,14 @@ std::complex<double> viscousStiffnessNPerMm(const ViscousNetwork& n, double omeg
 }
 
 std::complex<double> fractionalLawNPerMm(const FractionalLaw& law, double omegaRadPerS) {
-    return law.bNPerMm * std::pow(omegaRadPerS, law.alpha) * std::polar(1.0, law.alpha * kPi / 2.0);
+    return law.bNsAlphaPerMm * std::pow(omegaRadPerS, law.alpha) *
+           std::polar(1.0, law.alpha * kPi / 2.0);
 }
 
 FractionalLaw fractionalLawThrough(std::complex<double> target, double omegaRadPerS) {
     FractionalLaw law;
     law.alpha = 2.0 * std::arg(target) / kPi;
-    law.bNPerMm = std::abs(target) / std::pow(omegaRadPerS, law.alpha);
+    law.bNsAlphaPerMm = std::abs(target) / std::pow(omegaRadPerS, law.alpha);
     return law;
 }
 
@@ -110,12 +111,12 @@ ViscousNetwork realizeFractionalLaw(const FractionalLaw& law, const RealizationS
 
     ViscousNetwork net;
     for (int j = 0; j < nb; ++j) {
-        const double k = law.bNPerMm * wts(j);
+        const double k = law.bNsAlphaPerMm * wts(j);
         // b = 0 (no viscous part) realises as no branches: a zero spring would make
         // tau = 0/0 and the time step NaN
         if (k > 0.0) net.branches.push_back({k, k * tau[static_cast<std::size_t>(j)]});
     }
-    net.cvNsPerMm = law.bNPerMm * wts(nb) * tauCv;
+    net.cvNsPerMm = law.bNsAlphaPerMm * wts(nb) * tauCv;
     return net;
 }
 

@@ -104,7 +104,7 @@ TEST(Exact, RecoversKnownModelParameters) {
     EXPECT_TRUE(relNear(c.parameters.friction.ffmaxN, 420.0, 2e-3));
     EXPECT_TRUE(relNear(c.parameters.friction.x2Mm, 0.9, 2e-3));
     EXPECT_NEAR(c.parameters.viscousLaw.alpha, 0.27, 2e-4);
-    EXPECT_TRUE(relNear(c.parameters.viscousLaw.bNPerMm, 70.0, 2e-3));
+    EXPECT_TRUE(relNear(c.parameters.viscousLaw.bNsAlphaPerMm, 70.0, 2e-3));
 }
 
 TEST(QsPhase, FrictionFollowsEquations52And53) {

@@ -110,7 +110,7 @@ TEST(KelvinVoigt, RecoversKBAndAlphaFromComplexStiffness) {
     }
     const KelvinVoigtFit r = fitFractionalKelvinVoigt(pts);
     EXPECT_TRUE(relNear(r.kNPerMm, 700.0, 1e-4));
-    EXPECT_TRUE(relNear(r.bNPerMm, 45.0, 1e-3));
+    EXPECT_TRUE(relNear(r.bNsAlphaPerMm, 45.0, 1e-3));
     EXPECT_NEAR(r.alpha, 0.3, 1e-4);
     EXPECT_LT(r.residual, 1e-10);
 }
@@ -139,7 +139,7 @@ TEST_P(KelvinVoigtWithFriction, RecoversTheRateIndependentLossToo) {
         fitFractionalKelvinVoigt(kvPoints(c, 0.5), KelvinVoigtForm::WithFriction);
     EXPECT_TRUE(relNear(r.kNPerMm, c.k, 1e-4)) << r.kNPerMm;
     EXPECT_TRUE(relNear(r.lossNPerMm, c.loss, 1e-3)) << r.lossNPerMm;
-    EXPECT_TRUE(relNear(r.bNPerMm, c.b, 1e-3)) << r.bNPerMm;
+    EXPECT_TRUE(relNear(r.bNsAlphaPerMm, c.b, 1e-3)) << r.bNsAlphaPerMm;
     EXPECT_NEAR(r.alpha, c.alpha, 1e-4);
     EXPECT_DOUBLE_EQ(r.amplitudeMm, 0.5);
 }
@@ -157,12 +157,12 @@ TEST_P(KelvinVoigtWithFriction, AppliedAsFractionalKvTheModelFollowsTheLaw) {
     EXPECT_DOUBLE_EQ(d.calibration.amplitudeMm, 0.8);
     const CalibrationResult cal = calibrate(d);
     ASSERT_TRUE(cal.ok()) << (cal.issues.empty() ? "" : cal.issues.front().message);
-    EXPECT_TRUE(relNear(cal.parameters.springPot.bNPerMm, fit.bNPerMm, 1e-6));
+    EXPECT_TRUE(relNear(cal.parameters.springPot.bNsAlphaPerMm, fit.bNsAlphaPerMm, 1e-6));
     EXPECT_NEAR(cal.parameters.springPot.alpha, fit.alpha, 1e-9);
     const Model model(cal.parameters);
     for (const SweepPoint& p : frequencySweep(model, 0.8, {0.3, 2.0, 15.0, 60.0})) {
         const std::complex<double> law = std::complex<double>(fit.kNPerMm, fit.lossNPerMm) +
-                                         fit.bNPerMm *
+                                         fit.bNsAlphaPerMm *
                                              std::pow(hzToRadPerS(p.frequencyHz), fit.alpha) *
                                              std::polar(1.0, fit.alpha * kPi / 2);
         EXPECT_LT(std::abs(p.kStarNPerMm - law) / std::abs(law), 1e-3) << p.frequencyHz << " Hz";
@@ -212,7 +212,8 @@ TEST(KelvinVoigt, RecoversTheSpringPotOfAFractionalKvDesignFromNoisyLoops) {
     const CalibrationResult r = calibrate(back);
     ASSERT_TRUE(r.ok());
     EXPECT_NEAR(r.parameters.springPot.alpha, t.parameters.springPot.alpha, 0.03);
-    EXPECT_TRUE(relNear(r.parameters.springPot.bNPerMm, t.parameters.springPot.bNPerMm, 0.1));
+    EXPECT_TRUE(
+        relNear(r.parameters.springPot.bNsAlphaPerMm, t.parameters.springPot.bNsAlphaPerMm, 0.1));
     EXPECT_TRUE(relNear(back.calibration.kDynNPerMm, truth.calibration.kDynNPerMm, 0.02));
     EXPECT_NEAR(back.calibration.phaseDynDeg, truth.calibration.phaseDynDeg, 0.3);
 }

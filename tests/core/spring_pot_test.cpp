@@ -88,7 +88,7 @@ TEST(SpringPot, TruncatedMemoryErrorAgainstTheExactLawIsBoundedByTheTailWeight) 
         }
         const HarmonicResult hr = analyseCycle(t, x, force, f);
         const double err = std::abs(hr.kStarNPerMm - exact);
-        const double bound = p.bNPerMm * std::pow(h, -p.alpha) * gl.memoryTailWeight() * 2.0 +
+        const double bound = p.bNsAlphaPerMm * std::pow(h, -p.alpha) * gl.memoryTailWeight() * 2.0 +
                              0.02 * std::abs(exact);
         EXPECT_LT(err, bound) << "L = " << L;
         EXPECT_LT(err, lastErr) << "L = " << L;

@@ -133,7 +133,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (direction < 0 || direction > 5) violated("fuzz_parlist", "direction out of range");
     for (double v : {p.elastic.kNPerMm, p.elastic.x1Mm, p.elastic.x2Mm, p.elastic.c1NPerMm3,
                      p.elastic.c2NPerMm3, p.elastic.kmaxNPerMm, p.friction.ffmaxN, p.friction.x2Mm,
-                     p.viscousLaw.alpha, p.viscousLaw.bNPerMm})
+                     p.viscousLaw.alpha, p.viscousLaw.bNsAlphaPerMm})
         requireFinite(v, "model parameter");
     for (const MaxwellBranch& br : p.viscous.branches) {
         if (!(std::isfinite(br.kNPerMm) && br.kNPerMm > 0.0 && std::isfinite(br.cNsPerMm) &&

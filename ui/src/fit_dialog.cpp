@@ -430,7 +430,7 @@ bool FitDialog::fitKelvinVoigt() {
         text += QStringLiteral(
                     ", b = %1 N\u00b7s^\u03b1/mm, \u03b1 = %2\nresidual "
                     "\u03a3|K\u209b\u2212K\u2098|\u00b2/|K\u2098|\u00b2 = %3 over %4 points")
-                    .arg(number(kv_->bNPerMm), QString::number(kv_->alpha, 'f', 4),
+                    .arg(number(kv_->bNsAlphaPerMm), QString::number(kv_->alpha, 'f', 4),
                          number(kv_->residual))
                     .arg(kv_->points);
         kvResult_->setText(text);

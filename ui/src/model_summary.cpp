@@ -88,7 +88,7 @@ QString modelParametersHtml(const Evaluation& e) {
                         num(p.friction.x2Mm) + " " + unitHtml(e.units.displacement));
     html += row.arg(
         QStringLiteral("Viscous law &alpha;, b"),
-        num(p.viscousLaw.alpha) + QStringLiteral(", ") + num(p.viscousLaw.bNPerMm) +
+        num(p.viscousLaw.alpha) + QStringLiteral(", ") + num(p.viscousLaw.bNsAlphaPerMm) +
             (e.units.rotational ? QStringLiteral(" N&middot;mm&middot;s<sup>&alpha;</sup>/deg")
                                 : QStringLiteral(" N&middot;s<sup>&alpha;</sup>/mm")));
     html += row.arg(QStringLiteral("Maxwell branches"),

@@ -61,7 +61,7 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
 //                 can take: see applyKelvinVoigtFit.
 enum class KelvinVoigtForm { Pure, WithFriction };
 struct KelvinVoigtFit {
-    double kNPerMm = 0.0, bNPerMm = 0.0, alpha = 0.0;
+    double kNPerMm = 0.0, bNsAlphaPerMm = 0.0, alpha = 0.0;
     double lossNPerMm = 0.0;   // K'' (WithFriction), >= 0; 0 for Pure
     double residual = 0.0;     // sum |K_s - K_m|^2 / |K_m|^2
     double amplitudeMm = 0.0;  // mean of the points' (0 if the table has none)

@@ -15,8 +15,8 @@
 namespace bushing::core {
 
 struct SpringPotParameters {
-    double bNPerMm = 0.0;  // b [N*s^alpha/mm], 0 disables the element
-    double alpha = 0.5;    // order, 0 < alpha < 1
+    double bNsAlphaPerMm = 0.0;  // b [N*s^alpha/mm], 0 disables the element
+    double alpha = 0.5;          // order, 0 < alpha < 1
 };
 
 std::complex<double> springPotStiffnessNPerMm(const SpringPotParameters& p, double omegaRadPerS);

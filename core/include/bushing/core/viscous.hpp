@@ -23,8 +23,8 @@ std::complex<double> viscousStiffnessNPerMm(const ViscousNetwork& n, double omeg
 
 // The fractional law the network realises: K_v(w) = b * (i*w)^alpha.
 struct FractionalLaw {
-    double alpha = 0.3;    // order, 0 < alpha <= 1
-    double bNPerMm = 0.0;  // b [N*s^alpha/mm], >= 0
+    double alpha = 0.3;          // order, 0 < alpha <= 1
+    double bNsAlphaPerMm = 0.0;  // b [N*s^alpha/mm], >= 0
 };
 std::complex<double> fractionalLawNPerMm(const FractionalLaw& law, double omegaRadPerS);
 // The law through a complex target at w: alpha = 2*arg(T)/pi, b = |T| / w^alpha.
