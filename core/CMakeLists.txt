@@ -11,6 +11,10 @@ add_library(bushing_core
   src/simulation.cpp
   src/calibration.cpp
   src/validity.cpp
+  src/issue.cpp
+  src/inputs.cpp
+  src/direction.cpp
+  src/direction_design.cpp
   src/design.cpp
   src/csv.cpp
   src/atomic_file.cpp

@@ -8,6 +8,8 @@
 # downloaded at build or run time.
 #
 # `test` runs, in this order (each stage fails the script on any finding):
+#   0. the format check: every C++ source under core/, ui/, adams/, app/ and tests/ as the
+#      root .clang-format writes it (clang-format --dry-run -Werror);
 #   1. the sanitizer build: core, CLI, FIESUB library and their tests (no UI) built with
 #      AddressSanitizer + UndefinedBehaviorSanitizer in "$build-asan", and its ctest
 #      (benchmarks excluded; the FIESUB soak test with 10^6 calls there);
@@ -32,7 +34,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
-  clang libclang-rt-14-dev llvm
+  clang libclang-rt-14-dev llvm clang-format
 )
 
 missing=()
@@ -150,7 +152,22 @@ fuzz_stage() {
   [ "$failed" -eq 0 ] || { echo "== fuzzing found a problem" >&2; exit 1; }
 }
 
+format_stage() {
+  echo "== format check (clang-format $(clang-format --version | sed 's/.*version //'))"
+  local files=()
+  while IFS= read -r -d '' f; do files+=("$f"); done < <(
+    find "$here/core" "$here/ui" "$here/adams" "$here/app" "$here/tests" \
+      \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) -print0 | sort -z)
+  if ! clang-format --style=file --dry-run -Werror "${files[@]}" 2>"$build/format.log"; then
+    head -n 40 "$build/format.log"
+    echo "== not formatted: run clang-format -i on the files above (full list: $build/format.log)" >&2
+    exit 1
+  fi
+  echo "   ${#files[@]} files formatted"
+}
+
 if [ "$mode" = "test" ]; then
+  format_stage
   if [ "${BUSHING_SANITIZERS:-1}" != "0" ]; then
     sanitizer_stage
     fuzz_stage

@@ -10,6 +10,7 @@ add_executable(core_tests
   core/harmonic_test.cpp
   core/calibration_test.cpp
   core/validity_test.cpp
+  core/inputs_test.cpp
   core/design_test.cpp
   core/csv_test.cpp
   core/structure_test.cpp

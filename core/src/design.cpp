@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bushing/core/atomic_file.hpp"
-#include "bushing/core/validity.hpp"
+#include "bushing/core/inputs.hpp"
 #include "default_design_json.hpp"
 
 namespace bushing::core {
@@ -30,36 +30,68 @@ struct Reader {
     }
 
     void allowOnly(const json& j, const std::string& path,
-                   std::initializer_list<const char*> keys) const {
+                   const std::vector<std::string>& keys) const {
         for (auto it = j.begin(); it != j.end(); ++it) {
-            bool known = false;
-            for (const char* k : keys) known = known || it.key() == k;
-            if (!known) {
-                std::string list;
-                for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-                fail(path.empty() ? it.key() : path + "." + it.key(),
-                     "unknown key (expected one of: " + list + ")");
-            }
+            if (std::find(keys.begin(), keys.end(), it.key()) != keys.end()) continue;
+            std::string list;
+            for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
+            fail(path.empty() ? it.key() : path + "." + it.key(),
+                 "unknown key (expected one of: " + list + ")");
         }
     }
 
-    // Reads j[name] into v if present. Range: "pos" > 0, "nonneg" >= 0, "phase" (0, 90).
-    void number(const json& j, const std::string& path, const char* name, double& v,
-                const char* range) const {
-        const auto it = j.find(name);
+    // Reads the input `in` from the block `j` (at `path`) into `d` if present, checked
+    // against the input's range.
+    void input(const json& j, const std::string& path, const InputDef& in,
+               DirectionDesign& d) const {
+        const auto it = j.find(std::string(in.fileName()));
         if (it == j.end()) return;
-        const std::string key = path + "." + name;
+        const std::string key = path + "." + std::string(in.fileName());
+        if (in.range.integer && !it->is_number_integer()) fail(key, "must be an integer");
         if (!it->is_number()) fail(key, std::string("must be a number, found ") + it->type_name());
         const double x = it->get<double>();
         if (!std::isfinite(x)) fail(key, "must be a finite number");
-        const std::string r = range;
-        if (r == "pos" && !(x > 0.0)) fail(key, "must be positive, found " + it->dump());
-        if (r == "nonneg" && x < 0.0) fail(key, "must not be negative, found " + it->dump());
-        if (r == "phase" && !(x > 0.0 && x < 90.0))
-            fail(key, "must lie between 0 and 90 degrees, found " + it->dump());
-        v = x;
+        if (!in.range.contains(x))
+            fail(key,
+                 "must " + in.range.describe(unitLabel(in.unit, false)) + ", found " + it->dump());
+        in.set(d, x);
     }
 };
+
+// The blocks of a direction and the type that reads each.
+struct Block {
+    const char* name;
+    BushingType type;
+};
+constexpr Block kBlocks[] = {{"calibration", BushingType::Rubber},
+                             {"elastic", BushingType::Rubber},
+                             {"viscous", BushingType::Rubber},
+                             {"linear", BushingType::Linear},
+                             {"hydro", BushingType::Hydro}};
+
+// The file names of a block's inputs, in table order.
+std::vector<std::string> blockKeys(std::string_view block) {
+    std::vector<std::string> keys;
+    for (const InputDef& in : designInputs())
+        if (in.block() == block) keys.emplace_back(in.fileName());
+    return keys;
+}
+
+// The measured-data reference's column names and units, by file key.
+struct ColumnField {
+    const char* key;
+    std::string ColumnMapping::*mapping;
+    std::string ColumnUnits::*units;  // nullptr: the column has no unit (test names)
+};
+const ColumnField kColumnFields[] = {
+    {"time", &ColumnMapping::time, &ColumnUnits::time},
+    {"displacement", &ColumnMapping::displacement, &ColumnUnits::displacement},
+    {"force", &ColumnMapping::force, &ColumnUnits::force},
+    {"frequency", &ColumnMapping::frequency, &ColumnUnits::frequency},
+    {"amplitude", &ColumnMapping::amplitude, &ColumnUnits::amplitude},
+    {"stiffness", &ColumnMapping::stiffness, &ColumnUnits::stiffness},
+    {"loss_angle", &ColumnMapping::lossAngle, &ColumnUnits::lossAngle},
+    {"test", &ColumnMapping::test, nullptr}};
 
 // Detects duplicate keys, which nlohmann would silently resolve to the last one.
 struct DuplicateKeyCheck {
@@ -114,110 +146,62 @@ void lineColumn(const std::string& text, std::size_t byte, int& line, int& col) 
 
 DirectionDesign readDirection(const Reader& r, const json& j, const std::string& path) {
     r.object(j, path);
-    r.allowOnly(
-        j, path,
-        {"type", "routine", "calibration", "elastic", "viscous", "linear", "hydro", "comment"});
+    std::vector<std::string> keys{"type", "routine", "comment"};
+    for (const Block& b : kBlocks) keys.emplace_back(b.name);
+    r.allowOnly(j, path, keys);
     DirectionDesign d;
     if (auto it = j.find("type"); it != j.end()) {
         if (!it->is_string()) r.fail(path + ".type", "must be a string");
         const std::string t = it->get<std::string>();
-        if (t == "rubber")
-            d.type = BushingType::Rubber;
-        else if (t == "linear")
-            d.type = BushingType::Linear;
-        else if (t == "hydro")
-            d.type = BushingType::Hydro;
-        else
+        const auto type = bushingTypeFromName(t);
+        if (!type)
             r.fail(path + ".type",
                    "unknown bushing type '" + t + "' (expected rubber, linear or hydro)");
-    }
-    if (auto it = j.find("linear"); it != j.end()) {
-        const std::string p = path + ".linear";
-        r.object(*it, p);
-        r.allowOnly(*it, p, {"k", "c", "loss_angle_deg", "frequency_hz"});
-        LinearInputs& l = d.linear;
-        r.number(*it, p, "k", l.kNPerMm, "pos");
-        const bool hasC = it->contains("c"), hasLoss = it->contains("loss_angle_deg");
-        if (hasC && hasLoss)
-            r.fail(p, "give either c or loss_angle_deg (with frequency_hz), not both");
-        if (it->contains("frequency_hz") && !hasLoss)
-            r.fail(p + ".frequency_hz", "only meaningful with loss_angle_deg");
-        r.number(*it, p, "c", l.cNsPerMm, "nonneg");
-        if (hasLoss) {
-            l.byLossAngle = true;
-            r.number(*it, p, "loss_angle_deg", l.lossAngleDeg, "nonneg");
-            if (!(l.lossAngleDeg < 90.0)) r.fail(p + ".loss_angle_deg", "must be below 90 degrees");
-            r.number(*it, p, "frequency_hz", l.frequencyHz, "pos");
-        }
-        if (d.type != BushingType::Linear) r.fail(p, "a 'linear' block needs \"type\": \"linear\"");
-    } else if (d.type == BushingType::Linear) {
-        r.fail(path + ".linear",
-               "missing: a linear direction needs {\"k\", \"c\"} or {\"k\", \"loss_angle_deg\", "
-               "\"frequency_hz\"}");
-    }
-    if (auto it = j.find("hydro"); it != j.end()) {
-        const std::string p = path + ".hydro";
-        r.object(*it, p);
-        r.allowOnly(*it, p, {"k_static", "peak_frequency_hz", "peak_loss_angle_deg", "k_high"});
-        HydroInputs& h = d.hydro;
-        r.number(*it, p, "k_static", h.kStaticNPerMm, "pos");
-        r.number(*it, p, "peak_frequency_hz", h.peakFrequencyHz, "pos");
-        r.number(*it, p, "peak_loss_angle_deg", h.peakLossAngleDeg, "phase");
-        r.number(*it, p, "k_high", h.kHighNPerMm, "pos");
-        if (d.type != BushingType::Hydro) r.fail(p, "a 'hydro' block needs \"type\": \"hydro\"");
-    } else if (d.type == BushingType::Hydro) {
-        r.fail(path + ".hydro",
-               "missing: a hydro direction needs {\"k_static\", \"peak_frequency_hz\", "
-               "\"peak_loss_angle_deg\", \"k_high\"}");
+        d.type = *type;
     }
     if (auto it = j.find("routine"); it != j.end()) {
         if (!it->is_string()) r.fail(path + ".routine", "must be a string");
         const auto routine = routineFromName(it->get<std::string>());
-        if (!routine)
-            r.fail(path + ".routine", "unknown routine '" + it->get<std::string>() +
-                                          "' (expected exact, qs-phase, kmax or original)");
+        if (!routine) {
+            std::string list;
+            for (Routine k : allRoutines())
+                list += (list.empty() ? "" : ", ") + std::string(routineName(k));
+            r.fail(path + ".routine",
+                   "unknown routine '" + it->get<std::string>() + "' (expected " + list + ")");
+        }
         d.routine = *routine;
     }
-    if (auto it = j.find("calibration"); it != j.end()) {
-        const std::string p = path + ".calibration";
-        r.object(*it, p);
-        r.allowOnly(*it, p,
-                    {"frequency_hz", "qs_frequency_hz", "amplitude", "k_qs", "phase_qs_deg",
-                     "k_dyn", "phase_dyn_deg", "ffmax", "kmax_friction"});
-        CalibrationInputs& c = d.calibration;
-        r.number(*it, p, "frequency_hz", c.frequencyHz, "pos");
-        r.number(*it, p, "qs_frequency_hz", c.qsFrequencyHz, "pos");
-        r.number(*it, p, "amplitude", c.amplitudeMm, "pos");
-        r.number(*it, p, "k_qs", c.kQsNPerMm, "pos");
-        r.number(*it, p, "phase_qs_deg", c.phaseQsDeg, "phase");
-        r.number(*it, p, "k_dyn", c.kDynNPerMm, "pos");
-        r.number(*it, p, "phase_dyn_deg", c.phaseDynDeg, "phase");
-        r.number(*it, p, "ffmax", c.ffmaxN, "pos");
-        r.number(*it, p, "kmax_friction", c.kmaxFrictionNPerMm, "pos");
-    }
-    if (auto it = j.find("elastic"); it != j.end()) {
-        const std::string p = path + ".elastic";
-        r.object(*it, p);
-        r.allowOnly(*it, p, {"k", "x1", "x2", "c1", "c2", "kmax"});
-        ElasticParameters& e = d.elastic;
-        r.number(*it, p, "k", e.kNPerMm, "pos");
-        r.number(*it, p, "x1", e.x1Mm, "nonneg");
-        r.number(*it, p, "x2", e.x2Mm, "pos");
-        r.number(*it, p, "c1", e.c1NPerMm3, "nonneg");
-        r.number(*it, p, "c2", e.c2NPerMm3, "nonneg");
-        r.number(*it, p, "kmax", e.kmaxNPerMm, "pos");
-    }
-    if (auto it = j.find("viscous"); it != j.end()) {
-        const std::string p = path + ".viscous";
-        r.object(*it, p);
-        r.allowOnly(*it, p, {"branches"});
-        if (auto b = it->find("branches"); b != it->end()) {
-            if (!b->is_number_integer()) r.fail(p + ".branches", "must be an integer");
-            const auto n = b->get<long long>();
-            if (n < 2 || n > 40)
-                r.fail(p + ".branches", "must lie between 2 and 40, found " + b->dump());
-            d.viscousBranches = static_cast<int>(n);
+    for (const Block& b : kBlocks) {
+        const std::string p = path + "." + b.name;
+        const auto it = j.find(b.name);
+        const std::string typeName(bushingTypeName(b.type));
+        if (it == j.end()) {
+            if (b.type != BushingType::Rubber && d.type == b.type) {
+                std::string list;
+                for (const std::string& k : blockKeys(b.name))
+                    list += (list.empty() ? "\"" : ", \"") + k + "\"";
+                r.fail(p, "missing: a " + typeName + " direction needs {" + list + "}" +
+                              (b.type == BushingType::Linear
+                                   ? " with either c or loss_angle_deg and frequency_hz"
+                                   : ""));
+            }
+            continue;
         }
+        r.object(*it, p);
+        r.allowOnly(*it, p, blockKeys(b.name));
+        if (b.type != BushingType::Rubber && d.type != b.type)
+            r.fail(p, "a '" + typeName + "' block needs \"type\": \"" + typeName + "\"");
+        if (b.type == BushingType::Linear) {
+            // the damping is given one way: c, or a loss angle at a frequency
+            const bool hasC = it->contains("c"), hasLoss = it->contains("loss_angle_deg");
+            if (hasC && hasLoss)
+                r.fail(p, "give either c or loss_angle_deg (with frequency_hz), not both");
+            if (it->contains("frequency_hz") && !hasLoss)
+                r.fail(p + ".frequency_hz", "only meaningful with loss_angle_deg");
+            d.linear.byLossAngle = hasLoss;
+        }
+        for (const InputDef& in : designInputs())
+            if (in.block() == b.name) r.input(*it, p, in, d);
     }
     return d;
 }
@@ -291,56 +275,32 @@ Design parseDesign(const std::string& text, const std::string& src) {
                 if (!e["visible"].is_boolean()) r.fail(p + ".visible", "must be true or false");
                 m.visible = e["visible"].get<bool>();
             }
-            if (e.contains("units")) {
-                const json& un = e["units"];
-                r.object(un, p + ".units");
-                r.allowOnly(un, p + ".units",
-                            {"time", "displacement", "force", "frequency", "amplitude", "stiffness",
-                             "loss_angle"});
-                std::pair<const char*, std::string*> fields[] = {
-                    {"time", &m.units.time},           {"displacement", &m.units.displacement},
-                    {"force", &m.units.force},         {"frequency", &m.units.frequency},
-                    {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
-                    {"loss_angle", &m.units.lossAngle}};
-                for (auto& [k, dst] : fields) {
-                    if (!un.contains(k)) continue;
-                    if (!un[k].is_string())
-                        r.fail(p + ".units." + k, "must be a unit such as \"kN\"");
-                    *dst = un[k].get<std::string>();
+            // column names and units, one table for both (kColumnFields)
+            for (const char* block : {"mapping", "units"}) {
+                if (!e.contains(block)) continue;
+                const bool units = std::string_view(block) == "units";
+                const std::string bp = p + "." + block;
+                const json& jb = e[block];
+                r.object(jb, bp);
+                std::vector<std::string> keys;
+                for (const ColumnField& f : kColumnFields)
+                    if (!units || f.units) keys.emplace_back(f.key);
+                r.allowOnly(jb, bp, keys);
+                for (const ColumnField& f : kColumnFields) {
+                    if ((units && !f.units) || !jb.contains(f.key)) continue;
+                    if (!jb[f.key].is_string())
+                        r.fail(bp + "." + f.key,
+                               units ? "must be a unit such as \"kN\"" : "must be a column name");
+                    (units ? m.units.*f.units : m.mapping.*f.mapping) =
+                        jb[f.key].get<std::string>();
                 }
             }
             if (e.contains("direction")) {
                 const json& dn = e["direction"];
-                const bool known =
-                    dn.is_string() && std::find_if(std::begin(kDirectionNames),
-                                                   std::end(kDirectionNames), [&](const char* n) {
-                                                       return dn.get<std::string>() == n;
-                                                   }) != std::end(kDirectionNames);
-                if (!known)
+                if (!dn.is_string() || !directionFromName(dn.get<std::string>()))
                     r.fail(p + ".direction",
                            "must be one of \"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\"");
                 m.direction = dn.get<std::string>();
-            }
-            if (e.contains("mapping")) {
-                const json& mp = e["mapping"];
-                r.object(mp, p + ".mapping");
-                r.allowOnly(mp, p + ".mapping",
-                            {"time", "displacement", "force", "frequency", "amplitude", "stiffness",
-                             "loss_angle", "test"});
-                std::pair<const char*, std::string*> fields[] = {
-                    {"time", &m.mapping.time},
-                    {"displacement", &m.mapping.displacement},
-                    {"force", &m.mapping.force},
-                    {"frequency", &m.mapping.frequency},
-                    {"amplitude", &m.mapping.amplitude},
-                    {"stiffness", &m.mapping.stiffness},
-                    {"loss_angle", &m.mapping.lossAngle},
-                    {"test", &m.mapping.test}};
-                for (auto& [k, dst] : fields) {
-                    if (!mp.contains(k)) continue;
-                    if (!mp[k].is_string()) r.fail(p + ".mapping." + k, "must be a column name");
-                    *dst = mp[k].get<std::string>();
-                }
             }
             d.measured.push_back(m);
         }
@@ -396,40 +356,25 @@ std::string designToJson(const Design& d) {
         const auto it = d.directions.find(name);
         if (it == d.directions.end()) continue;
         const DirectionDesign& r = it->second;
-        if (r.type == BushingType::Linear) {
-            ojson lin = {{"k", r.linear.kNPerMm}};
-            if (r.linear.byLossAngle) {
-                lin["loss_angle_deg"] = r.linear.lossAngleDeg;
-                lin["frequency_hz"] = r.linear.frequencyHz;
-            } else {
-                lin["c"] = r.linear.cNsPerMm;
+        ojson dir = {{"type", std::string(bushingTypeName(r.type))}};
+        if (r.type == BushingType::Rubber) dir["routine"] = std::string(routineName(r.routine));
+        for (const Block& b : kBlocks) {
+            if (b.type != r.type) continue;
+            ojson block = ojson::object();
+            for (const InputDef& in : designInputs()) {
+                if (in.block() != b.name) continue;
+                // rubber keeps every calibration point (another routine may read it); a
+                // linear direction writes the damping the way it was given
+                if (r.type == BushingType::Linear && !inputUsed(r, in.key)) continue;
+                const std::string k(in.fileName());
+                if (in.range.integer)
+                    block[k] = static_cast<long long>(in.get(r));
+                else
+                    block[k] = in.get(r);
             }
-            dirs[name] = {{"type", "linear"}, {"linear", lin}};
-            continue;
+            dir[b.name] = block;
         }
-        if (r.type == BushingType::Hydro) {
-            dirs[name] = {{"type", "hydro"},
-                          {"hydro",
-                           {{"k_static", r.hydro.kStaticNPerMm},
-                            {"peak_frequency_hz", r.hydro.peakFrequencyHz},
-                            {"peak_loss_angle_deg", r.hydro.peakLossAngleDeg},
-                            {"k_high", r.hydro.kHighNPerMm}}}};
-            continue;
-        }
-        const CalibrationInputs& c = r.calibration;
-        const ElasticParameters& e = r.elastic;
-        ojson cal = {{"frequency_hz", c.frequencyHz},        {"qs_frequency_hz", c.qsFrequencyHz},
-                     {"amplitude", c.amplitudeMm},           {"k_qs", c.kQsNPerMm},
-                     {"phase_qs_deg", c.phaseQsDeg},         {"k_dyn", c.kDynNPerMm},
-                     {"phase_dyn_deg", c.phaseDynDeg},       {"ffmax", c.ffmaxN},
-                     {"kmax_friction", c.kmaxFrictionNPerMm}};
-        ojson el = {{"k", e.kNPerMm},    {"x1", e.x1Mm},      {"x2", e.x2Mm},
-                    {"c1", e.c1NPerMm3}, {"c2", e.c2NPerMm3}, {"kmax", e.kmaxNPerMm}};
-        dirs[name] = {{"type", "rubber"},
-                      {"routine", std::string(routineName(r.routine))},
-                      {"calibration", cal},
-                      {"elastic", el},
-                      {"viscous", {{"branches", r.viscousBranches}}}};
+        dirs[name] = dir;
     }
     // comments back where they were, as written
     for (const auto& [where, text] : d.commentsJson) {
@@ -445,27 +390,12 @@ std::string designToJson(const Design& d) {
         for (const auto& m : d.measured) {
             ojson e = {{"path", m.path}, {"visible", m.visible}};
             if (m.direction != "x") e["direction"] = m.direction;
-            ojson mp = ojson::object();
-            const std::pair<const char*, const std::string*> fields[] = {
-                {"time", &m.mapping.time},
-                {"displacement", &m.mapping.displacement},
-                {"force", &m.mapping.force},
-                {"frequency", &m.mapping.frequency},
-                {"amplitude", &m.mapping.amplitude},
-                {"stiffness", &m.mapping.stiffness},
-                {"loss_angle", &m.mapping.lossAngle},
-                {"test", &m.mapping.test}};
-            for (const auto& [k, v] : fields)
-                if (!v->empty()) mp[k] = *v;
+            ojson mp = ojson::object(), un = ojson::object();
+            for (const ColumnField& f : kColumnFields) {
+                if (!(m.mapping.*f.mapping).empty()) mp[f.key] = m.mapping.*f.mapping;
+                if (f.units && !(m.units.*f.units).empty()) un[f.key] = m.units.*f.units;
+            }
             if (!mp.empty()) e["mapping"] = mp;
-            ojson un = ojson::object();
-            const std::pair<const char*, const std::string*> units[] = {
-                {"time", &m.units.time},           {"displacement", &m.units.displacement},
-                {"force", &m.units.force},         {"frequency", &m.units.frequency},
-                {"amplitude", &m.units.amplitude}, {"stiffness", &m.units.stiffness},
-                {"loss_angle", &m.units.lossAngle}};
-            for (const auto& [k, v] : units)
-                if (!v->empty()) un[k] = *v;
             if (!un.empty()) e["units"] = un;
             list.push_back(e);
         }
@@ -503,10 +433,6 @@ Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath,
     return d;
 }
 
-bool isRotational(const std::string& direction) {
-    return direction.size() == 2 && direction[0] == 'r';
-}
-
 std::vector<std::pair<std::string, DirectionDesign>> modelledDirections(const Design& d) {
     std::vector<std::pair<std::string, DirectionDesign>> out;
     for (const char* name : kDirectionNames) {
@@ -517,26 +443,6 @@ std::vector<std::pair<std::string, DirectionDesign>> modelledDirections(const De
         }
         if (const auto it = d.directions.find(name); it != d.directions.end())
             out.emplace_back(name, it->second);
-    }
-    return out;
-}
-
-std::vector<Issue> validateDesign(const Design& d) {
-    std::vector<Issue> out;
-    for (const char* name : kDirectionNames) {
-        const auto it = d.directions.find(name);
-        if (it == d.directions.end()) {
-            if (!d.sameAs.count(name))
-                out.push_back({Severity::Warning,
-                               {std::string("directions.") + name},
-                               std::string("direction ") + name +
-                                   " is not modelled: it is exported as zero stiffness"});
-            continue;
-        }
-        for (Issue i : validate(it->second)) {
-            for (auto& k : i.inputs) k = std::string("directions.") + name + "." + k;
-            out.push_back(std::move(i));
-        }
     }
     return out;
 }

@@ -7,6 +7,7 @@
 #include <nlopt.hpp>
 
 #include "bushing/core/elastic.hpp"
+#include "bushing/core/inputs.hpp"
 
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
@@ -92,30 +93,6 @@ double nloptObjective(const std::vector<double>& u, std::vector<double>& /*grad*
 }
 
 }  // namespace
-
-double* designInput(DirectionDesign& d, const std::string& key) {
-    CalibrationInputs& c = d.calibration;
-    ElasticParameters& e = d.elastic;
-    const std::pair<const char*, double*> table[] = {
-        {"calibration.frequency_hz", &c.frequencyHz},
-        {"calibration.qs_frequency_hz", &c.qsFrequencyHz},
-        {"calibration.amplitude", &c.amplitudeMm},
-        {"calibration.k_qs", &c.kQsNPerMm},
-        {"calibration.phase_qs_deg", &c.phaseQsDeg},
-        {"calibration.k_dyn", &c.kDynNPerMm},
-        {"calibration.phase_dyn_deg", &c.phaseDynDeg},
-        {"calibration.ffmax", &c.ffmaxN},
-        {"calibration.kmax_friction", &c.kmaxFrictionNPerMm},
-        {"elastic.k", &e.kNPerMm},
-        {"elastic.x1", &e.x1Mm},
-        {"elastic.x2", &e.x2Mm},
-        {"elastic.c1", &e.c1NPerMm3},
-        {"elastic.c2", &e.c2NPerMm3},
-        {"elastic.kmax", &e.kmaxNPerMm}};
-    for (const auto& [k, p] : table)
-        if (key == k) return p;
-    return nullptr;
-}
 
 std::vector<FreeInput> defaultFreeInputs(const DirectionDesign& d) {
     std::vector<FreeInput> out;

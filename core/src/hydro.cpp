@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <cstdio>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "bushing/core/units.hpp"
@@ -10,12 +9,6 @@
 namespace bushing::core {
 
 namespace {
-
-std::string num(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.4g", v);
-    return b;
-}
 
 // Loss angle [rad] of 1 + r G(W, z), G = (-W^2 + 2 i z W) / (1 - W^2 + 2 i z W).
 double lossAt(double r, double zeta, double w) {
@@ -73,50 +66,8 @@ void hydroLossPeak(double ks, const HydroParameters& p, double& fHz, double& deg
     deg = radToDeg(a);
 }
 
-// Hard bounds of the peak frequency: beyond them m = k_b / w^2 and c overflow or vanish.
-constexpr double kMinPeakHz = 0.01, kMaxPeakHz = 10000.0;
-
 HydroCalibration calibrateHydro(const HydroInputs& in) {
     HydroCalibration out;
-    auto err = [&](std::vector<std::string> keys, const std::string& msg) {
-        out.issues.push_back({Severity::Error, std::move(keys), msg});
-    };
-    for (auto [key, v, what] :
-         {std::tuple{"hydro.k_static", in.kStaticNPerMm, "static stiffness k_static"},
-          std::tuple{"hydro.k_high", in.kHighNPerMm, "high-frequency stiffness k_high"},
-          std::tuple{"hydro.peak_frequency_hz", in.peakFrequencyHz, "peak frequency"}})
-        if (!std::isfinite(v) || !(v > 0.0))
-            err({key}, std::string(what) + " must be a positive number (it is " + num(v) + ")");
-    if (!std::isfinite(in.peakLossAngleDeg) ||
-        !(in.peakLossAngleDeg > 0.0 && in.peakLossAngleDeg < 85.0))
-        err({"hydro.peak_loss_angle_deg"}, "peak loss angle must lie between 0 and 85 deg (it is " +
-                                               num(in.peakLossAngleDeg) + ")");
-    if (!hasErrors(out.issues) &&
-        !(in.peakFrequencyHz >= kMinPeakHz && in.peakFrequencyHz <= kMaxPeakHz))
-        err({"hydro.peak_frequency_hz"},
-            "peak frequency " + num(in.peakFrequencyHz) + " Hz is outside " + num(kMinPeakHz) +
-                "-" + num(kMaxPeakHz) +
-                " Hz, where the fluid branch's mass and damping stay representable "
-                "(hydro-bushings are tuned to 2-50 Hz)");
-    if (hasErrors(out.issues)) return out;
-    if (!(in.kHighNPerMm > in.kStaticNPerMm)) {
-        err({"hydro.k_high", "hydro.k_static"},
-            "the high-frequency stiffness k_high (" + num(in.kHighNPerMm) +
-                " N/mm) must exceed the static stiffness k_static (" + num(in.kStaticNPerMm) +
-                " N/mm): the locked fluid column adds stiffness. Raise k_high or lower k_static.");
-        return out;
-    }
-    const double minDeg = hydroMinPeakLossAngleDeg(in.kStaticNPerMm, in.kHighNPerMm);
-    if (!(in.peakLossAngleDeg > minDeg * 1.0005)) {
-        err({"hydro.peak_loss_angle_deg", "hydro.k_high"},
-            "a peak loss angle of " + num(in.peakLossAngleDeg) +
-                " deg is unreachable for k_high/k_static = " +
-                num(in.kHighNPerMm / in.kStaticNPerMm) +
-                ": even a fully damped inertia track peaks at " + num(minDeg) +
-                " deg. Raise the peak loss angle above " + num(minDeg * 1.001) +
-                " deg, or lower k_high towards k_static.");
-        return out;
-    }
     const double r = in.kHighNPerMm / in.kStaticNPerMm - 1.0;
     const double target = degToRad(in.peakLossAngleDeg);
     // the peak angle falls monotonically as the track damping ratio rises
@@ -139,12 +90,6 @@ HydroCalibration calibrateHydro(const HydroInputs& in) {
     p.massNs2PerMm = p.kBulgeNPerMm / (wb * wb);
     p.dampingNsPerMm = 2.0 * zeta * std::sqrt(p.kBulgeNPerMm * p.massNs2PerMm);
     hydroLossPeak(in.kStaticNPerMm, p, out.achievedPeakFrequencyHz, out.achievedPeakLossAngleDeg);
-    if (in.peakFrequencyHz < 2.0 || in.peakFrequencyHz > 50.0)
-        out.issues.push_back(
-            {Severity::Warning,
-             {"hydro.peak_frequency_hz"},
-             "peak frequency " + num(in.peakFrequencyHz) +
-                 " Hz is outside the usual 2-50 Hz of hydro-bushings: check the value."});
     return out;
 }
 

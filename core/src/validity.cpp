@@ -1,13 +1,232 @@
 #include "bushing/core/validity.hpp"
 
 #include <cmath>
+#include <string>
 
+#include "bushing/core/elastic.hpp"
+#include "bushing/core/hydro.hpp"
+#include "bushing/core/inputs.hpp"
 #include "bushing/core/units.hpp"
+#include "issue_text.hpp"
 
 namespace bushing::core {
 
+namespace {
+
+using namespace detail;
+
+bool uses(const DirectionDesign& d, const char* key) {
+    return inputUsed(d, key);
+}
+
+// Every input the direction reads is a finite number in its range (inputs.hpp). Units are
+// labelled as in a translational direction: the numbers are the same either way.
+void checkRanges(const DirectionDesign& d, std::vector<Issue>& out) {
+    for (const InputDef& in : designInputs()) {
+        if (!inputUsed(d, in.key)) continue;
+        const double v = in.get(d);
+        const std::string key(in.key);
+        if (!std::isfinite(v)) {
+            out.push_back(error({key}, in.label() + " is not a finite number: enter a value."));
+            continue;
+        }
+        if (in.range.contains(v)) continue;
+        const std::string unit = unitLabel(in.unit, false);
+        const bool low = v <= in.range.min;
+        std::string msg = in.label() + " must " + in.range.describe(unit) + " (it is " + num(v) +
+                          (unit.empty() ? "" : " " + unit) + ")";
+        if (!in.rangeReason.empty()) msg += ": " + std::string(in.rangeReason);
+        msg += low ? ". Raise it."
+               : in.range.integer && v > in.range.min && v < in.range.max
+                   ? ". Enter a whole number."
+                   : ". Lower it.";
+        out.push_back(error({key}, msg));
+    }
+}
+
+// Rubber: the rules between inputs and the routines' closed-form bounds.
+void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
+    const CalibrationInputs& c = d.calibration;
+    const ElasticParameters& e = d.elastic;
+    if (!(c.qsFrequencyHz < c.frequencyHz))
+        out.push_back(
+            error({kFqs, kFcal}, "quasi-static frequency f_qs (" + num(c.qsFrequencyHz) +
+                                     " Hz) must be below the calibration frequency f_cal (" +
+                                     num(c.frequencyHz) + " Hz): lower f_qs or raise f_cal."));
+    if (!(e.x1Mm < e.x2Mm))
+        out.push_back(error({kEx1, kEx2}, "elastic x1 (" + num(e.x1Mm) +
+                                              " mm) must be below elastic x2 (" + num(e.x2Mm) +
+                                              " mm): lower x1 or raise x2."));
+    if (e.kmaxNPerMm < e.kNPerMm)
+        out.push_back(
+            error({kEkmax, kEk}, "elastic Kmax (" + num(e.kmaxNPerMm) +
+                                     " N/mm) must not be below the elastic stiffness K (" +
+                                     num(e.kNPerMm) + " N/mm): raise Kmax to at least " +
+                                     num(e.kNPerMm) + " N/mm."));
+    if (uses(d, kPqs) && !(c.phaseDynDeg > c.phaseQsDeg))
+        out.push_back(
+            error({kPdyn, kPqs},
+                  "dynamic phase phi_dyn (" + num(c.phaseDynDeg) +
+                      " deg) must exceed the quasi-static phase phi_qs (" + num(c.phaseQsDeg) +
+                      " deg): the dynamic point must add damping. Raise phi_dyn or lower phi_qs."));
+    if (uses(d, kKqs) && !(c.kDynNPerMm > c.kQsNPerMm))
+        out.push_back(
+            error({kKdyn, kKqs},
+                  "dynamic stiffness K_dyn (" + num(c.kDynNPerMm) +
+                      " N/mm) must exceed the quasi-static stiffness K_qs (" + num(c.kQsNPerMm) +
+                      " N/mm): the dynamic point must add stiffness. Raise K_dyn or lower K_qs."));
+    if (hasErrors(out)) return;
+
+    // What the routines need of Ke, the elastic element's share at x0.
+    const double ke = calibrationElasticStiffness(d);
+    const double x0 = c.amplitudeMm;
+    if (uses(d, kPqs) && !(ke < c.kQsNPerMm * std::cos(degToRad(c.phaseQsDeg)))) {
+        out.push_back(error(
+            {kEk, kKqs, kPqs},
+            "Ke (" + num(ke) +
+                " N/mm) must be below the in-phase quasi-static stiffness K_qs*cos(phi_qs) = " +
+                num(c.kQsNPerMm * std::cos(degToRad(c.phaseQsDeg))) +
+                " N/mm: lower the elastic K or raise K_qs."));
+        return;
+    }
+    switch (d.routine) {
+        case Routine::QsPhase: {
+            // eqs 5.2, 5.3: Ff0 = (K_qs - Ke) x0 and Ef = pi x0^2 K_qs sin(phi_qs); a Berg
+            // loop dissipates less than 4 Ff0 x0
+            const double ff0 = (c.kQsNPerMm - ke) * x0;
+            const double ef = kPi * x0 * x0 * c.kQsNPerMm * std::sin(degToRad(c.phaseQsDeg));
+            if (!(ef / (ff0 * x0) < 4.0))
+                out.push_back(
+                    error({kPqs, kKqs}, "quasi-static phase phi_qs (" + num(c.phaseQsDeg) +
+                                            " deg) asks for more friction energy than a Berg loop "
+                                            "can dissipate (less than 4*Ff0*x0 with Ff0 = (K_qs - "
+                                            "Ke)*x0): lower phi_qs to below " +
+                                            num(qsPhaseMaxPhaseQsDeg(c.kQsNPerMm, ke)) +
+                                            " deg, or raise K_qs or lower the elastic K."));
+            break;
+        }
+        case Routine::Kmax:
+            if (!(c.kmaxFrictionNPerMm > ke))  // eq 5.1: x2 = Ffmax / (Kmax - Ke)
+                out.push_back(
+                    error({kKmaxF, kEk}, "friction Kmax (" + num(c.kmaxFrictionNPerMm) +
+                                             " N/mm) must exceed Ke (" + num(ke) +
+                                             " N/mm), eq 5.1: raise Kmax or lower the elastic K."));
+            break;
+        case Routine::Original: {
+            const double ef = kPi * x0 * x0 * c.kQsNPerMm * std::sin(degToRad(c.phaseDynDeg));
+            if (!(ef / (c.ffmaxN * x0) < 4.0))
+                out.push_back(error(
+                    {kFfmax, kPdyn},
+                    "maximum friction force Ffmax (" + num(c.ffmaxN) +
+                        " N) is too small for the friction energy the original routine takes "
+                        "from K_qs and phi_dyn (a Berg loop dissipates less than 4*Ffmax*x0): "
+                        "raise Ffmax to above " +
+                        num(originalMinFfmaxN(c.kQsNPerMm, c.phaseDynDeg, x0)) +
+                        " N or lower phi_dyn."));
+            break;
+        }
+        case Routine::Exact:
+        case Routine::VariableFrequency:
+        case Routine::FractionalKelvinVoigt:
+            break;  // their bounds depend on the realised viscous law: calibrate() finds them
+    }
+}
+
+void rubberWarnings(const DirectionDesign& d, std::vector<Issue>& out) {
+    const CalibrationInputs& c = d.calibration;
+    if (d.viscousBranches >= 2 && d.viscousBranches < 16 &&
+        d.routine != Routine::VariableFrequency && d.routine != Routine::FractionalKelvinVoigt)
+        out.push_back(warning(
+            {kBranches},
+            "with " + std::to_string(d.viscousBranches) +
+                " Maxwell branches the network may deviate from the viscous law by more than 1 % "
+                "between f_cal and the band edges (16 keep it within 0.5 %; the thesis element has "
+                "2 plus a damper)."));
+    if (uses(d, kPqs) && c.phaseQsDeg > 30.0)
+        out.push_back(warning(
+            {kPqs}, "quasi-static phase phi_qs of " + num(c.phaseQsDeg) +
+                        " deg is outside the usual 0-30 deg of rubber bushings: check the value."));
+    if (c.phaseDynDeg > 30.0)
+        out.push_back(
+            warning({kPdyn}, "dynamic phase phi_dyn of " + num(c.phaseDynDeg) +
+                                 " deg is outside the usual 0-30 deg of rubber bushings (a "
+                                 "hydro-bushing peak is modelled separately): check the value."));
+    if (c.frequencyHz < 5.0 || c.frequencyHz > 30.0)
+        out.push_back(warning(
+            {kFcal},
+            "calibration frequency f_cal of " + num(c.frequencyHz) +
+                " Hz is outside the usual 5-30 Hz (suspension work calibrates near 15 Hz)."));
+    if (c.amplitudeMm < 0.05 || c.amplitudeMm > 3.0)
+        out.push_back(
+            warning({kAmp}, "calibration amplitude x0 of " + num(c.amplitudeMm) +
+                                " mm is outside the usual 0.05-3 mm (0.5 mm is typical)."));
+    if (c.amplitudeMm > d.elastic.x1Mm)
+        out.push_back(warning(
+            {kAmp, kEx1}, "calibration amplitude x0 (" + num(c.amplitudeMm) +
+                              " mm) reaches the hardening part of the elastic curve (x1 = " +
+                              num(d.elastic.x1Mm) +
+                              " mm): Ke is taken as the curve's first-harmonic stiffness at x0."));
+}
+
+void checkLinear(const DirectionDesign& d, std::vector<Issue>& out) {
+    const LinearInputs& l = d.linear;
+    if (!hasErrors(out) && l.byLossAngle && l.lossAngleDeg > 45.0)
+        out.push_back(warning({"linear.loss_angle_deg"},
+                              "loss angle " + num(l.lossAngleDeg) +
+                                  " deg is unusually high for a bushing: check the value."));
+}
+
+void checkHydro(const DirectionDesign& d, std::vector<Issue>& out) {
+    if (hasErrors(out)) return;
+    const HydroInputs& in = d.hydro;
+    if (!(in.kHighNPerMm > in.kStaticNPerMm)) {
+        out.push_back(error(
+            {"hydro.k_high", "hydro.k_static"},
+            "the high-frequency stiffness k_high (" + num(in.kHighNPerMm) +
+                " N/mm) must exceed the static stiffness k_static (" + num(in.kStaticNPerMm) +
+                " N/mm): the locked fluid column adds stiffness. Raise k_high or lower k_static."));
+        return;
+    }
+    const double minDeg = hydroMinPeakLossAngleDeg(in.kStaticNPerMm, in.kHighNPerMm);
+    if (!(in.peakLossAngleDeg > minDeg * 1.0005)) {
+        out.push_back(error({"hydro.peak_loss_angle_deg", "hydro.k_high"},
+                            "a peak loss angle of " + num(in.peakLossAngleDeg) +
+                                " deg is unreachable for k_high/k_static = " +
+                                num(in.kHighNPerMm / in.kStaticNPerMm) +
+                                ": even a fully damped inertia track peaks at " + num(minDeg) +
+                                " deg. Raise the peak loss angle above " + num(minDeg * 1.001) +
+                                " deg, or lower k_high towards k_static."));
+        return;
+    }
+    if (in.peakFrequencyHz < 2.0 || in.peakFrequencyHz > 50.0)
+        out.push_back(warning({"hydro.peak_frequency_hz"},
+                              "peak frequency " + num(in.peakFrequencyHz) +
+                                  " Hz is outside the usual 2-50 Hz of hydro-bushings: check the "
+                                  "value."));
+}
+
+}  // namespace
+
 std::vector<Issue> validate(const DirectionDesign& d) {
-    return calibrate(d).issues;
+    std::vector<Issue> out;
+    checkRanges(d, out);
+    switch (d.type) {
+        case BushingType::Rubber:
+            if (!hasErrors(out)) checkRubber(d, out);
+            rubberWarnings(d, out);
+            break;
+        case BushingType::Linear:
+            checkLinear(d, out);
+            break;
+        case BushingType::Hydro:
+            checkHydro(d, out);
+            break;
+    }
+    return out;
+}
+
+double calibrationElasticStiffness(const DirectionDesign& d) {
+    return elasticFirstHarmonicNPerMm(ElasticCurve(d.elastic), d.calibration.amplitudeMm);
 }
 
 double qsPhaseMaxPhaseQsDeg(double kQs, double ke) {

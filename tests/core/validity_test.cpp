@@ -7,6 +7,7 @@
 #include <limits>
 #include <regex>
 
+#include "bushing/core/calibration.hpp"
 #include "bushing/core/units.hpp"
 #include "test_support.hpp"
 
@@ -66,10 +67,11 @@ TEST_P(Rules, FailingCaseIsAnErrorNamingTheInputAndTheDefaultPasses) {
     const Rule& rule = GetParam();
     DirectionDesign good = test::defaultRubber();
     good.routine = rule.routine;
-    EXPECT_FALSE(hasErrors(validate(good)));
+    EXPECT_FALSE(hasErrors(calibrate(good).issues));
     DirectionDesign bad = good;
     rule.breakIt(bad);
-    const auto issues = validate(bad);
+    // what the user sees: validate()'s findings and the routine's own
+    const auto issues = calibrate(bad).issues;
     EXPECT_TRUE(hasIssue(issues, Severity::Error, rule.input)) << rule.name << ":\n"
                                                                << messages(issues);
     EXPECT_FALSE(calibrate(bad).ok());
@@ -194,7 +196,9 @@ TEST(Validity, ExactRoomSuggestionsActuallyFixTheDesign) {
     DirectionDesign d = test::defaultRubber();
     d.calibration.kDynNPerMm = 1500.0;
     d.calibration.phaseDynDeg = 4.6;
-    const auto issues = validate(d);
+    // the realised network leaves friction no damping: only the routine can tell
+    EXPECT_FALSE(hasErrors(validate(d)));
+    const auto issues = calibrate(d).issues;
     ASSERT_TRUE(hasErrors(issues));
     const double phase = numberAfter(issues, "raise phi_dyn to at least");
     const double kdyn = numberAfter(issues, "lower K_dyn to at most");
@@ -202,10 +206,11 @@ TEST(Validity, ExactRoomSuggestionsActuallyFixTheDesign) {
     ASSERT_TRUE(std::isfinite(kdyn)) << messages(issues);
     DirectionDesign byPhase = d;
     byPhase.calibration.phaseDynDeg = phase;
-    EXPECT_FALSE(hasErrors(validate(byPhase))) << messages(validate(byPhase));
+    EXPECT_FALSE(hasErrors(calibrate(byPhase).issues)) << messages(calibrate(byPhase).issues);
     DirectionDesign byStiffness = d;
     byStiffness.calibration.kDynNPerMm = kdyn;
-    EXPECT_FALSE(hasErrors(validate(byStiffness))) << messages(validate(byStiffness));
+    EXPECT_FALSE(hasErrors(calibrate(byStiffness).issues))
+        << messages(calibrate(byStiffness).issues);
 }
 
 TEST(Validity, UsualRangeWarnings) {

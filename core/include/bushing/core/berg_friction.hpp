@@ -42,7 +42,7 @@ double bergSteadyEnergyNmm(const FrictionParameters& p, double amplitudeMm);
 BergState bergSteadyStateAscending(const FrictionParameters& p, double amplitudeMm);
 
 // Complex first-harmonic stiffness F1/X1 of the steady loop at amplitude x0 [N/mm],
-// by Gauss-Legendre quadrature of the closed-form branch (rate independent).
+// in closed form (derivation in berg_friction.cpp; rate independent).
 std::complex<double> bergFirstHarmonicNPerMm(const FrictionParameters& p, double amplitudeMm);
 
 // Dimensionless shape of the steady loop: K_f = (Ffmax/x0) * h(s), s = x0/x2.

@@ -1,25 +1,30 @@
 #pragma once
-// The design file (JSON, one file per bushing). Public format:
-// {"format": "bushing-design", "version": 1, "name": "...",
-//  "directions": {"x": {"type": "rubber", "routine": "exact",
-//      "calibration": {"frequency_hz", "qs_frequency_hz", "amplitude", "k_qs", "phase_qs_deg",
-//                      "k_dyn", "phase_dyn_deg", "ffmax", "kmax_friction"},
-//      "elastic": {"k", "x1", "x2", "c1", "c2", "kmax"},
-//      "viscous": {"branches"}}}}
-// Missing optional keys take the defaults of CalibrationInputs / ElasticParameters.
+// The design file (JSON, one file per bushing), format version 1:
+//   {"format": "bushing-design", "version": 1, "name": "...", "comment": <any JSON>,
+//    "directions": {
+//      "x": {"type": "rubber", "routine": "exact" | "qs-phase" | "kmax" | "original" |
+//                                       "variable-frequency" | "fractional-kv",
+//            "calibration": {...}, "elastic": {...}, "viscous": {"branches": n}},
+//      "y": {"same_as": "x"},                      (the same bushing, same kind only)
+//      "z": {"type": "linear", "linear": {"k", and "c" or "loss_angle_deg" + "frequency_hz"}},
+//      "rz": {"type": "hydro", "hydro": {...}},
+//      ... any direction may carry a "comment"},
+//    "measured": [{"path": "...", "visible": true, "direction": "x",
+//                  "mapping": {<role>: <column name>}, "units": {<role>: <unit>}}]}
+// The keys of the calibration, elastic, viscous, linear and hydro blocks, their units
+// and ranges are the rows of inputs.hpp (one row per key); missing keys take the
+// defaults of DirectionDesign. Directions not listed are not modelled.
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "bushing/core/calibration.hpp"
+#include "bushing/core/direction.hpp"
+#include "bushing/core/direction_design.hpp"
 #include "bushing/core/errors.hpp"
 #include "bushing/core/measured.hpp"
 
 namespace bushing::core {
-
-// Direction names in file order.
-inline constexpr const char* kDirectionNames[] = {"x", "y", "z", "rx", "ry", "rz"};
 
 struct Design {
     std::string name = "Front lower control arm bushing";
@@ -57,13 +62,6 @@ Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath,
 
 // Every modelled direction with same_as resolved (copies of the targets), in file order.
 std::vector<std::pair<std::string, DirectionDesign>> modelledDirections(const Design& d);
-bool isRotational(const std::string& direction);  // rx, ry, rz
-
-// Validity of the whole design: each direction's issues with inputs prefixed
-// "directions.<d>.", plus a warning for each direction that is not modelled (exported
-// as zero stiffness).
-std::vector<Issue> validateDesign(const Design& d);
-
 Design defaultDesign();
 std::string defaultDesignJson();  // the file in resources/, as built into the library
 

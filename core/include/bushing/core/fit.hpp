@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "bushing/core/inputs.hpp"
 #include "bushing/core/measured.hpp"
 #include "bushing/core/progress.hpp"
 
@@ -16,8 +17,11 @@ struct FreeInput {
 };
 
 enum class FitObjective {
-    ComplexStiffness,  // thesis eq 4.9: sum |K_model - K_meas|^2 / |K_meas|^2 (triangle tests by
-                       // loop force)
+    // Thesis eq 4.9 weighted: sum |K_model - K_meas|^2 / |K_meas|^2 (triangle tests by loop
+    // force). Deviation from the thesis: its eq 4.9 sums |K_m - K_s|^2 unweighted, which
+    // lets the stiffest test points (high frequency, small amplitude) outweigh the rest; the
+    // 1/|K_meas|^2 weight makes every point count by its relative error.
+    ComplexStiffness,
     LoopForce,  // sum of (RMS loop force error / peak force)^2 over loop tests (tables by eq 4.9)
 };
 
@@ -42,8 +46,7 @@ struct FitResult {
 // Inputs a routine uses that a fit may free, with default bounds (x/2..2x for
 // stiffnesses and forces, phases 0.2..45 deg, elastic x1, x2 x/2..2x).
 std::vector<FreeInput> defaultFreeInputs(const DirectionDesign& d);
-// Pointer to the design field a key path names, or nullptr.
-double* designInput(DirectionDesign& d, const std::string& key);
+// (designInput, the field a key names: inputs.hpp)
 
 // Throws InputError for unknown keys, bad bounds, no tests, or a start that fails
 // validation.
@@ -52,8 +55,8 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
 
 // Fractional Kelvin-Voigt viscous part by eq 4.9 (thesis §4.2.1): K_s(w) = K + b (i w)^alpha
 // fitted to measured complex stiffness points (all at one amplitude), minimising
-// sum |K_s - K_m|^2 / |K_m|^2.
-//   Pure:         K real, eq 4.9 as the thesis writes it (elastic + spring-pot).
+// sum |K_s - K_m|^2 / |K_m|^2 (eq 4.9 weighted by 1/|K_m|^2, see FitObjective).
+//   Pure:         K real, the model of eq 4.9 as the thesis writes it (elastic + spring-pot).
 //   WithFriction: K = K' + i K'' complex and rate independent: the elastic element plus
 //                 the friction element's equivalent stiffness at the test amplitude (a
 //                 friction loop gives the same out-of-phase stiffness at every rate). This

@@ -1,5 +1,6 @@
 #pragma once
-// Harmonic analysis of one steady cycle (issue: item 6).
+// Harmonic analysis of one steady cycle: first-harmonic complex stiffness, loss angle and
+// dissipated energy of a sampled loop.
 #include <complex>
 #include <vector>
 

@@ -7,9 +7,6 @@
 //   K(0) = k_s (the track flows freely),   K(inf) = k_s + k_b (the column is locked).
 // The loss angle peaks near the track resonance w_b = sqrt(k_b / m).
 #include <complex>
-#include <vector>
-
-#include "bushing/core/issue.hpp"
 
 namespace bushing::core {
 
@@ -37,10 +34,10 @@ struct HydroCalibration {
     HydroParameters parameters;
     double achievedPeakFrequencyHz = 0.0;
     double achievedPeakLossAngleDeg = 0.0;
-    std::vector<Issue> issues;
 };
 // Solves the track damping ratio for the peak angle and the track mass for the peak
-// frequency. Issues name the design keys ("hydro.k_static", ...).
+// frequency. The inputs must have passed validate() (k_high > k_static, a reachable peak
+// angle, a peak frequency in its range).
 HydroCalibration calibrateHydro(const HydroInputs& in);
 
 // Peak of the loss angle of K(w) = k_s + K_fluid(w): frequency [Hz] and angle [deg].

@@ -5,9 +5,9 @@
 //   D^alpha x_n ~ h^-alpha * sum_{j=0}^{n} w_j x_{n-j},  w_0 = 1, w_j = w_{j-1}*(1 - (1+alpha)/j)
 // (w_j = Gamma(j-alpha)/(Gamma(-alpha)*Gamma(j+1))).
 // Memory truncation ("short memory principle"): only the last L samples are kept. For
-// bounded |x| <= X the truncation error is at most b*h^-alpha*X*sum_{j>L}|w_j|, and
-// sum_{j>L}|w_j| = |w_L|*... ~ L^-alpha / (alpha*Gamma(1-alpha)); memoryTailWeight()
-// returns that sum exactly so the error bound can be reported.
+// bounded |x| <= X the truncation error is at most b*h^-alpha*X*sum_{j>L}|w_j|. For large j,
+// |w_j| ~ alpha*j^(-1-alpha)/Gamma(1-alpha), so sum_{j>L}|w_j| ~ L^-alpha / Gamma(1-alpha);
+// memoryTailWeight() returns that sum exactly so the error bound can be reported.
 #include <complex>
 #include <cstddef>
 #include <vector>

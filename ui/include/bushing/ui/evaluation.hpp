@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bushing/core/calibration.hpp"
-#include "bushing/core/direction_units.hpp"
+#include "bushing/core/direction.hpp"
 #include "bushing/core/simulation.hpp"
 
 namespace bushing::ui {

@@ -1,26 +1,23 @@
 #pragma once
-// The editable inputs of one direction as the designer shows them: design-file key
-// path (as used by core::Issue::inputs and core::routineInputs), label, unit, the range
-// the slider covers and the range the spin box accepts.
-//
-// Spin-box ranges follow what the design file accepts (positive, non-negative, phases
-// strictly between 0 and 90 deg), so anything the window can save also loads again; the
-// rules between inputs (phi_dyn > phi_qs, x1 < x2, ...) are core::validate's job.
+// The editable inputs of one direction as the designer shows them: core::designInputs()
+// (inputs.hpp, one row per input) in Qt's types. Nothing here is declared again: key,
+// label, unit, slider span and spin-box range all come from the core table, whose
+// spin-box ranges lie inside what the design file accepts, so anything the window saves
+// loads again; the rules between inputs (phi_dyn > phi_qs, x1 < x2, ...) are
+// core::validate's job.
 #include <QString>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "bushing/core/calibration.hpp"
+#include "bushing/core/inputs.hpp"
 #include "bushing/ui/slider_scale.hpp"
 
 namespace bushing::ui {
 
-// What an input measures; its unit text follows the direction (unitText): rotational
-// directions read lengths as deg and forces as N*mm.
-enum class UnitKind { None, Frequency, Angle, Length, Force, Stiffness, Cubic, Damping };
-// The unit shown after a value: "N/mm" or, rotational, "N\u00b7mm/deg". Empty for None.
-QString unitText(UnitKind kind, bool rotational);
+// The unit shown after a value (core::unitLabel in Unicode): "N/mm" or, rotational,
+// "N\u00b7mm/deg". Empty for None.
+QString unitText(core::UnitKind kind, bool rotational);
 
 struct InputSpec {
     std::string key{};       // e.g. "calibration.k_qs"
@@ -36,7 +33,7 @@ struct InputSpec {
     double editMax = 1.0;
     int decimals = 2;  // spin-box decimals; 0 for the integer branch count
     core::BushingType type = core::BushingType::Rubber;  // the direction type it belongs to
-    UnitKind unitKind = UnitKind::None;                  // `unit` is its translational text
+    core::UnitKind unitKind = core::UnitKind::None;      // `unit` is its translational text
 
     SliderScale sliderScale() const { return {sliderMin, sliderMax, logSlider}; }
 };
@@ -53,9 +50,7 @@ void setInputValue(core::DirectionDesign& d, std::string_view key, double value)
 
 // Whether the routine reads the input (core::routineInputs; the branch count always).
 bool routineUses(core::Routine r, std::string_view key);
-// Whether the direction reads the input: its type's inputs only; for rubber the routine's
-// (routineUses); for linear k and either c or loss angle + frequency.
-bool inputUsed(const core::DirectionDesign& d, std::string_view key);
+// (Whether a direction reads an input: core::inputUsed.)
 // The unit of an input in a direction (translational or rotational).
 QString inputUnit(const InputSpec& spec, bool rotational);
 

@@ -1,0 +1,61 @@
+#include "bushing/core/direction_design.hpp"
+
+#include <cmath>
+
+#include "bushing/core/units.hpp"
+
+namespace bushing::core {
+
+std::string_view routineName(Routine r) {
+    switch (r) {
+        case Routine::Exact:
+            return "exact";
+        case Routine::QsPhase:
+            return "qs-phase";
+        case Routine::Kmax:
+            return "kmax";
+        case Routine::Original:
+            return "original";
+        case Routine::VariableFrequency:
+            return "variable-frequency";
+        case Routine::FractionalKelvinVoigt:
+            return "fractional-kv";
+    }
+    return "exact";
+}
+
+std::optional<Routine> routineFromName(std::string_view s) {
+    for (Routine r : allRoutines())
+        if (routineName(r) == s) return r;
+    return std::nullopt;
+}
+
+std::vector<Routine> allRoutines() {
+    return {Routine::Exact,    Routine::QsPhase,           Routine::Kmax,
+            Routine::Original, Routine::VariableFrequency, Routine::FractionalKelvinVoigt};
+}
+
+std::string_view bushingTypeName(BushingType t) {
+    switch (t) {
+        case BushingType::Rubber:
+            return "rubber";
+        case BushingType::Linear:
+            return "linear";
+        case BushingType::Hydro:
+            return "hydro";
+    }
+    return "rubber";
+}
+
+std::optional<BushingType> bushingTypeFromName(std::string_view s) {
+    for (BushingType t : {BushingType::Rubber, BushingType::Linear, BushingType::Hydro})
+        if (bushingTypeName(t) == s) return t;
+    return std::nullopt;
+}
+
+double LinearInputs::dampingNsPerMm() const {
+    return byLossAngle ? kNPerMm * std::tan(degToRad(lossAngleDeg)) / hzToRadPerS(frequencyHz)
+                       : cNsPerMm;
+}
+
+}  // namespace bushing::core
