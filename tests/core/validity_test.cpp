@@ -7,6 +7,8 @@
 #include <limits>
 #include <regex>
 
+#include "bushing/core/berg_friction.hpp"
+#include "bushing/core/calibration.hpp"
 #include "bushing/core/units.hpp"
 #include "test_support.hpp"
 
@@ -179,15 +181,67 @@ TEST(Validity, QsPhaseBoundIsExactAndReported) {
         << messages(validate(d));
 }
 
+namespace {
+
+// Friction energy per cycle of a Berg element driven through x = x0 sin(wt) from the
+// virgin state: closed integral of F dx over the last of `cycles` periods (trapezoidal).
+double bergLoopEnergyNmm(const FrictionParameters& p, double x0, int cycles = 10) {
+    const int n = 20000;
+    BergState s;
+    double w = 0.0, lastX = 0.0, lastF = bergStep(p, s, 0.0);
+    for (int c = 0; c < cycles; ++c)
+        for (int k = 1; k <= n; ++k) {
+            const double x = x0 * std::sin(2.0 * kPi * k / n);
+            const double f = bergStep(p, s, x);
+            if (c == cycles - 1) w += 0.5 * (f + lastF) * (x - lastX);
+            lastX = x;
+            lastF = f;
+        }
+    return w;
+}
+
+}  // namespace
+
+// The original routine takes the friction energy of the quasi-static loop from K_qs and
+// phi_dyn, Ef = pi x0^2 K_qs sin(phi_dyn); a Berg loop dissipates less than 4 Ffmax x0
+// (the rigid-plastic limit), so Ffmax must exceed Ef / (4 x0) = pi x0 K_qs sin(phi_dyn) / 4.
 TEST(Validity, OriginalFfmaxBoundIsReportedAndSufficient) {
     DirectionDesign d = test::defaultRubber();
     d.routine = Routine::Original;
-    d.calibration.ffmaxN = 40.0;
+    const double x0 = d.calibration.amplitudeMm;
+    const double ef =
+        kPi * x0 * x0 * d.calibration.kQsNPerMm * std::sin(d.calibration.phaseDynDeg * kPi / 180.0);
+    const double bound = ef / (4.0 * x0);  // closed form, 55.3 N for the default design
+    ASSERT_NEAR(bound, kPi * 0.5 * 900.0 * std::sin(9.0 * kPi / 180.0) / 4.0, 1e-9);
+
+    // Below the bound no Berg loop reaches Ef, whatever x2 (integrated loops, x2 from
+    // nearly rigid-plastic to soft): the error is right, and it reports the bound.
+    d.calibration.ffmaxN = 0.98 * bound;
+    for (double x2 : {1e-4, 1e-2, 0.1, 1.0, 10.0}) {
+        const double w = bergLoopEnergyNmm({d.calibration.ffmaxN, x2}, x0);
+        EXPECT_GT(w, 0.0) << x2;
+        EXPECT_LT(w, 4.0 * d.calibration.ffmaxN * x0) << x2;
+        EXPECT_LT(w, ef) << x2;
+    }
+    // a nearly rigid-plastic loop comes close to the limit: the bound is not loose
+    EXPECT_GT(bergLoopEnergyNmm({d.calibration.ffmaxN, 1e-5}, x0),
+              0.99 * 4.0 * d.calibration.ffmaxN * x0);
     const auto issues = validate(d);
-    const double minFf = numberAfter(issues, "above");
-    EXPECT_NEAR(minFf, originalMinFfmaxN(900.0, 9.0, 0.5), 0.01 * minFf);
-    d.calibration.ffmaxN = minFf * 1.05;
-    EXPECT_FALSE(hasIssue(validate(d), Severity::Error, "calibration.ffmax"));
+    EXPECT_TRUE(hasIssue(issues, Severity::Error, "calibration.ffmax")) << messages(issues);
+    EXPECT_NEAR(numberAfter(issues, "above"), bound, 0.01 * bound) << messages(issues);
+    EXPECT_FALSE(calibrate(d).ok());
+
+    // Just above the bound the design calibrates, and its friction loop, integrated, has
+    // the energy the routine promises.
+    d.calibration.ffmaxN = 1.05 * bound;
+    EXPECT_FALSE(hasIssue(validate(d), Severity::Error, "calibration.ffmax"))
+        << messages(validate(d));
+    const CalibrationResult c = calibrate(d);
+    ASSERT_TRUE(c.ok()) << messages(c.issues);
+    EXPECT_EQ(c.parameters.friction.ffmaxN, d.calibration.ffmaxN);
+    const double w = bergLoopEnergyNmm(c.parameters.friction, x0);
+    EXPECT_TRUE(test::relNear(w, ef, 1e-3)) << w << " vs " << ef;
+    EXPECT_LT(w, 4.0 * d.calibration.ffmaxN * x0);
 }
 
 TEST(Validity, ExactRoomSuggestionsActuallyFixTheDesign) {
