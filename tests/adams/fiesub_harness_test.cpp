@@ -2,13 +2,13 @@
 // the exporter's text, several trial calls per step, small and large steps, rejected
 // steps retried smaller, set-up calls with iflag != 0. The force history must equal the
 // core's simulation of the accepted history, and the partials finite differences.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "adams_test_support.hpp"
 #include "bushing/core/adams.hpp"
 #include "bushing/core/model.hpp"
 #include "bushing/core/units.hpp"
@@ -18,32 +18,8 @@ using namespace bushing::core;
 
 namespace {
 
-using FiesubC = void (*)(const sAdamsField*, double, double*, double*, int, int, double*, double*,
-                         double*);
-using FiesubF = void (*)(const int*, const double*, const double*, const int*, const double*,
-                         const double*, const int*, const int*, double*, double*, double*);
-using ResetFn = void (*)();
-using ErrorFn = const char* (*)(int);
-
-struct Library {
-    void* handle = nullptr;
-    FiesubC c = nullptr;
-    FiesubF f = nullptr;
-    ResetFn reset = nullptr;
-    ErrorFn lastError = nullptr;
-    Library() {
-        handle = dlopen(BUSHING_FIESUB_PATH, RTLD_NOW | RTLD_LOCAL);
-        if (!handle) return;
-        c = reinterpret_cast<FiesubC>(dlsym(handle, "Fiesub"));
-        f = reinterpret_cast<FiesubF>(dlsym(handle, "fiesub_"));
-        reset = reinterpret_cast<ResetFn>(dlsym(handle, "bushing_fiesub_reset"));
-        lastError = reinterpret_cast<ErrorFn>(dlsym(handle, "bushing_fiesub_last_error"));
-    }
-};
-
-Library& lib() {
-    static Library l;
-    return l;
+test::FiesubLibrary& lib() {
+    return test::fiesubLibrary();
 }
 
 struct Field {
@@ -148,12 +124,7 @@ TEST_P(Harness, ForceHistoryEqualsTheCoreSimulationOfTheAcceptedSteps) {
     ASSERT_NE(lib().handle, nullptr) << dlerror();
     const auto [units, fortran] = GetParam();
     lib().reset();
-    Design d;
-    d.directions["x"] = defaultDesign().directions.at("x");
-    DirectionDesign y = d.directions.at("x");
-    y.routine = Routine::QsPhase;
-    y.calibration.amplitudeMm = 0.8;
-    d.directions["y"] = y;
+    const Design d = test::threeDirectionDesign();
     const double scale = units == UnitSystem::MNS ? 1e-3 : 1.0;  // mm -> model length
     std::mt19937 g(42);
     for (const Field& f : exportedFields(d, units)) {

@@ -31,7 +31,6 @@
 //    conservative and friction and dampers only dissipate. The trapezoidal error at 200
 //    samples per period is far below the 1e-4 of (force range x displacement range)
 //    allowed; the smallest dissipation seen is 4 % of it.)
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "../adams/adams_test_support.hpp"
 #include "bushing/core/adams.hpp"
 #include "bushing/core/model.hpp"
 #include "bushing/core/units.hpp"
@@ -52,25 +52,7 @@ using namespace bushing::core;
 
 namespace {
 
-using FiesubC = void (*)(const sAdamsField*, double, double*, double*, int, int, double*, double*,
-                         double*);
-using FiesubF = void (*)(const int*, const double*, const double*, const int*, const double*,
-                         const double*, const int*, const int*, double*, double*, double*);
-using ResetFn = void (*)();
-
-struct Library {
-    void* handle = nullptr;
-    FiesubC c = nullptr;
-    FiesubF f = nullptr;
-    ResetFn reset = nullptr;
-    Library() {
-        handle = dlopen(BUSHING_FIESUB_PATH, RTLD_NOW | RTLD_LOCAL);
-        if (!handle) return;
-        c = reinterpret_cast<FiesubC>(dlsym(handle, "Fiesub"));
-        f = reinterpret_cast<FiesubF>(dlsym(handle, "fiesub_"));
-        reset = reinterpret_cast<ResetFn>(dlsym(handle, "bushing_fiesub_reset"));
-    }
-};
+using test::FiesubLibrary;
 
 long long soakCalls() {
     if (const char* s = std::getenv("BUSHING_SOAK_CALLS")) {
@@ -295,7 +277,7 @@ struct Field {
 
 class Solver {
   public:
-    Solver(Library& lib, std::vector<Field>& fields, Excitation& ex, std::uint64_t seed)
+    Solver(FiesubLibrary& lib, std::vector<Field>& fields, Excitation& ex, std::uint64_t seed)
         : lib_(lib), fields_(fields), ex_(ex), g_(seed) {}
 
     long long calls() const { return calls_; }
@@ -494,7 +476,7 @@ class Solver {
         ++f.accepted;
     }
 
-    Library& lib_;
+    FiesubLibrary& lib_;
     std::vector<Field>& fields_;
     Excitation& ex_;
     std::mt19937_64 g_;
@@ -502,32 +484,15 @@ class Solver {
     long long calls_ = 0;
 };
 
-Design soakDesign() {
-    Design d;  // x, y, z rubber: the default design's x and two variants
-    d.directions["x"] = defaultDesign().directions.at("x");
-    DirectionDesign y = d.directions.at("x");
-    y.routine = Routine::QsPhase;
-    y.calibration.amplitudeMm = 0.8;
-    DirectionDesign z = d.directions.at("x");
-    z.elastic.kNPerMm = 300.0;
-    z.elastic.kmaxNPerMm = 2500.0;
-    z.elastic.x2Mm = 4.0;
-    z.calibration.kQsNPerMm = 450.0;
-    z.calibration.kDynNPerMm = 560.0;
-    d.directions["y"] = y;
-    d.directions["z"] = z;
-    return d;
-}
-
 }  // namespace
 
 TEST(FiesubSoak, TenMillionSolverCallsStayFiniteBoundedDissipativeAndEqualToTheCore) {
-    static Library lib;
+    FiesubLibrary& lib = test::fiesubLibrary();
     ASSERT_NE(lib.handle, nullptr) << dlerror();
     ASSERT_NE(lib.c, nullptr);
     ASSERT_NE(lib.f, nullptr);
     lib.reset();
-    const Design d = soakDesign();
+    const Design d = test::threeDirectionDesign();
     FieldExportOptions o;
     o.fieldId = 70;
     o.timestamp = "2026-01-01T00:00:00Z";
