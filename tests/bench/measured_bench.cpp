@@ -3,9 +3,12 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "bushing/core/design.hpp"
 #include "bushing/core/fit.hpp"
+#include "bushing/core/measured.hpp"
+#include "bushing/core/simulation.hpp"
 #include "bushing/core/synthetic.hpp"
 
 using namespace bushing::core;
@@ -42,5 +45,39 @@ static void BM_FitFourInputsSixLoops(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(fitDesign(p, {data}));
 }
 BENCHMARK(BM_FitFourInputsSixLoops)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The designer's measured data, as the shipped examples: 6 loop tests (0.2 / 0.5 / 1 mm at
+// 0.03 and 15 Hz, 1 % noise) and a 65-point stiffness table (5 amplitudes x 13
+// frequencies, 0.1-100 Hz), all made from the default design.
+static std::vector<MeasuredData> exampleData(const DirectionDesign& d) {
+    const MeasuredData loops = importMeasured(synthesizeLoopCsv(d, SyntheticLoopSpec{}), "loops");
+    const MeasuredData table =
+        importMeasured(synthesizeStiffnessTableCsv(d, {0.2, 0.5, 1.0, 1.5, 2.0},
+                                                   logSpace(0.1, 100.0, 13), 0.01, 2),
+                       "table");
+    return {loops, table};
+}
+
+// The model's loops at the 6 measured tests, drawn over the measured points on every
+// evaluation (was asserted below 33 ms in the UI tests).
+static void BM_ModelLoopsAtSixMeasuredTests(benchmark::State& state) {
+    const DirectionDesign d = defaultDesign().directions.at("x");
+    const std::vector<MeasuredData> data = exampleData(d);
+    const ModelParameters p = calibrate(d).parameters;
+    for (auto _ : state)
+        for (const MeasuredLoop& l : data[0].loops) benchmark::DoNotOptimize(modelResponse(p, l));
+}
+BENCHMARK(BM_ModelLoopsAtSixMeasuredTests)->Unit(benchmark::kMillisecond);
+
+// The deviation table of 6 loops and 65 table points, recomputed on every evaluation while
+// its window is open (was asserted below 100 ms in the UI tests).
+static void BM_DeviationTableSixLoops65Points(benchmark::State& state) {
+    const DirectionDesign d = defaultDesign().directions.at("x");
+    const std::vector<MeasuredData> data = exampleData(d);
+    const ModelParameters p = calibrate(d).parameters;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(compareWithMeasured(p, d.calibration.amplitudeMm, data));
+}
+BENCHMARK(BM_DeviationTableSixLoops65Points)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -80,6 +80,26 @@ BENCHMARK(BM_DesignerSliderToReplot)
     ->Iterations(50)
     ->Unit(benchmark::kMillisecond);
 
+// The widget side of one edit: presenter, input panel, direction selector and options bar
+// refreshed for one value change (the evaluation runs off the GUI thread and is not part
+// of it). Was asserted below 3 ms in the UI tests.
+static void BM_InputSideOfOneEdit(benchmark::State& state) {
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    if (!waitUntil([&] { return !w.presenter()->evaluationPending(); }, 10000)) {
+        state.SkipWithError("the first evaluation did not arrive");
+        return;
+    }
+    int i = 0;
+    for (auto _ : state) w.presenter()->setValue("calibration.k_dyn", 1100.0 + (++i % 200));
+    w.presenter()->finishEdit();
+    waitUntil([&] { return !w.presenter()->evaluationPending(); }, 10000);
+    w.presenter()->newDesign();  // no "save changes?" on close
+    state.SetLabel("1400x900 offscreen");
+}
+BENCHMARK(BM_InputSideOfOneEdit)->Iterations(200)->Unit(benchmark::kMicrosecond);
+
 int main(int argc, char** argv) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
