@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonValue>
+
 #include <cmath>
 #include <set>
 #include <utility>
@@ -51,6 +55,31 @@ TEST(InputCatalog, ReadWriteRoundTripOnTheDefaultDesign) {
             EXPECT_DOUBLE_EQ(inputValue(d, other.key), inputValue(base, other.key))
                 << s.key << " changed " << other.key;
         }
+    }
+}
+
+// What the catalogue writes for a key is what the design file holds at that key path
+// (read here with Qt's JSON parser, not the core's reader): a key mapped to the wrong
+// field by both inputValue and setInputValue would pass the round trip above, not this.
+TEST(InputCatalog, EveryKeyIsTheDesignFilesKeyPath) {
+    for (const InputSpec& s : inputCatalog()) {
+        core::Design d = core::defaultDesign();
+        core::DirectionDesign& x = d.directions.at("x");
+        x.type = s.type;  // the block of the input's type is written
+        x.linear.byLossAngle = s.key != "linear.c";
+        const double v = inputValue(x, s.key);
+        const double changed = s.decimals == 0 ? std::round(v) + 1.0 : v * 1.25 + 0.5;
+        setInputValue(x, s.key, changed);
+        QJsonParseError error;
+        const QJsonDocument doc =
+            QJsonDocument::fromJson(QByteArray::fromStdString(core::designToJson(d)), &error);
+        ASSERT_FALSE(doc.isNull()) << error.errorString().toStdString();
+        QJsonValue node =
+            doc.object().value(QStringLiteral("directions")).toObject().value(QStringLiteral("x"));
+        for (const QString& part : QString::fromStdString(s.key).split(QLatin1Char('.')))
+            node = node.toObject().value(part);
+        ASSERT_TRUE(node.isDouble()) << s.key << " is not a number at its key path";
+        EXPECT_DOUBLE_EQ(node.toDouble(), changed) << s.key;
     }
 }
 
