@@ -136,5 +136,8 @@ TEST(AdmRegression, StatementNameMustBeAWord) {
 
 TEST(ReaderRegression, DefaultDesignRoundTrips) {
     const Design d = parseDesign(defaultDesignJson(), "default.json");
+    // the writer gives the shipped text back: every value the file holds was read (a
+    // write-read-write fixed point alone passes when the reader drops a key)
+    EXPECT_EQ(designToJson(d), defaultDesignJson());
     EXPECT_EQ(designToJson(parseDesign(designToJson(d), "again.json")), designToJson(d));
 }
