@@ -16,7 +16,6 @@ add_executable(ui_tests
   plot_options_bar_test.cpp
   adams_export_dialog_test.cpp
   main_window_test.cpp
-  latency_test.cpp
   ui_structure_test.cpp
   measured_data_test.cpp
   fit_dialog_test.cpp

@@ -7,7 +7,6 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QKeySequence>
 #include <QLineEdit>
@@ -16,7 +15,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
-#include <cstdio>
 
 #include "bushing/core/units.hpp"
 #include "bushing/ui/design_presenter.hpp"
@@ -32,6 +30,9 @@
 namespace bushing::ui {
 namespace {
 
+using test::savedAndReadBack;
+using test::ShownWindow;
+using test::showsThePlots;
 using test::waitForEvaluation;
 using test::waitUntil;
 
@@ -347,32 +348,6 @@ TEST(DesignFiles, AFileChangedOnDiskAsksAndReloads) {
 
 // ---- the window ----
 
-struct Shown {
-    MainWindow w;
-    Shown() {
-        w.resize(1400, 900);
-        w.show();
-        EXPECT_TRUE(waitForEvaluation(*w.presenter()));
-        settle();
-    }
-    ~Shown() { w.presenter()->newDesign(); }
-    void settle() {
-        waitUntil([] { return false; }, 60);
-    }
-    PlotView* plot(const char* name) { return w.findChild<PlotView*>(QString::fromLatin1(name)); }
-    DirectionSelector* selector() { return w.inputPanel()->directionSelector(); }
-    void show(int tab) {
-        selector()->tabs()->setCurrentIndex(tab);
-        EXPECT_TRUE(waitForEvaluation(*w.presenter()));
-        settle();
-    }
-};
-
-QString shotPath(const QString& name) {
-    QDir().mkpath(QStringLiteral(BUSHING_UI_SHOT_DIR));
-    return QDir(QStringLiteral(BUSHING_UI_SHOT_DIR)).filePath(name);
-}
-
 bool allFinite(const PlotContent& c) {
     for (const Series& s : c.series)
         for (std::size_t i = 0; i < s.x.size(); ++i)
@@ -381,7 +356,7 @@ bool allFinite(const PlotContent& c) {
 }
 
 TEST(DirectionsWindow, TabsSwitchTheInputsTheUnitsAndThePlots) {
-    Shown s;
+    ShownWindow s;
     QTabBar* tabs = s.selector()->tabs();
     ASSERT_EQ(tabs->count(), 6);
     EXPECT_TRUE(s.selector()->tabText("y").contains(QStringLiteral("= x")));
@@ -391,7 +366,7 @@ TEST(DirectionsWindow, TabsSwitchTheInputsTheUnitsAndThePlots) {
     EXPECT_EQ(s.w.inputPanel()->row(kKDyn)->unit(), QStringLiteral("N/mm"));
     const std::vector<double> xForce = s.plot("plot:loops")->content().series.back().y;
 
-    s.show(3);  // rx: linear, rotational
+    s.showTab(3);  // rx: linear, rotational
     EXPECT_EQ(s.w.presenter()->directionName(), "rx");
     EXPECT_FALSE(s.w.inputPanel()->isRowShown(kKDyn));
     EXPECT_TRUE(s.w.inputPanel()->isRowShown("linear.k"));
@@ -412,7 +387,7 @@ TEST(DirectionsWindow, TabsSwitchTheInputsTheUnitsAndThePlots) {
     EXPECT_EQ(s.w.inputPanel()->row("calibration.ffmax")->unit(), QStringLiteral("N\u00b7mm"));
     s.w.presenter()->undoStack()->undo();
 
-    s.show(4);  // ry = rx: read only, with the way to the target
+    s.showTab(4);  // ry = rx: read only, with the way to the target
     EXPECT_TRUE(s.selector()->editTargetButton()->isVisibleTo(s.selector()));
     EXPECT_TRUE(s.selector()->independentButton()->isVisibleTo(s.selector()));
     EXPECT_FALSE(s.w.inputPanel()->row("linear.k")->spinBox()->isEnabled());
@@ -422,8 +397,8 @@ TEST(DirectionsWindow, TabsSwitchTheInputsTheUnitsAndThePlots) {
 }
 
 TEST(DirectionsWindow, ModelRemoveAndTypeFromTheSelector) {
-    Shown s;
-    s.show(5);  // rz
+    ShownWindow s;
+    s.showTab(5);  // rz
     s.selector()->removeButton()->click();
     EXPECT_EQ(s.w.presenter()->directionState(), DirectionState::NotModelled);
     EXPECT_TRUE(s.selector()->tabText("rz").contains(QStringLiteral("\u2014")));
@@ -432,8 +407,12 @@ TEST(DirectionsWindow, ModelRemoveAndTypeFromTheSelector) {
     EXPECT_TRUE(s.selector()->modelButton()->isVisibleTo(s.selector()));
     EXPECT_FALSE(s.w.inputPanel()->isRowShown("linear.k"));
     EXPECT_TRUE(s.w.fieldExportAction()->isEnabled());  // the other directions still export
-    EXPECT_TRUE(
-        s.w.grab().toImage().save(shotPath(QStringLiteral("main_window_not_modelled.png"))));
+    {  // the image shows the plots' "not modelled" placeholders, no model curve
+        const QImage png =
+            savedAndReadBack(s.w.grab().toImage(), QStringLiteral("main_window_not_modelled.png"));
+        ASSERT_EQ(png.size(), QSize(1400, 900));
+        EXPECT_TRUE(showsThePlots(png, s.w));
+    }
     s.selector()->modelButton()->click();
     EXPECT_EQ(s.w.presenter()->directionState(), DirectionState::Modelled);
     QComboBox* type = s.selector()->typeBox();
@@ -448,8 +427,8 @@ TEST(DirectionsWindow, ModelRemoveAndTypeFromTheSelector) {
 // A hydro direction on screen: the loss-angle plot peaks at the input peak frequency and
 // the peak is marked; the frequency axes span 0.1-100 Hz.
 TEST(DirectionsWindow, HydroDirectionPlotsThePeakAndFrequencyAxesSpanTheDecades) {
-    Shown s;
-    s.show(2);  // z
+    ShownWindow s;
+    s.showTab(2);  // z
     s.w.presenter()->setDirectionType(core::BushingType::Hydro);
     s.w.presenter()->setValue("hydro.peak_frequency_hz", 10.0);
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
@@ -471,13 +450,16 @@ TEST(DirectionsWindow, HydroDirectionPlotsThePeakAndFrequencyAxesSpanTheDecades)
         EXPECT_GE(hi, 100.0) << name;
         EXPECT_LT(hi, 130.0) << name;
     }
-    EXPECT_TRUE(s.w.grab().toImage().save(shotPath(QStringLiteral("main_window_hydro.png"))));
+    const QImage png =
+        savedAndReadBack(s.w.grab().toImage(), QStringLiteral("main_window_hydro.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_TRUE(showsThePlots(png, s.w));
 }
 
 // The validity findings of linear and hydro directions mark the rows they name.
 TEST(DirectionsWindow, LinearAndHydroIssuesMarkTheirInputs) {
-    Shown s;
-    s.show(3);  // rx linear
+    ShownWindow s;
+    s.showTab(3);  // rx linear
     s.w.presenter()->setValue("linear.k", -5.0);
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
     EXPECT_EQ(s.w.inputPanel()->row("linear.k")->issue(), core::Severity::Error);
@@ -485,7 +467,7 @@ TEST(DirectionsWindow, LinearAndHydroIssuesMarkTheirInputs) {
     s.w.presenter()->undoStack()->undo();
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
     EXPECT_FALSE(s.w.inputPanel()->row("linear.k")->issue().has_value());
-    s.show(2);  // z -> hydro with a peak angle the stiffness ratio cannot reach
+    s.showTab(2);  // z -> hydro with a peak angle the stiffness ratio cannot reach
     s.w.presenter()->setDirectionType(core::BushingType::Hydro);
     s.w.presenter()->setValue("hydro.peak_loss_angle_deg", 2.0);
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
@@ -496,11 +478,11 @@ TEST(DirectionsWindow, LinearAndHydroIssuesMarkTheirInputs) {
 // Errors in a direction not shown block export (with the reason) and are listed; their
 // entry leads to that direction.
 TEST(DirectionsWindow, ErrorsOfOtherDirectionsBlockExportAndLeadThere) {
-    Shown s;
-    s.show(2);                                                    // z
+    ShownWindow s;
+    s.showTab(2);                                                 // z
     s.w.presenter()->setValue("calibration.phase_dyn_deg", 3.0);  // below phi_qs
     s.w.presenter()->finishEdit();
-    s.show(0);  // x: valid itself
+    s.showTab(0);  // x: valid itself
     EXPECT_TRUE(s.w.presenter()->latest()->ok());
     ASSERT_FALSE(s.w.presenter()->otherDirectionIssues().empty());
     EXPECT_FALSE(s.w.fieldExportAction()->isEnabled());
@@ -511,21 +493,24 @@ TEST(DirectionsWindow, ErrorsOfOtherDirectionsBlockExportAndLeadThere) {
     s.w.inputPanel()->focusInput("directions.z.calibration.phase_dyn_deg");
     EXPECT_EQ(s.w.presenter()->directionName(), "z");
     s.w.presenter()->undoStack()->undo();
-    s.show(0);
+    s.showTab(0);
     EXPECT_TRUE(s.w.presenter()->otherDirectionIssues().empty());
     EXPECT_TRUE(s.w.fieldExportAction()->isEnabled());
 }
 
 TEST(DirectionsWindow, RotationalLinearScreenshot) {
-    Shown s;
-    s.show(3);
-    EXPECT_TRUE(s.w.grab().toImage().save(shotPath(QStringLiteral("main_window_rx_linear.png"))));
+    ShownWindow s;
+    s.showTab(3);
+    const QImage png =
+        savedAndReadBack(s.w.grab().toImage(), QStringLiteral("main_window_rx_linear.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_TRUE(showsThePlots(png, s.w));
 }
 
 // Whatever is typed into a spin box (or set programmatically), no NaN or infinity reaches
 // a plot or an export.
 TEST(DirectionsWindow, NonFiniteAndExtremeValuesNeverReachAPlotOrAnExport) {
-    Shown s;
+    ShownWindow s;
     const QStringList typed = {QStringLiteral("nan"),      QStringLiteral("inf"),
                                QStringLiteral("1e300"),    QStringLiteral("1e-300"),
                                QStringLiteral("0"),        QStringLiteral("-5"),
@@ -564,17 +549,22 @@ TEST(DirectionsWindow, NonFiniteAndExtremeValuesNeverReachAPlotOrAnExport) {
     }
 }
 
-// The widget side of one edit (panel, selector, options bar refresh) stays far below a
-// frame: the latency budget belongs to the evaluation and the replot.
-TEST(DirectionsWindow, RefreshOfTheInputSideIsCheap) {
-    Shown s;
-    QElapsedTimer t;
-    t.start();
+// A burst of edits of one input (a slider drag without the press) ends as the last value
+// everywhere: the design, the spin box, the evaluation shown, and one undo step. (How long
+// the input side of one edit takes is reported by tests/bench/ui_bench.cpp.)
+TEST(DirectionsWindow, ABurstOfEditsEndsAsTheLastValueAndOneUndoStep) {
+    ShownWindow s;
+    const int steps = s.w.presenter()->undoStack()->count();
     for (int i = 0; i < 200; ++i) s.w.presenter()->setValue(kKDyn, 1100.0 + i);
-    const double perEditMs = static_cast<double>(t.nsecsElapsed()) * 1e-6 / 200.0;
-    std::printf("[refresh] input side of one edit: %.3f ms\n", perEditMs);
-    EXPECT_LT(perEditMs, 3.0);
     s.w.presenter()->finishEdit();
+    EXPECT_EQ(s.w.presenter()->value(kKDyn), 1299.0);
+    EXPECT_EQ(s.w.inputPanel()->row(kKDyn)->spinBox()->value(), 1299.0);
+    EXPECT_EQ(s.w.presenter()->undoStack()->count(), steps + 1);
+    ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
+    s.settle();
+    EXPECT_EQ(s.w.presenter()->latest()->design.calibration.kDynNPerMm, 1299.0);
+    const PlotContent& c = s.plot("plot:stiffness")->content();
+    EXPECT_DOUBLE_EQ(c.series.back().y.back(), 1299.0);  // the K_dyn target marker
 }
 
 TEST(DirectionsWindow, PlatformStandardShortcuts) {

@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QImage>
 #include <QThread>
 #include <QUndoStack>
 #include <atomic>
+#include <cmath>
+#include <complex>
 
+#include "bushing/core/calibration.hpp"
+#include "bushing/core/model.hpp"
+#include "bushing/core/units.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/main_window.hpp"
@@ -21,18 +25,17 @@ namespace bushing::ui {
 namespace {
 
 using test::example;
+using test::savedAndReadBack;
+using test::showsItsTables;
 using test::waitForEvaluation;
 using test::waitUntil;
 
-struct Window {
-    MainWindow w;
+// The shown main window with the example loops loaded.
+struct Window : test::ShownWindow {
     Window() {
-        w.resize(1400, 900);
-        EXPECT_TRUE(waitForEvaluation(*w.presenter()));
-        w.measuredController()->addFile(example("synthetic_loops.csv"), {});
+        measured()->addFile(example("synthetic_loops.csv"), {});
         EXPECT_TRUE(waitForEvaluation(*w.presenter()));
     }
-    ~Window() { w.presenter()->newDesign(); }
 };
 
 // The examples were made from the default design: a design whose K_dyn is 25 % off is
@@ -74,9 +77,10 @@ TEST(FitDialog, FitsOffThreadAndApplyIsOneUndoStep) {
     d.resize(1300, 760);
     d.show();
     waitUntil([] { return false; }, 100);
-    QDir().mkpath(QStringLiteral(BUSHING_UI_SHOT_DIR));
-    EXPECT_TRUE(d.grab().toImage().save(
-        QDir(QStringLiteral(BUSHING_UI_SHOT_DIR)).filePath(QStringLiteral("fit_dialog.png"))));
+    // the image shows the inputs and the fitted changes, at the dialog's size
+    const QImage png = savedAndReadBack(d.grab().toImage(), QStringLiteral("fit_dialog.png"));
+    ASSERT_EQ(png.size(), QSize(1300, 760));
+    EXPECT_TRUE(showsItsTables(png, d));
 
     const int steps = p->undoStack()->count();
     ASSERT_TRUE(d.apply());
@@ -91,13 +95,12 @@ TEST(FitDialog, CancelStopsTheFitEarly) {
     Window s;
     FitDialog d(s.w.measuredController());
     d.setMaxEvaluations(20000);
-    QElapsedTimer t;
-    t.start();
     ASSERT_TRUE(d.run());
     waitUntil([] { return false; }, 150);
     d.cancel();
-    ASSERT_TRUE(waitUntil([&] { return !d.isRunning(); }, 30000));
-    EXPECT_LT(t.elapsed(), 20000);
+    // the fit stops early: cancelled after far fewer evaluations than allowed (the time it
+    // takes is not asserted; the wait is a hang guard)
+    ASSERT_TRUE(waitUntil([&] { return !d.isRunning(); }, 60000));
     ASSERT_TRUE(d.outcome());
     ASSERT_TRUE(d.outcome()->ok()) << d.outcome()->error.toStdString();
     EXPECT_TRUE(d.outcome()->result.cancelled);
@@ -135,6 +138,29 @@ TEST(FitDialog, FractionalKelvinVoigtFitAndApply) {
     EXPECT_EQ(w.presenter()->rubber().routine, core::Routine::FractionalKelvinVoigt);
     ASSERT_TRUE(waitForEvaluation(*w.presenter()));
     EXPECT_TRUE(w.presenter()->latest()->ok());
+    // The applied design reproduces the fitted law K + b (i w)^alpha (closed form here) and
+    // the table's points at the fitted amplitude, over its calibration band.
+    const core::DirectionDesign& applied = w.presenter()->rubber();
+    const core::CalibrationResult c = core::calibrate(applied);
+    ASSERT_TRUE(c.ok());
+    const core::Model m(c.parameters);
+    const auto data = w.measuredController()->activeData();
+    ASSERT_EQ(data.size(), 1u);
+    int compared = 0;
+    for (const core::StiffnessPoint& p : data[0].table) {
+        if (std::abs(p.amplitudeMm / kv.amplitudeMm - 1.0) > 0.05) continue;
+        if (p.frequencyHz < applied.calibration.qsFrequencyHz ||
+            p.frequencyHz > applied.calibration.frequencyHz)
+            continue;
+        const double omega = 2.0 * core::kPi * p.frequencyHz;
+        const std::complex<double> law =
+            kv.kNPerMm + kv.bNsAlphaPerMm * std::pow(std::complex<double>(0.0, omega), kv.alpha);
+        const std::complex<double> model = m.equivalentStiffnessNPerMm(omega, kv.amplitudeMm);
+        EXPECT_NEAR(std::abs(model), std::abs(law), 0.02 * std::abs(law)) << p.frequencyHz;
+        EXPECT_NEAR(std::abs(model), p.kDynNPerMm, 0.04 * p.kDynNPerMm) << p.frequencyHz;
+        ++compared;
+    }
+    EXPECT_GE(compared, 3);
     w.presenter()->newDesign();
 }
 

@@ -12,6 +12,7 @@
 #include <QIcon>
 #include <QImage>
 #include <QLineEdit>
+#include <QPainter>
 #include <QSlider>
 #include <QTemporaryDir>
 
@@ -29,43 +30,16 @@
 namespace bushing::ui {
 namespace {
 
+using test::distinctColours;
+using test::savedAndReadBack;
+using test::ShownWindow;
+using test::showsThePlots;
 using test::waitForEvaluation;
 using test::waitUntil;
 
 const std::string kPhiDyn = "calibration.phase_dyn_deg";
 const std::string kPhiQs = "calibration.phase_qs_deg";
 const std::string kKDyn = "calibration.k_dyn";
-
-// A shown 1400x900 window with its first evaluation on screen.
-struct ShownWindow {
-    MainWindow w;
-    ShownWindow() {
-        w.resize(1400, 900);
-        w.show();
-        EXPECT_TRUE(waitForEvaluation(*w.presenter()));
-        settle();
-    }
-    // Lets queued replots and paints run.
-    void settle() {
-        waitUntil([] { return false; }, 60);
-    }
-    void discardChanges() { w.presenter()->newDesign(); }  // no "save changes?" on close
-    ~ShownWindow() { discardChanges(); }
-    PlotView* plot(const char* name) { return w.findChild<PlotView*>(QString::fromLatin1(name)); }
-};
-
-QString shotPath(const QString& name) {
-    QDir().mkpath(QStringLiteral(BUSHING_UI_SHOT_DIR));
-    return QDir(QStringLiteral(BUSHING_UI_SHOT_DIR)).filePath(name);
-}
-
-// Screenshots are useful only if they show something: many distinct colours.
-int distinctColours(const QImage& image) {
-    QSet<QRgb> colours;
-    for (int y = 0; y < image.height(); y += 7)
-        for (int x = 0; x < image.width(); x += 7) colours.insert(image.pixel(x, y));
-    return static_cast<int>(colours.size());
-}
 
 TEST(MainWindow, ShowsFivePlotsAndAValidModelForTheDefaultDesign) {
     ShownWindow s;
@@ -175,8 +149,11 @@ TEST(MainWindow, PhiDynBelowPhiQsShowsTheErrorState) {
         EXPECT_TRUE(a->toolTip().contains(QStringLiteral("phi_dyn"))) << a->toolTip().toStdString();
     }
 
-    const QImage shot = s.w.grab().toImage();
-    EXPECT_TRUE(shot.save(shotPath(QStringLiteral("main_window_error.png"))));
+    // The image shows it: the last valid model in grey, each message in red over its plot.
+    const QImage png =
+        savedAndReadBack(s.w.grab().toImage(), QStringLiteral("main_window_error.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_TRUE(showsThePlots(png, s.w));
 
     // Fixing it brings the model back.
     spin->setValue(9.0);
@@ -294,19 +271,80 @@ TEST(MainWindow, CompareRoutineAddsDashedCurves) {
     const double kExact = e->curves.sweeps[1].front().kDynNPerMm;
     const double kQs = e->compare->sweeps[1].front().kDynNPerMm;
     EXPECT_GT(std::abs(kQs - kExact) / kExact, 0.005);
-    EXPECT_TRUE(s.w.grab().toImage().save(shotPath(QStringLiteral("main_window_compare.png"))));
+    const QImage png =
+        savedAndReadBack(s.w.grab().toImage(), QStringLiteral("main_window_compare.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_TRUE(showsThePlots(png, s.w));  // the compared routine's curves in their colours
     combo->setCurrentIndex(0);
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
     s.settle();
     EXPECT_EQ(dashedCount(s.plot("plot:loops")->content()), 0);
 }
 
+// Every move of a slider replots all five plots once the evaluation arrives, and the model
+// stays valid through a drag back and forth. (The time from the move to the replot is a
+// benchmark: tests/bench/ui_bench.cpp, BM_DesignerSliderToReplot.)
+TEST(MainWindow, EverySliderMoveReplotsAllFivePlots) {
+    ShownWindow s;
+    int replotted = 0;
+    for (PlotView* p : s.w.plotPanel()->plots())
+        QObject::connect(p, &PlotView::redrawn, &s.w, [&replotted] { ++replotted; });
+    auto* slider =
+        s.w.findChild<QSlider*>(QStringLiteral("slider:") + QString::fromStdString(kKDyn));
+    ASSERT_TRUE(slider);
+    const int start = slider->value();
+    for (int i = 1; i <= 20; ++i) {
+        replotted = 0;
+        slider->setValue(start + 3 * ((i % 10) - 5));  // a drag back and forth, +-1.7 %
+        ASSERT_TRUE(waitUntil([&] { return replotted >= 5; }, 10000)) << "move " << i;
+        ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
+        const auto e = s.w.presenter()->latest();
+        ASSERT_TRUE(e->ok()) << "move " << i;
+        // the evaluation shown is the one of the slider's value
+        EXPECT_DOUBLE_EQ(e->design.calibration.kDynNPerMm, s.w.presenter()->value(kKDyn));
+    }
+}
+
 TEST(MainWindow, ScreenshotAt1400x900) {
     ShownWindow s;
+    const QImage png = savedAndReadBack(s.w.grab().toImage(), QStringLiteral("main_window.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_GT(distinctColours(png), 50);
+    // every curve of the five plots in its colour inside its plot, legends with text
+    EXPECT_TRUE(showsThePlots(png, s.w));
+}
+
+// The screenshot checks can fail: a blank image, a plot painted over, and one curve's
+// colour taken out of a plot each fail, naming the plot.
+TEST(MainWindow, ScreenshotChecksFailOnWhatIsNotDrawn) {
+    ShownWindow s;
     const QImage shot = s.w.grab().toImage();
-    EXPECT_EQ(shot.size(), QSize(1400, 900));
-    EXPECT_GT(distinctColours(shot), 50);
-    EXPECT_TRUE(shot.save(shotPath(QStringLiteral("main_window.png"))));
+    ASSERT_TRUE(showsThePlots(shot, s.w));
+    QImage blank = shot;
+    blank.fill(Qt::white);
+    EXPECT_FALSE(showsThePlots(blank, s.w));
+    EXPECT_LT(distinctColours(blank), 2);
+
+    PlotView* stiffness = s.plot("plot:stiffness");
+    QImage covered = shot;
+    QPainter(&covered).fillRect(test::rectInImage(stiffness, stiffness->rect(), &s.w, covered),
+                                Qt::white);
+    const ::testing::AssertionResult r = showsThePlots(covered, s.w);
+    EXPECT_FALSE(r);
+    EXPECT_NE(std::string(r.message()).find(stiffness->axes().title.toStdString()),
+              std::string::npos)
+        << r.message();
+
+    // the loops plot without the pixels of its first curve's colour
+    PlotView* loops = s.plot("plot:loops");
+    const QColor first = loops->content().series.front().color;
+    QImage without = shot;
+    const QRect area = test::rectInImage(loops, loops->rect(), &s.w, without);
+    for (int y = area.top(); y <= area.bottom(); ++y)
+        for (int x = area.left(); x <= area.right(); ++x)
+            if (test::pixelsShowing(without, QRect(x, y, 1, 1), first) == 1)
+                without.setPixelColor(x, y, Qt::white);
+    EXPECT_FALSE(showsThePlots(without, s.w));
 }
 
 }  // namespace
@@ -322,7 +360,9 @@ TEST(Application, IconIsBuiltInAndRenders) {
     const QImage image = icon.pixmap(128, 128).toImage();
     ASSERT_FALSE(image.isNull());
     EXPECT_GT(distinctColours(image), 20);
-    EXPECT_TRUE(image.save(shotPath(QStringLiteral("icon.png"))));
+    const QImage png = savedAndReadBack(image, QStringLiteral("icon.png"));
+    ASSERT_EQ(png.size(), QSize(128, 128));
+    EXPECT_GT(distinctColours(png), 20);
 }
 
 TEST(Application, OpensTheDesignGivenOnTheCommandLine) {

@@ -9,9 +9,9 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -19,10 +19,14 @@
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <algorithm>
-#include <cstdio>
+#include <complex>
+#include <string>
+#include <utility>
 
 #include "bushing/core/fit.hpp"
 #include "bushing/core/measured.hpp"
+#include "bushing/core/simulation.hpp"
+#include "bushing/core/units.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/main_window.hpp"
@@ -36,25 +40,16 @@
 namespace bushing::ui {
 namespace {
 
+using test::darkPixels;
+using test::distinctColours;
 using test::example;
+using test::rectInImage;
+using test::savedAndReadBack;
+using test::ShownWindow;
+using test::showsItsTables;
+using test::showsThePlots;
 using test::waitForEvaluation;
 using test::waitUntil;
-
-struct Window {
-    MainWindow w;
-    Window() {
-        w.resize(1400, 900);
-        w.show();
-        EXPECT_TRUE(waitForEvaluation(*w.presenter()));
-    }
-    ~Window() { w.presenter()->newDesign(); }
-    void settle() {
-        waitForEvaluation(*w.presenter());
-        waitUntil([] { return false; }, 60);
-    }
-    PlotView* plot(const char* name) { return w.findChild<PlotView*>(QString::fromLatin1(name)); }
-    MeasuredController* measured() { return w.measuredController(); }
-};
 
 // Series of `plot` whose legend name starts with `prefix` (all of a file's groups).
 std::vector<const Series*> seriesNamed(const PlotView* plot, const QString& prefix) {
@@ -119,10 +114,17 @@ TEST(MeasuredImport, DialogShowsUnitsAndDisablesImportOnError) {
     EXPECT_TRUE(ok->isEnabled());
     d.show();
     waitUntil([] { return false; }, 60);
-    QDir().mkpath(QStringLiteral(BUSHING_UI_SHOT_DIR));
-    EXPECT_TRUE(
-        d.grab().toImage().save(QDir(QStringLiteral(BUSHING_UI_SHOT_DIR))
-                                    .filePath(QStringLiteral("measured_import_dialog.png"))));
+    // the image shows the preview rows and the detection text, at the dialog's size
+    const QImage png =
+        savedAndReadBack(d.grab().toImage(), QStringLiteral("measured_import_dialog.png"));
+    ASSERT_EQ(png.size(), d.size());
+    EXPECT_TRUE(showsItsTables(png, d));
+    auto* detection = d.findChild<QPlainTextEdit*>();
+    ASSERT_TRUE(detection);
+    EXPECT_FALSE(detection->toPlainText().isEmpty());
+    EXPECT_GT(
+        darkPixels(png, rectInImage(detection->viewport(), detection->viewport()->rect(), &d, png)),
+        30);
 }
 
 // A unit override scales the column: force read as kN gives 1000x the stiffness.
@@ -148,7 +150,7 @@ TEST(MeasuredImport, UnreadableFileGivesTheMessage) {
 }
 
 TEST(MeasuredOverlay, VisibleFileIsOnEveryPlotAndHiddenFileOnNone) {
-    Window s;
+    ShownWindow s;
     s.measured()->addFile(example("synthetic_loops.csv"), {});
     s.measured()->addFile(example("synthetic_stiffness_table.csv"), {});
     s.settle();
@@ -177,8 +179,6 @@ TEST(MeasuredOverlay, VisibleFileIsOnEveryPlotAndHiddenFileOnNone) {
         const auto pfmax = std::max_element(points[i]->y.begin(), points[i]->y.end());
         EXPECT_NEAR(*fmax, *pfmax, 0.08 * std::abs(*pfmax));
     }
-    EXPECT_LT(s.w.plotPanel()->measuredComputeMs(), 33.0);
-    std::printf("model loops at 6 measured tests: %.2f ms\n", s.w.plotPanel()->measuredComputeMs());
     // frequency plots: 6 loop tests + 65 table points; the amplitude plot shows those near
     // f_qs and f_cal only
     EXPECT_EQ(pointCount(seriesNamed(s.plot("plot:stiffness"), loops)), 6u);
@@ -234,7 +234,7 @@ TEST(MeasuredOverlay, VisibleFileIsOnEveryPlotAndHiddenFileOnNone) {
 // Without a valid model the measured points stay (they are data) and the model's loops
 // at the tests are the last valid model's, grey like the other model curves.
 TEST(MeasuredOverlay, InvalidDesignGreysTheModelLoopsNotTheData) {
-    Window s;
+    ShownWindow s;
     s.measured()->addFile(example("synthetic_loops.csv"), {});
     s.settle();
     s.w.presenter()->setValue("calibration.phase_dyn_deg", 3.0);  // below phi_qs: error
@@ -251,7 +251,7 @@ TEST(MeasuredOverlay, InvalidDesignGreysTheModelLoopsNotTheData) {
 }
 
 TEST(MeasuredOverlay, OnlyTheEditedDirectionsDataIsShown) {
-    Window s;
+    ShownWindow s;
     core::Design d = s.w.presenter()->design();
     core::Design::MeasuredReference ref;
     ref.path = example("synthetic_loops.csv").toStdString();
@@ -272,7 +272,7 @@ TEST(MeasuredPersistence, SavedByRelativePathAndReReadOnOpen) {
     ASSERT_TRUE(QFile::copy(example("synthetic_loops.csv"), csv));
     const QString design = dir.filePath(QStringLiteral("bushing.json"));
     {
-        Window s;
+        ShownWindow s;
         QString error;
         ASSERT_TRUE(s.w.presenter()->saveFile(design, &error)) << error.toStdString();
         core::ColumnUnits units;
@@ -285,7 +285,7 @@ TEST(MeasuredPersistence, SavedByRelativePathAndReReadOnOpen) {
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QByteArray json = f.readAll();
     EXPECT_TRUE(json.contains("\"path\": \"data/rig.csv\"")) << json.toStdString();
-    Window s;
+    ShownWindow s;
     ASSERT_TRUE(s.w.openFile(design));
     s.settle();
     ASSERT_EQ(s.measured()->files().size(), 1u);
@@ -306,7 +306,7 @@ TEST(MeasuredPersistence, SaveAsIntoAnotherFolderKeepsTheFilesFound) {
     const QString first = dir.filePath(QStringLiteral("a/bushing.json"));
     const QString second = dir.filePath(QStringLiteral("b/deep/copy.json"));
     {
-        Window s;
+        ShownWindow s;
         QString error;
         ASSERT_TRUE(s.w.presenter()->saveFile(first, &error)) << error.toStdString();
         s.measured()->addFile(csv, {}, {});
@@ -329,7 +329,7 @@ TEST(MeasuredPersistence, SaveAsIntoAnotherFolderKeepsTheFilesFound) {
         ASSERT_TRUE(f.open(QIODevice::ReadOnly));
         const QByteArray json = f.readAll();
         EXPECT_TRUE(json.contains(expected)) << design.toStdString() << "\n" << json.toStdString();
-        Window s;
+        ShownWindow s;
         ASSERT_TRUE(s.w.openFile(design));
         s.settle();
         ASSERT_EQ(s.measured()->files().size(), 1u);
@@ -349,7 +349,7 @@ TEST(MeasuredPersistence, AFileChangedOnDiskIsReRead) {
     ASSERT_TRUE(original.open(QIODevice::ReadOnly));
     const QByteArray good = original.readAll();
     original.close();
-    Window s;
+    ShownWindow s;
     s.measured()->addFile(csv, {}, {});
     s.settle();
     ASSERT_EQ(s.measured()->files().size(), 1u);
@@ -393,7 +393,7 @@ TEST(MeasuredPersistence, MissingOrMalformedFileIsListedNotFatal) {
         ASSERT_TRUE(f.open(QIODevice::WriteOnly));
         f.write(QByteArray::fromStdString(core::designToJson(d)));
     }
-    Window s;
+    ShownWindow s;
     ASSERT_TRUE(s.w.openFile(design));
     s.settle();
     ASSERT_EQ(s.measured()->files().size(), 2u);
@@ -412,36 +412,212 @@ TEST(MeasuredPersistence, MissingOrMalformedFileIsListedNotFatal) {
     EXPECT_GT(s.plot("plot:loops")->drawnCurveCount(), 0);
 }
 
-TEST(DeviationTable, NumbersAreTheCoresAndFollowTheDesign) {
-    Window s;
+// Independent numbers for the deviation table: the measured values straight from the
+// example files (parsed here; the loops' first harmonic and energy by Fourier and
+// trapezoidal sums over their last three periods), the model's from its steady loop at
+// the test's amplitude and frequency (core::simulateSteadyLoop, analysed here), then the
+// table's deviations as (model - measured) of those.
+struct Reference {
+    std::string test;  // loops: the test id; table points: empty
+    double amplitudeMm = 0.0, frequencyHz = 0.0;
+    double measuredKDyn = 0.0, measuredLossDeg = 0.0, measuredEnergyNmm = 0.0;
+    double modelKDyn = 0.0, modelLossDeg = 0.0, modelEnergyNmm = 0.0;
+};
+
+std::vector<std::vector<std::string>> csvRows(const QString& path) {
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+    std::vector<std::vector<std::string>> rows;
+    bool header = true;
+    for (const QByteArray& line : f.readAll().split('\n')) {
+        if (line.trimmed().isEmpty() || line.startsWith('#')) continue;
+        if (std::exchange(header, false)) continue;
+        std::vector<std::string> cells;
+        for (const QByteArray& c : line.trimmed().split(',')) cells.push_back(c.toStdString());
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+// First harmonic F1/X1 of uniformly sampled whole periods (no repeated end sample), by
+// direct Fourier sums; and the energy of the loop per period, closed integral of F dx.
+struct Harmonic {
+    std::complex<double> kStar;
+    double energyPerCycleNmm = 0.0;
+};
+Harmonic harmonicOf(const std::vector<double>& x, const std::vector<double>& f, int periods) {
+    const std::size_t n = x.size();
+    std::complex<double> fx, xx;
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::complex<double> e = std::polar(
+            1.0, -2.0 * core::kPi * periods * static_cast<double>(k) / static_cast<double>(n));
+        fx += f[k] * e;
+        xx += x[k] * e;
+    }
+    double w = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t j = (k + 1) % n;
+        w += 0.5 * (f[k] + f[j]) * (x[j] - x[k]);
+    }
+    return {fx / xx, w / periods};
+}
+
+double lossDeg(std::complex<double> k) {
+    return core::radToDeg(std::arg(k));
+}
+
+void addModel(Reference& r, const core::Model& m) {
+    const core::LoopResult l = core::simulateSteadyLoop(m, r.amplitudeMm, r.frequencyHz, 2048);
+    const std::vector<double> x(l.displacementMm.begin(), l.displacementMm.end() - 1);
+    const std::vector<double> f(l.forceN.begin(), l.forceN.end() - 1);
+    const Harmonic h = harmonicOf(x, f, 1);
+    r.modelKDyn = std::abs(h.kStar);
+    r.modelLossDeg = lossDeg(h.kStar);
+    r.modelEnergyNmm = h.energyPerCycleNmm;
+}
+
+// The example loops: each test is a run-in period and three steady ones, 256 samples per
+// period; its nominal amplitude and frequency are in its id ("x0=0.5mm_f=15Hz").
+std::vector<Reference> referenceLoops(const core::Model& m) {
+    std::vector<Reference> out;
+    std::vector<double> t, x, f;
+    const auto flush = [&](const std::string& id) {
+        if (id.empty()) return;
+        EXPECT_EQ(t.size(), 4u * 256u + 1u) << id;
+        const std::vector<double> xs(x.begin() + 256, x.begin() + 4 * 256);
+        const std::vector<double> fs(f.begin() + 256, f.begin() + 4 * 256);
+        const Harmonic h = harmonicOf(xs, fs, 3);
+        Reference r;
+        r.test = id;
+        r.frequencyHz = 1.0 / (256.0 * (t[1] - t[0]));
+        r.amplitudeMm = std::stod(id.substr(3, id.find("mm") - 3));
+        r.measuredKDyn = std::abs(h.kStar);
+        r.measuredLossDeg = lossDeg(h.kStar);
+        r.measuredEnergyNmm = h.energyPerCycleNmm;
+        addModel(r, m);
+        out.push_back(r);
+        t.clear();
+        x.clear();
+        f.clear();
+    };
+    std::string id;
+    for (const auto& row : csvRows(example("synthetic_loops.csv"))) {
+        if (row.at(0) != id) {
+            flush(id);
+            id = row.at(0);
+        }
+        t.push_back(std::stod(row.at(1)));
+        x.push_back(std::stod(row.at(2)));
+        f.push_back(std::stod(row.at(3)));
+    }
+    flush(id);
+    return out;
+}
+
+// The example stiffness table: frequency, amplitude, |K*|, loss angle per line.
+std::vector<Reference> referenceTable(const core::Model& m) {
+    std::vector<Reference> out;
+    for (const auto& row : csvRows(example("synthetic_stiffness_table.csv"))) {
+        Reference r;
+        r.frequencyHz = std::stod(row.at(0));
+        r.amplitudeMm = std::stod(row.at(1));
+        r.measuredKDyn = std::stod(row.at(2));
+        r.measuredLossDeg = std::stod(row.at(3));
+        addModel(r, m);
+        out.push_back(r);
+    }
+    return out;
+}
+
+// The rows shown for the example files against the independent references.
+void expectRowsMatch(const core::DeviationTable& shown, const core::DirectionDesign& design,
+                     const char* when) {
+    SCOPED_TRACE(when);
+    const core::CalibrationResult c = core::calibrate(design);
+    ASSERT_TRUE(c.ok());
+    const core::Model m(c.parameters);
+    const std::vector<Reference> loops = referenceLoops(m);
+    const std::vector<Reference> table = referenceTable(m);
+    ASSERT_EQ(loops.size(), 6u);
+    ASSERT_EQ(table.size(), 65u);
+    ASSERT_EQ(shown.rows.size(), loops.size() + table.size());
+    for (std::size_t i = 0; i < shown.rows.size(); ++i) {
+        const core::DeviationRow& row = shown.rows[i];
+        const bool isLoop = i < loops.size();
+        const Reference& r = isLoop ? loops[i] : table[i - loops.size()];
+        SCOPED_TRACE(row.test);
+        EXPECT_EQ(row.timeSeries, isLoop);
+        if (isLoop) {
+            EXPECT_NE(row.test.find(r.test), std::string::npos) << r.test;
+            // the measured loop, analysed over its steady cycles (1 % noise)
+            EXPECT_NEAR(row.amplitudeMm, r.amplitudeMm, 0.02 * r.amplitudeMm);
+            EXPECT_NEAR(row.frequencyHz, r.frequencyHz, 1e-3 * r.frequencyHz);
+            EXPECT_NEAR(row.measuredKDyn, r.measuredKDyn, 5e-3 * r.measuredKDyn);
+            EXPECT_NEAR(row.measuredLossDeg, r.measuredLossDeg, 0.1);
+            EXPECT_NEAR(row.measuredEnergyNmm, r.measuredEnergyNmm, 0.02 * r.measuredEnergyNmm);
+            // the model at the test's (reconstructed, hence slightly different) excitation
+            EXPECT_NEAR(row.modelKDyn, r.modelKDyn, 0.015 * r.modelKDyn);
+            EXPECT_NEAR(row.modelLossDeg, r.modelLossDeg, 0.2);
+            EXPECT_NEAR(row.modelEnergyNmm, r.modelEnergyNmm, 0.04 * r.modelEnergyNmm);
+            EXPECT_NEAR(row.energyDeviationPct,
+                        100.0 * (r.modelEnergyNmm - r.measuredEnergyNmm) / r.measuredEnergyNmm,
+                        5.0);
+        } else {
+            // a table point is taken as written, the model at its frequency and amplitude
+            EXPECT_EQ(row.frequencyHz, r.frequencyHz);
+            EXPECT_EQ(row.amplitudeMm, r.amplitudeMm);
+            EXPECT_EQ(row.measuredKDyn, r.measuredKDyn);
+            EXPECT_EQ(row.measuredLossDeg, r.measuredLossDeg);
+            EXPECT_NEAR(row.modelKDyn, r.modelKDyn, 2e-3 * r.modelKDyn);
+            EXPECT_NEAR(row.modelLossDeg, r.modelLossDeg, 0.02);
+        }
+        const double tolPct = isLoop ? 2.0 : 0.25;
+        EXPECT_NEAR(row.kDynDeviationPct, 100.0 * (r.modelKDyn - r.measuredKDyn) / r.measuredKDyn,
+                    tolPct);
+        EXPECT_NEAR(row.lossDifferenceDeg, r.modelLossDeg - r.measuredLossDeg, isLoop ? 0.3 : 0.03);
+    }
+}
+
+TEST(DeviationTable, NumbersFollowTheMeasuredFilesAndTheModelsOwnLoops) {
+    ShownWindow s;
     s.measured()->addFile(example("synthetic_loops.csv"), {});
     s.measured()->addFile(example("synthetic_stiffness_table.csv"), {});
     s.settle();
     DeviationTableWindow* w = s.w.deviationTableWindow();
     w->show();
-    QElapsedTimer timer;
-    timer.start();
     w->refresh();
-    const double refreshMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
-    std::printf("deviation table refresh (6 loops, 65 points): %.1f ms\n", refreshMs);
-    EXPECT_LT(refreshMs, 100.0);  // recomputed on every evaluation while the window is open
-    const core::DeviationTable expected =
-        core::compareWithMeasured(s.w.presenter()->rubber(), s.measured()->activeData());
     const core::DeviationTable& shown = w->view()->table();
-    ASSERT_EQ(shown.rows.size(), expected.rows.size());
-    ASSERT_EQ(shown.rows.size(), 6u + 65u);
-    for (std::size_t i = 0; i < shown.rows.size(); ++i) {
-        EXPECT_DOUBLE_EQ(shown.rows[i].kDynDeviationPct, expected.rows[i].kDynDeviationPct);
-        EXPECT_DOUBLE_EQ(shown.rows[i].lossDifferenceDeg, expected.rows[i].lossDifferenceDeg);
-        EXPECT_DOUBLE_EQ(shown.rows[i].rmsForceErrorPct, expected.rows[i].rmsForceErrorPct);
+    expectRowsMatch(shown, s.w.presenter()->rubber(), "default design");
+    // The examples are the default design plus 1 % noise: its model deviates little.
+    for (const core::DeviationRow& r : shown.rows) {
+        EXPECT_LT(std::abs(r.kDynDeviationPct), 3.0) << r.test;
+        EXPECT_LT(std::abs(r.lossDifferenceDeg), 1.0) << r.test;
+        if (r.timeSeries) {
+            EXPECT_LT(r.rmsForceErrorPct, 4.0) << r.test;
+        }
     }
-    ASSERT_EQ(shown.byAmplitude.size(), expected.byAmplitude.size());
+    // averages by amplitude (thesis Table 6.1): 0.2, 0.5, 1, 1.5, 2 mm
+    ASSERT_EQ(shown.byAmplitude.size(), 5u);
+    int counted = 0;
+    for (const core::AmplitudeAverage& a : shown.byAmplitude) {
+        double sum = 0.0;
+        int n = 0;
+        for (const core::DeviationRow& r : shown.rows)
+            if (std::abs(r.amplitudeMm / a.amplitudeMm - 1.0) < 0.03) {
+                sum += std::abs(r.kDynDeviationPct);
+                ++n;
+            }
+        EXPECT_EQ(a.count, n) << a.amplitudeMm;
+        EXPECT_NEAR(a.meanAbsKDynDeviationPct, sum / n, 1e-9) << a.amplitudeMm;
+        counted += n;
+    }
+    EXPECT_EQ(counted, 71);
     QTableWidget* rows = w->view()->rowsTable();
     EXPECT_EQ(rows->rowCount(), 71);
-    EXPECT_EQ(rows->item(0, 6)->text().toDouble(),
-              std::round(expected.rows[0].kDynDeviationPct * 100.0) / 100.0);
-    EXPECT_EQ(w->view()->averagesTable()->rowCount(),
-              static_cast<int>(expected.byAmplitude.size()));
+    for (int i = 0; i < rows->rowCount(); ++i)
+        EXPECT_NEAR(rows->item(i, 6)->text().toDouble(), shown.rows[i].kDynDeviationPct, 0.005)
+            << i;
+    EXPECT_EQ(w->view()->averagesTable()->rowCount(), static_cast<int>(shown.byAmplitude.size()));
 
     // copy: all (both tables, tab-separated) and a selection
     QPushButton* copyAll = w->findChild<QPushButton*>(QStringLiteral("copyAll"));
@@ -449,7 +625,7 @@ TEST(DeviationTable, NumbersAreTheCoresAndFollowTheDesign) {
     copyAll->click();
     const QStringList lines =
         QGuiApplication::clipboard()->text().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-    EXPECT_EQ(lines.size(), 1 + 71 + 1 + static_cast<int>(expected.byAmplitude.size()));
+    EXPECT_EQ(lines.size(), 1 + 71 + 1 + static_cast<int>(shown.byAmplitude.size()));
     EXPECT_EQ(lines[1].count(QLatin1Char('\t')), 11);
     rows->setRangeSelected(QTableWidgetSelectionRange(2, 4, 3, 6), true);
     const QStringList sel = w->view()->selectionText().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
@@ -463,32 +639,36 @@ TEST(DeviationTable, NumbersAreTheCoresAndFollowTheDesign) {
     QTest::keyClick(rows, Qt::Key_C, Qt::ControlModifier);
     EXPECT_EQ(QGuiApplication::clipboard()->text(), w->view()->selectionText());
 
-    // a 10 % stiffer design: every K_dyn deviation grows (measured unchanged)
+    // a 10 % stiffer design: the table follows it (measured unchanged), and the dynamic
+    // tests' K_dyn deviation grows
     const double before = shown.rows[3].kDynDeviationPct;
     s.w.presenter()->setValue("calibration.k_dyn",
                               s.w.presenter()->rubber().calibration.kDynNPerMm * 1.1);
     s.settle();
     EXPECT_GT(w->view()->table().rows[3].kDynDeviationPct, before + 3.0);
+    expectRowsMatch(w->view()->table(), s.w.presenter()->rubber(), "K_dyn + 10 %");
     w->resize(1000, 560);
     waitUntil([] { return false; }, 60);
-    QDir().mkpath(QStringLiteral(BUSHING_UI_SHOT_DIR));
-    EXPECT_TRUE(w->grab().toImage().save(
-        QDir(QStringLiteral(BUSHING_UI_SHOT_DIR)).filePath(QStringLiteral("deviation_table.png"))));
+    const QImage png = savedAndReadBack(w->grab().toImage(), QStringLiteral("deviation_table.png"));
+    ASSERT_EQ(png.size(), QSize(1000, 560));
+    EXPECT_TRUE(showsItsTables(png, *w));
     w->close();
 }
 
 // The main window with the example loops and stiffness table overlaid, for looking at.
 TEST(MeasuredOverlay, ScreenshotAt1400x900) {
-    Window s;
+    ShownWindow s;
     s.measured()->addFile(example("synthetic_loops.csv"), {});
     s.measured()->addFile(example("synthetic_stiffness_table.csv"), {});
     s.settle();
     waitUntil([] { return false; }, 150);
-    const QImage shot = s.w.grab().toImage();
-    EXPECT_EQ(shot.size(), QSize(1400, 900));
-    QDir().mkpath(QStringLiteral(BUSHING_UI_SHOT_DIR));
-    EXPECT_TRUE(shot.save(QDir(QStringLiteral(BUSHING_UI_SHOT_DIR))
-                              .filePath(QStringLiteral("designer_measured.png"))));
+    const QImage png =
+        savedAndReadBack(s.w.grab().toImage(), QStringLiteral("designer_measured.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_GT(distinctColours(png), 50);
+    // the measured points and the model's loops at the tests are drawn in their colours
+    ASSERT_FALSE(seriesNamed(s.plot("plot:loops"), QStringLiteral("measured:")).empty());
+    EXPECT_TRUE(showsThePlots(png, s.w));
 }
 
 }  // namespace

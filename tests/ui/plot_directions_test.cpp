@@ -18,35 +18,13 @@
 namespace bushing::ui {
 namespace {
 
+using test::savedAndReadBack;
+using test::ShownWindow;
+using test::showsThePlots;
 using test::waitForEvaluation;
 using test::waitUntil;
 
 const std::string kKDyn = "calibration.k_dyn";
-
-struct Window {
-    MainWindow w;
-    Window() {
-        w.resize(1400, 900);
-        w.show();
-        EXPECT_TRUE(waitForEvaluation(*w.presenter()));
-        settle();
-    }
-    ~Window() { w.presenter()->newDesign(); }  // no "save changes?" on close
-    void settle() {
-        waitUntil([] { return false; }, 60);
-    }
-    void show(const std::string& direction) {
-        w.presenter()->setCurrentDirection(direction);
-        EXPECT_TRUE(waitForEvaluation(*w.presenter()));
-        settle();
-    }
-    PlotView* plot(const char* name) { return w.findChild<PlotView*>(QString::fromLatin1(name)); }
-};
-
-QString shotPath(const QString& name) {
-    QDir().mkpath(QStringLiteral(BUSHING_UI_SHOT_DIR));
-    return QDir(QStringLiteral(BUSHING_UI_SHOT_DIR)).filePath(name);
-}
 
 bool isCalibrationMarker(const Series& s) {
     return s.markers && s.markerShape == MarkerShape::Default;
@@ -59,8 +37,8 @@ bool hasTranslationalUnit(const QString& text) {
 }
 
 TEST(PlotDirections, RotationalRubberDirectionShowsDegAndNmmEverywhere) {
-    Window s;
-    s.show("rx");
+    ShownWindow s;
+    s.showDirection("rx");
     s.w.presenter()->setDirectionType(core::BushingType::Rubber);
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
     s.settle();
@@ -92,7 +70,10 @@ TEST(PlotDirections, RotationalRubberDirectionShowsDegAndNmmEverywhere) {
         loopLegend = loopLegend || series.name.endsWith(QStringLiteral(", 0.5 deg"));
     EXPECT_TRUE(loopLegend);
 
-    EXPECT_TRUE(s.w.grab().save(shotPath(QStringLiteral("plots_rotational_rubber.png"))));
+    const QImage png =
+        savedAndReadBack(s.w.grab().toImage(), QStringLiteral("plots_rotational_rubber.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_TRUE(showsThePlots(png, s.w));
 
     const std::vector<core::Curve> curves = s.w.allPlottedCurves();
     ASSERT_FALSE(curves.empty());
@@ -106,7 +87,7 @@ TEST(PlotDirections, RotationalRubberDirectionShowsDegAndNmmEverywhere) {
     EXPECT_NE(csv.find("Torque T [N\u00b7mm]"), std::string::npos);
 
     // back on a translational direction the titles are mm and N again
-    s.show("x");
+    s.showDirection("x");
     EXPECT_EQ(loops->axes().xLabel, QStringLiteral("Displacement x [mm]"));
     EXPECT_EQ(s.plot("plot:stiffness")->axes().yLabel, QStringLiteral("|K*| [N/mm]"));
 }
@@ -114,7 +95,7 @@ TEST(PlotDirections, RotationalRubberDirectionShowsDegAndNmmEverywhere) {
 // The frequency axes of a linear and a hydro direction span 0.1-100 Hz (not the hidden
 // rubber inputs' 0.03 Hz).
 TEST(PlotDirections, LinearAndHydroFrequencyAxesSpanPointOneToHundredHz) {
-    Window s;
+    ShownWindow s;
     const auto checkSpan = [&](const char* what) {
         for (const char* name : {"plot:stiffness", "plot:loss_angle"}) {
             const auto [lo, hi] = s.plot(name)->xRange();
@@ -124,21 +105,23 @@ TEST(PlotDirections, LinearAndHydroFrequencyAxesSpanPointOneToHundredHz) {
             EXPECT_LT(hi, 130.0) << what << " " << name;
         }
     };
-    s.show("rx");  // linear in the default design
+    s.showDirection("rx");  // linear in the default design
     ASSERT_EQ(s.w.presenter()->latest()->design.type, core::BushingType::Linear);
     checkSpan("linear");
-    s.show("z");
+    s.showDirection("z");
     s.w.presenter()->setDirectionType(core::BushingType::Hydro);
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
     s.settle();
     ASSERT_EQ(s.w.presenter()->latest()->design.type, core::BushingType::Hydro);
     checkSpan("hydro");
-    EXPECT_TRUE(s.w.grab().save(shotPath(QStringLiteral("plots_hydro.png"))));
+    const QImage png = savedAndReadBack(s.w.grab().toImage(), QStringLiteral("plots_hydro.png"));
+    ASSERT_EQ(png.size(), QSize(1400, 900));
+    EXPECT_TRUE(showsThePlots(png, s.w));
 }
 
 TEST(PlotDirections, NotModelledDirectionShowsNoCalibrationMarkers) {
-    Window s;
-    s.show("z");
+    ShownWindow s;
+    s.showDirection("z");
     int markers = 0;
     for (PlotView* p : s.w.plotPanel()->plots())
         for (const Series& series : p->content().series) markers += isCalibrationMarker(series);
@@ -161,7 +144,7 @@ void wheel(QCustomPlot* plot, int steps) {
 }
 
 TEST(PlotDirections, UserZoomSurvivesASliderMoveAndDoubleClickResetsIt) {
-    Window s;
+    ShownWindow s;
     PlotView* view = s.plot("plot:stiffness");
     auto* plot = view->findChild<QCustomPlot*>();
     auto* slider =
@@ -203,7 +186,7 @@ TEST(PlotDirections, UserZoomSurvivesASliderMoveAndDoubleClickResetsIt) {
     wheel(plot, 2);
     s.settle();
     ASSERT_TRUE(view->userView());
-    s.show("z");
+    s.showDirection("z");
     EXPECT_FALSE(view->userView());
 }
 

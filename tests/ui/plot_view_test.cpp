@@ -5,6 +5,7 @@
 #include <QClipboard>
 #include <QFile>
 #include <QGuiApplication>
+#include <QImage>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
@@ -88,6 +89,8 @@ TEST(PlotView, StaleContentIsGreyAndSaysWhy) {
 TEST(PlotView, SavesPngPdfSvgAndCopiesItsDataAsCsv) {
     PlotView view(symmetricAxes());
     view.resize(400, 300);
+    view.show();  // as in the window (a plot never laid out writes its 100x30 default)
+    waitUntil([] { return false; }, 30);
     PlotContent c;
     Series s;
     s.name = QStringLiteral("model");
@@ -108,6 +111,20 @@ TEST(PlotView, SavesPngPdfSvgAndCopiesItsDataAsCsv) {
                                                                          : QByteArray("<svg");
         EXPECT_TRUE(head.contains(magic)) << name;
     }
+    // The PNG is the plot at twice the widget's size, and shows the curve: blue pixels in
+    // the upper right quarter, where the line rises to (1, 2) and the (top left) legend is
+    // not, and none in the lower right one, where no data is.
+    const QImage png(dir.filePath(QStringLiteral("p.png")), "PNG");
+    ASSERT_EQ(png.size(), QSize(800, 600));
+    const QRect upperRight(png.width() / 2 + 20, 60, png.width() / 2 - 80, png.height() / 2 - 80);
+    const QRect lowerRight(png.width() / 2 + 20, png.height() / 2 + 20, png.width() / 2 - 80,
+                           png.height() / 2 - 100);
+    EXPECT_GT(test::pixelsShowing(png, upperRight, QColor(Qt::blue)), 100);
+    EXPECT_EQ(test::pixelsShowing(png, lowerRight, QColor(Qt::blue)), 0);
+    EXPECT_GT(test::distinctColours(png), 5);
+    QFile svg(dir.filePath(QStringLiteral("p.svg")));
+    ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(svg.readAll().toLower().contains("#0000ff"));  // the curve's stroke
     const QString csv = view.curvesCsv();
     EXPECT_TRUE(csv.startsWith(QStringLiteral("curve,x_label,y_label,x,y"))) << csv.toStdString();
     EXPECT_EQ(csv.count(QStringLiteral("t: model,")), 3);
