@@ -79,13 +79,30 @@ TEST(DesignFile, CommentsAreKeptThroughASave) {
     EXPECT_EQ(designToJson(parseDesign(saved, "again.json")), saved);
 }
 
+// The defaults as the README's design-file table documents them (numbers written here, not
+// read from the struct the reader fills from).
 TEST(DesignFile, MissingOptionalKeysTakeTheDocumentedDefaults) {
     const Design d = parseDesign(kMinimal, "mem");
     const DirectionDesign& x = d.directions.at("x");
-    const DirectionDesign def;
     EXPECT_EQ(x.routine, Routine::Exact);
-    EXPECT_EQ(x.calibration.kDynNPerMm, def.calibration.kDynNPerMm);
-    EXPECT_EQ(x.elastic.kNPerMm, def.elastic.kNPerMm);
+    const CalibrationInputs& c = x.calibration;
+    EXPECT_EQ(c.frequencyHz, 15.0);
+    EXPECT_EQ(c.qsFrequencyHz, 0.03);
+    EXPECT_EQ(c.amplitudeMm, 0.5);
+    EXPECT_EQ(c.kQsNPerMm, 900.0);
+    EXPECT_EQ(c.phaseQsDeg, 4.0);
+    EXPECT_EQ(c.kDynNPerMm, 1100.0);
+    EXPECT_EQ(c.phaseDynDeg, 9.0);
+    EXPECT_EQ(c.ffmaxN, 680.0);
+    EXPECT_EQ(c.kmaxFrictionNPerMm, 1010.0);
+    EXPECT_EQ(x.elastic.kNPerMm, 600.0);
+    EXPECT_EQ(x.elastic.x1Mm, 1.0);
+    EXPECT_EQ(x.elastic.x2Mm, 2.5);
+    EXPECT_EQ(x.elastic.c1NPerMm3, 20.0);
+    EXPECT_EQ(x.elastic.c2NPerMm3, 150.0);
+    EXPECT_EQ(x.elastic.kmaxNPerMm, 3000.0);
+    EXPECT_EQ(x.viscousBranches, 16);
+    EXPECT_TRUE(calibrate(x).ok());  // "a plausible bushing that passes every check"
 }
 
 TEST(DesignFile, BuiltInDefaultEqualsResourceFileAndStructDefaults) {
