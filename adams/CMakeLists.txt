@@ -1,7 +1,16 @@
-# libbushing_fiesub.so: the Adams FIELD user subroutine, built from the core.
+# The Adams side of the project, built from the core.
+# bushing_field: FieldInstance, one FIELD's evaluator and its accepted-state scheme. A
+# static library of its own so that the tests and the fuzz target drive the same code as
+# the solver library without dlopen.
+add_library(bushing_field STATIC field_instance.cpp field_instance.hpp)
+target_include_directories(bushing_field PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bushing_field PUBLIC bushing_core PRIVATE bushing_warnings)
+set_target_properties(bushing_field PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# libbushing_fiesub.so: the Adams FIELD user subroutine.
 add_library(bushing_fiesub SHARED fiesub.cpp fiesub.h)
 target_include_directories(bushing_fiesub PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bushing_fiesub PRIVATE bushing_core bushing_warnings)
+target_link_libraries(bushing_fiesub PRIVATE bushing_field bushing_warnings)
 # Export the FIESUB entries only; the core linked in stays private to the library.
 target_link_options(bushing_fiesub PRIVATE "LINKER:--exclude-libs,ALL")
 set_target_properties(bushing_fiesub PROPERTIES

@@ -1,5 +1,5 @@
-// The Adams FIELD user subroutine on the core's FieldInstance (state scheme documented in
-// core/include/bushing/core/fiesub_instance.hpp and the README).
+// The Adams FIELD user subroutine on FieldInstance (state scheme documented in
+// field_instance.hpp and the README).
 #include "fiesub.h"
 
 #include <cstdio>
@@ -11,13 +11,13 @@
 #include <unordered_map>
 #include <vector>
 
-#include "bushing/core/fiesub_instance.hpp"
+#include "field_instance.hpp"
 
 #define BUSHING_API __attribute__((visibility("default")))
 
 namespace {
 
-using bushing::core::FieldInstance;
+using bushing::adams::FieldInstance;
 
 struct Slot {
     std::vector<double> par;  // the par-list the instance was built from

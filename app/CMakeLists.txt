@@ -1,6 +1,8 @@
-# Executables: main.cpp files only.
-add_executable(bushing-cli cli/main.cpp)
-target_link_libraries(bushing-cli PRIVATE bushing_core bushing_warnings)
+# Executables. bushing-cli's commands (cli/cli.cpp) are the executable's own sources: the
+# tool links only the core, as any other front end of it would (and nlohmann_json for its
+# --json output; the core keeps its JSON library private).
+add_executable(bushing-cli cli/main.cpp cli/cli.cpp cli/cli.hpp)
+target_link_libraries(bushing-cli PRIVATE bushing_core nlohmann_json::nlohmann_json bushing_warnings)
 install(TARGETS bushing-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUSHING_BUILD_UI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/designer/CMakeLists.txt")

@@ -14,22 +14,19 @@ add_library(bushing_core
   src/design.cpp
   src/csv.cpp
   src/atomic_file.cpp
-  src/cli.cpp
   src/adams.cpp
   src/curves.cpp
   src/measured.cpp
   src/fit.cpp
   src/synthetic.cpp
   src/hydro.cpp
-  src/fiesub_instance.cpp
 )
 target_include_directories(bushing_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The third-party libraries are the core's own business: no public header includes them
+# (tests/core/boundary_test.cpp checks), so a consumer links only bushing_core.
 target_link_libraries(bushing_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE NLopt::nlopt bushing_warnings)
-target_compile_definitions(bushing_core PUBLIC
-  BUSHING_VERSION="${PROJECT_VERSION}"
-  BUSHING_DEFAULT_DESIGN_PATH="${PROJECT_SOURCE_DIR}/resources/default_design.json")
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt bushing_warnings)
+target_compile_definitions(bushing_core PUBLIC BUSHING_VERSION="${PROJECT_VERSION}")
 set_target_properties(bushing_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The default design is built into the library so `bushing-cli new` and the designer

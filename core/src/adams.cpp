@@ -28,9 +28,35 @@ struct Scales {
 };
 
 Scales scalesFor(int direction, UnitSystem u) {
-    if (rotational(direction))
-        return {kPi / 180.0, u == UnitSystem::MNS ? 1e-3 : 1.0};  // deg->rad, N*mm->N*m
-    return {u == UnitSystem::MNS ? 1e-3 : 1.0, 1.0};
+    const double mmToModelLength = u == UnitSystem::MNS ? mmToM(1.0) : 1.0;
+    if (rotational(direction)) return {degToRad(1.0), mmToModelLength};  // rad; N*mm or N*m
+    return {mmToModelLength, 1.0};
+}
+
+// `p` with every dimensional constant divided by its scale (model units -> design units).
+// Dimensionless constants (alpha, the band, the branch count) stay.
+ModelParameters toDesignUnits(ModelParameters p, const Scales& s) {
+    const double k = s.f / s.x, c3 = s.f / (s.x * s.x * s.x);
+    ElasticParameters& e = p.elastic;
+    e.kNPerMm /= k;
+    e.x1Mm /= s.x;
+    e.x2Mm /= s.x;
+    e.c1NPerMm3 /= c3;
+    e.c2NPerMm3 /= c3;
+    e.kmaxNPerMm /= k;
+    p.friction.ffmaxN /= s.f;
+    p.friction.x2Mm /= s.x;
+    p.viscousLaw.bNsAlphaPerMm /= k;
+    for (MaxwellBranch& b : p.viscous.branches) {
+        b.kNPerMm /= k;
+        b.cNsPerMm /= k;
+    }
+    p.viscous.cvNsPerMm /= k;
+    p.springPot.bNsAlphaPerMm /= k;
+    p.hydro.kBulgeNPerMm /= k;
+    p.hydro.massNs2PerMm /= k;
+    p.hydro.dampingNsPerMm /= k;
+    return p;
 }
 
 std::string nowIso() {
@@ -98,9 +124,6 @@ std::optional<UnitSystem> unitSystemFromName(const std::string& s) {
 }
 std::string unitSystemName(UnitSystem u) {
     return u == UnitSystem::MNS ? "m-N-s" : "mm-N-s";
-}
-double lengthUnitInMm(UnitSystem u) {
-    return u == UnitSystem::MNS ? 1000.0 : 1.0;
 }
 
 std::vector<double> encodeParList(const ModelParameters& p, Routine routine, int direction,
@@ -188,7 +211,7 @@ ParList decodeParList(const double* par, int npar) {
         if (par[i - 1] < 0.0) fail(i, "must not be negative");
         return par[i - 1];
     };
-    ModelParameters& p = out.parameters;
+    ModelParameters& p = out.modelUnits.values;
     if (model != 1) {
         integer(3, 0, 0);
         const double ks = positive(6);
@@ -234,6 +257,10 @@ ParList decodeParList(const double* par, int npar) {
         p.viscous = realizeFractionalLaw(p.viscousLaw, p.realization);
     }
     return out;
+}
+
+ModelParameters designUnitParameters(const ParList& p) {
+    return toDesignUnits(p.modelUnits.values, scalesFor(p.direction, p.units));
 }
 
 std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) {

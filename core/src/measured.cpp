@@ -580,15 +580,15 @@ DeviationTable compareWithMeasured(const ModelParameters& calibrated, double def
             r.amplitudeMm = l.amplitudeMm;
             r.frequencyHz = l.frequencyHz;
             const ModelLoopResponse mr = modelResponse(m, l);
-            r.measuredKDyn = l.harmonic.kDynNPerMm;
-            r.modelKDyn = mr.harmonic.kDynNPerMm;
+            r.measuredKDynNPerMm = l.harmonic.kDynNPerMm;
+            r.modelKDynNPerMm = mr.harmonic.kDynNPerMm;
             r.measuredLossDeg = l.harmonic.lossAngleDeg;
             r.modelLossDeg = mr.harmonic.lossAngleDeg;
             r.measuredEnergyNmm = l.harmonic.energyNmm;
             r.modelEnergyNmm = mr.harmonic.energyNmm;
             r.rmsForceErrorPct = mr.rmsForceErrorPct;
-            r.measuredSecant = l.secantStiffnessNPerMm;
-            r.modelSecant = mr.secantStiffnessNPerMm;
+            r.measuredSecantNPerMm = l.secantStiffnessNPerMm;
+            r.modelSecantNPerMm = mr.secantStiffnessNPerMm;
             t.rows.push_back(r);
         }
         for (const StiffnessPoint& p : d.table) {
@@ -598,15 +598,16 @@ DeviationTable compareWithMeasured(const ModelParameters& calibrated, double def
             r.amplitudeMm = p.amplitudeMm > 0.0 ? p.amplitudeMm : defaultAmplitudeMm;
             r.frequencyHz = p.frequencyHz;
             const auto k = m.equivalentStiffnessNPerMm(hzToRadPerS(p.frequencyHz), r.amplitudeMm);
-            r.measuredKDyn = p.kDynNPerMm;
-            r.modelKDyn = std::abs(k);
+            r.measuredKDynNPerMm = p.kDynNPerMm;
+            r.modelKDynNPerMm = std::abs(k);
             r.measuredLossDeg = p.lossAngleDeg;
             r.modelLossDeg = lossAngleDeg(k);
             t.rows.push_back(r);
         }
     }
     for (DeviationRow& r : t.rows) {
-        r.kDynDeviationPct = 100.0 * (r.modelKDyn - r.measuredKDyn) / r.measuredKDyn;
+        r.kDynDeviationPct =
+            100.0 * (r.modelKDynNPerMm - r.measuredKDynNPerMm) / r.measuredKDynNPerMm;
         r.lossDifferenceDeg = r.modelLossDeg - r.measuredLossDeg;
         if (r.timeSeries && r.measuredEnergyNmm != 0.0)
             r.energyDeviationPct =
@@ -647,8 +648,8 @@ std::string formatDeviationTable(const DeviationTable& t) {
                       !r.timeSeries                ? "table"
                       : r.shape == LoopShape::Sine ? "sine"
                                                    : "tri",
-                      r.amplitudeMm, r.frequencyHz, r.measuredKDyn, r.modelKDyn, r.kDynDeviationPct,
-                      r.measuredLossDeg, r.modelLossDeg, r.lossDifferenceDeg);
+                      r.amplitudeMm, r.frequencyHz, r.measuredKDynNPerMm, r.modelKDynNPerMm,
+                      r.kDynDeviationPct, r.measuredLossDeg, r.modelLossDeg, r.lossDifferenceDeg);
         s += buf;
         if (r.timeSeries) {
             std::snprintf(buf, sizeof buf, "%+7.2f %7.2f\n", r.energyDeviationPct,

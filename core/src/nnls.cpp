@@ -1,4 +1,4 @@
-#include "bushing/core/nnls.hpp"
+#include "nnls.hpp"
 
 #include <cmath>
 #include <limits>

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bushing/core/nnls.hpp"
 #include "bushing/core/units.hpp"
+#include "nnls.hpp"
 
 namespace bushing::core {
 

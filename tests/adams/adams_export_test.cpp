@@ -136,22 +136,57 @@ TEST(AdamsField, ParListRoundTripsThroughDecodeWithUnitConversion) {
     const ModelParameters p = calibrate(r).parameters;
     const auto mm =
         decodeParList(encodeParList(p, r.routine, 0, UnitSystem::MmNS).data(), kParListLength);
-    EXPECT_EQ(mm.parameters.friction.ffmaxN, p.friction.ffmaxN);
-    EXPECT_EQ(mm.parameters.viscous.branches.size(), p.viscous.branches.size());
+    const ModelParameters& mmValues = mm.modelUnits.values;
+    EXPECT_EQ(mmValues.friction.ffmaxN, p.friction.ffmaxN);
+    EXPECT_EQ(mmValues.viscous.branches.size(), p.viscous.branches.size());
     for (std::size_t i = 0; i < p.viscous.branches.size(); ++i) {
-        EXPECT_EQ(mm.parameters.viscous.branches[i].kNPerMm,
+        EXPECT_EQ(mmValues.viscous.branches[i].kNPerMm,
                   p.viscous.branches[i].kNPerMm);  // bit for bit
-        EXPECT_EQ(mm.parameters.viscous.branches[i].cNsPerMm, p.viscous.branches[i].cNsPerMm);
+        EXPECT_EQ(mmValues.viscous.branches[i].cNsPerMm, p.viscous.branches[i].cNsPerMm);
     }
     const auto si =
         decodeParList(encodeParList(p, r.routine, 0, UnitSystem::MNS).data(), kParListLength);
-    EXPECT_DOUBLE_EQ(si.parameters.elastic.kNPerMm, p.elastic.kNPerMm * 1000.0);
-    EXPECT_DOUBLE_EQ(si.parameters.elastic.c2NPerMm3, p.elastic.c2NPerMm3 * 1e9);
-    EXPECT_DOUBLE_EQ(si.parameters.friction.x2Mm, p.friction.x2Mm / 1000.0);
+    // the par-list's own numbers are m-N-s: N/m, N/m^3, m
+    const ModelParameters& siValues = si.modelUnits.values;
+    EXPECT_DOUBLE_EQ(siValues.elastic.kNPerMm, p.elastic.kNPerMm * 1000.0);
+    EXPECT_DOUBLE_EQ(siValues.elastic.c2NPerMm3, p.elastic.c2NPerMm3 * 1e9);
+    EXPECT_DOUBLE_EQ(siValues.friction.x2Mm, p.friction.x2Mm / 1000.0);
     // same physics in SI: K* at 15 Hz, 0.5 mm = 5e-4 m
-    const auto kmm = Model(mm.parameters).equivalentStiffnessNPerMm(hzToRadPerS(15.0), 0.5);
-    const auto ksi = Model(si.parameters).equivalentStiffnessNPerMm(hzToRadPerS(15.0), 5e-4);
+    const auto kmm = Model(mmValues).equivalentStiffnessNPerMm(hzToRadPerS(15.0), 0.5);
+    const auto ksi = Model(siValues).equivalentStiffnessNPerMm(hzToRadPerS(15.0), 5e-4);
     EXPECT_NEAR(std::abs(ksi) / 1000.0, std::abs(kmm), 1e-9 * std::abs(kmm));
+    // back in design units, the m-N-s par-list gives what was exported
+    const ModelParameters back = designUnitParameters(si);
+    EXPECT_DOUBLE_EQ(back.elastic.kNPerMm, p.elastic.kNPerMm);
+    EXPECT_DOUBLE_EQ(back.elastic.c1NPerMm3, p.elastic.c1NPerMm3);
+    EXPECT_DOUBLE_EQ(back.elastic.x2Mm, p.elastic.x2Mm);
+    EXPECT_DOUBLE_EQ(back.friction.x2Mm, p.friction.x2Mm);
+    EXPECT_DOUBLE_EQ(back.viscousLaw.bNsAlphaPerMm, p.viscousLaw.bNsAlphaPerMm);
+    ASSERT_EQ(back.viscous.branches.size(), p.viscous.branches.size());
+    for (std::size_t i = 0; i < p.viscous.branches.size(); ++i)
+        EXPECT_NEAR(back.viscous.branches[i].kNPerMm, p.viscous.branches[i].kNPerMm,
+                    1e-9 * p.viscous.branches[i].kNPerMm);
+}
+
+// A rotational direction: the par-list is in rad and N*mm (mm-N-s) or N*m (m-N-s), the
+// design in deg and N*mm.
+TEST(AdamsField, RotationalParListIsInRadiansAndConvertsBackToDegrees) {
+    const DirectionDesign r = defaultDesign().directions.at("x");
+    const ModelParameters p = calibrate(r).parameters;
+    const double degPerRad = 180.0 / 3.141592653589793;
+    for (UnitSystem u : {UnitSystem::MmNS, UnitSystem::MNS}) {
+        const double torque = u == UnitSystem::MNS ? 1e-3 : 1.0;  // N*mm -> model torque
+        const ParList rx = decodeParList(encodeParList(p, r.routine, 3, u).data(), kParListLength);
+        EXPECT_EQ(rx.direction, 3);
+        EXPECT_NEAR(rx.modelUnits.values.elastic.kNPerMm, p.elastic.kNPerMm * degPerRad * torque,
+                    1e-12 * p.elastic.kNPerMm * degPerRad * torque);
+        EXPECT_NEAR(rx.modelUnits.values.elastic.x2Mm, p.elastic.x2Mm / degPerRad,
+                    1e-12 * p.elastic.x2Mm);
+        const ModelParameters back = designUnitParameters(rx);
+        EXPECT_DOUBLE_EQ(back.elastic.kNPerMm, p.elastic.kNPerMm);
+        EXPECT_DOUBLE_EQ(back.friction.ffmaxN, p.friction.ffmaxN);
+        EXPECT_DOUBLE_EQ(back.friction.x2Mm, p.friction.x2Mm);
+    }
 }
 
 TEST(AdamsField, ExportRefusesADesignWithErrors) {

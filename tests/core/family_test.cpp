@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "bushing/core/adams.hpp"
-#include "bushing/core/fiesub_instance.hpp"
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
 #include "bushing/core/validity.hpp"
+#include "field_instance.hpp"
 #include "test_support.hpp"
 
 using namespace bushing::core;
+using bushing::adams::FieldInstance;
 using bushing::core::test::relNear;
 
 namespace {

@@ -211,7 +211,8 @@ TEST(Deviation, ModelAgainstItsOwnSteadyLoopsIsNearZero) {
         EXPECT_LT(std::abs(r.lossDifferenceDeg), 0.005) << r.test;
         EXPECT_LT(std::abs(r.energyDeviationPct), 0.05) << r.test;
         EXPECT_LT(r.rmsForceErrorPct, 0.05) << r.test;
-        EXPECT_NEAR(r.modelSecant, r.measuredSecant, 1e-3 * r.measuredSecant) << r.test;
+        EXPECT_NEAR(r.modelSecantNPerMm, r.measuredSecantNPerMm, 1e-3 * r.measuredSecantNPerMm)
+            << r.test;
     }
     EXPECT_EQ(t.byAmplitude.size(), 3u);
     EXPECT_EQ(t.byAmplitude[0].count, 2);

@@ -23,6 +23,7 @@ if(BUSHING_FUZZ)
   # The code under test is the core: coverage-instrument it and put it under the
   # sanitizers. Its consumers link the sanitizer runtimes through the interface.
   target_compile_options(bushing_core PRIVATE -fsanitize=fuzzer-no-link ${_sanitizers})
+  target_compile_options(bushing_field PRIVATE -fsanitize=fuzzer-no-link ${_sanitizers})
   # Comparison tracing guides the fuzzer through the readers; in the dense linear algebra
   # of the viscous realisation (run for every accepted par-list) it only costs: without
   # this, fuzz_parlist ran three times slower.
@@ -37,7 +38,7 @@ if(BUSHING_FUZZ)
   add_custom_target(fuzz)
   foreach(t IN LISTS BUSHING_FUZZ_TARGETS)
     add_executable(fuzz_${t} fuzz_${t}.cpp fuzz_support.hpp)
-    target_link_libraries(fuzz_${t} PRIVATE bushing_core bushing_warnings)
+    target_link_libraries(fuzz_${t} PRIVATE bushing_core bushing_field bushing_warnings)
     target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer ${_sanitizers})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer ${_sanitizers})
     add_dependencies(fuzz fuzz_${t})
@@ -45,7 +46,7 @@ if(BUSHING_FUZZ)
 else()
   foreach(t IN LISTS BUSHING_FUZZ_TARGETS)
     add_executable(fuzz_${t}_replay fuzz_${t}.cpp replay_main.cpp fuzz_support.hpp)
-    target_link_libraries(fuzz_${t}_replay PRIVATE bushing_core bushing_warnings)
+    target_link_libraries(fuzz_${t}_replay PRIVATE bushing_core bushing_field bushing_warnings)
     add_test(NAME fuzz_replay.${t} COMMAND fuzz_${t}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
     set_tests_properties(fuzz_replay.${t} PROPERTIES LABELS "hardening;fuzz-replay" TIMEOUT 300)
   endforeach()

@@ -19,10 +19,11 @@
 
 #include "bushing/core/adams.hpp"
 #include "bushing/core/design.hpp"
-#include "bushing/core/fiesub_instance.hpp"
+#include "field_instance.hpp"
 #include "fuzz_support.hpp"
 
 using namespace bushing::core;
+using bushing::adams::FieldInstance;
 using bushing::fuzz::violated;
 
 namespace {
@@ -128,7 +129,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const InputError&) {
         return 0;
     }
-    const ModelParameters& p = field->parameters();
+    const ModelParameters& p = field->modelUnitParameters();
     const int direction = field->direction();
     if (direction < 0 || direction > 5) violated("fuzz_parlist", "direction out of range");
     for (double v : {p.elastic.kNPerMm, p.elastic.x1Mm, p.elastic.x2Mm, p.elastic.c1NPerMm3,

@@ -2,7 +2,7 @@
 # targets (tests/fuzz, which holds the BUSHING_FUZZ option).
 
 add_executable(hardening_tests reader_regression_test.cpp input_extremes_test.cpp)
-target_link_libraries(hardening_tests PRIVATE bushing_core bushing_warnings GTest::gtest_main)
+target_link_libraries(hardening_tests PRIVATE bushing_core bushing_field bushing_warnings GTest::gtest_main)
 gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
 
 # 10^7 FIESUB calls through the dlopen'ed library (BUSHING_SOAK_CALLS overrides the count).

@@ -10,9 +10,10 @@
 #include "bushing/core/adams.hpp"
 #include "bushing/core/design.hpp"
 #include "bushing/core/elastic.hpp"
-#include "bushing/core/fiesub_instance.hpp"
+#include "field_instance.hpp"
 
 using namespace bushing::core;
+using bushing::adams::FieldInstance;
 
 namespace {
 
@@ -56,12 +57,12 @@ TEST(ParListRegression, ZeroViscousLawGivesNoBranchesAndFiniteForces) {
     std::vector<double> par = defaultParList();
     par[14] = 0.0;
     const ParList p = decodeParList(par.data(), static_cast<int>(par.size()));
-    EXPECT_TRUE(p.parameters.viscous.branches.empty());
-    EXPECT_EQ(p.parameters.viscous.cvNsPerMm, 0.0);
+    EXPECT_TRUE(p.modelUnits.values.viscous.branches.empty());
+    EXPECT_EQ(p.modelUnits.values.viscous.cvNsPerMm, 0.0);
     FieldInstance f(par.data(), static_cast<int>(par.size()));
     // without a viscous part the force on a virgin monotonic path is elastic + friction
     const double force = forceAfterSteps(f, {0.0, 0.1, 0.2, 0.3});  // virgin at x = 0
-    const ModelParameters& m = p.parameters;
+    const ModelParameters& m = p.modelUnits.values;  // mm-N-s list: the design's units
     const double expected =
         ElasticCurve(m.elastic).forceN(0.3) + bergForceN(m.friction, 0.0, 0.0, 0.3);
     EXPECT_NEAR(force, expected, 1e-9 * std::abs(expected));

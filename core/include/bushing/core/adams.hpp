@@ -16,8 +16,6 @@ namespace bushing::core {
 enum class UnitSystem { MmNS = 1, MNS = 2 };
 std::optional<UnitSystem> unitSystemFromName(const std::string& s);  // "mm-N-s", "m-N-s"
 std::string unitSystemName(UnitSystem u);
-// Length of one model unit in mm (1 or 1000).
-double lengthUnitInMm(UnitSystem u);
 
 // ---- par-list layout, version 1 (documented in the README) ----
 //  1 layout version (1)       2 model code (1 = rubber)     3 routine code (1 exact,
@@ -39,21 +37,35 @@ inline constexpr int kParListLengthLinear = 7;
 inline constexpr int kParListLengthHydro = 9;
 inline constexpr int kMaxUserConstants = 30;
 
+// Model parameters in a par-list's own unit system (ParList::units, the direction): length
+// L = mm or m for x, y, z and rad for rx, ry, rz; force N, torque N*mm or N*m; time s. The
+// fields keep ModelParameters' names (...Mm, ...NPerMm), which here stand for L and N/L (or
+// the torque unit): a type of its own so that these numbers are never taken for the design's
+// mm-N-s parameters. The solver library runs its Model on `values` as they are (the model
+// is unit-covariant); converting them to mm and back would change its forces in the last bit.
+struct ModelUnitParameters {
+    ModelParameters values;
+};
+
 struct ParList {
     BushingType type = BushingType::Rubber;
-    ModelParameters parameters;  // in the unit system below
     Routine routine = Routine::Exact;
     int direction = 0;  // 0..5 (x..rz)
     UnitSystem units = UnitSystem::MmNS;
+    ModelUnitParameters modelUnits;  // the constants as the par-list holds them, realised
 };
 
-// Converts mm-N-s model parameters into `units` and lays them out.
-std::vector<double> encodeParList(const ModelParameters& mmParameters, Routine routine,
+// Converts design-unit model parameters (mm or deg, N or N*mm: calibrate()'s result) into
+// `units` and lays them out.
+std::vector<double> encodeParList(const ModelParameters& designParameters, Routine routine,
                                   int direction, UnitSystem units,
                                   BushingType type = BushingType::Rubber);
 // Reads a par-list; InputError (key "USER(n)") for a wrong length, version, code or a
-// value out of range. Realises the viscous network.
+// value out of range. Realises the viscous network (in the par-list's units).
 ParList decodeParList(const double* par, int npar);
+// A decoded par-list's parameters in the design's units (mm or deg, N or N*mm): what
+// encodeParList was given, to the rounding of the two conversions.
+ModelParameters designUnitParameters(const ParList& p);
 
 // ---- FIELD statements (.adm fragment) ----
 struct FieldExportOptions {

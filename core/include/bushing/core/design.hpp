@@ -14,7 +14,7 @@
 
 #include "bushing/core/calibration.hpp"
 #include "bushing/core/errors.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/measured_columns.hpp"
 
 namespace bushing::core {
 

@@ -9,27 +9,9 @@
 #include "bushing/core/calibration.hpp"
 #include "bushing/core/errors.hpp"
 #include "bushing/core/harmonic.hpp"
+#include "bushing/core/measured_columns.hpp"
 
 namespace bushing::core {
-
-// Explicit column names (header text without unit); empty = find by alias.
-struct ColumnMapping {
-    std::string time, displacement, force;                   // loops
-    std::string frequency, amplitude, stiffness, lossAngle;  // tables
-    std::string test;                                        // tells tests apart in one file
-};
-
-// Units to read a column in instead of its header's (a rig that writes force in kN
-// without saying so); empty = the header's unit, or the core unit when it names none.
-// Same spellings as in headers: "ms", "m", "kN", "kN/mm", "rad", ...
-struct ColumnUnits {
-    std::string time, displacement, force;
-    std::string frequency, amplitude, stiffness, lossAngle;
-    bool empty() const {
-        return time.empty() && displacement.empty() && force.empty() && frequency.empty() &&
-               amplitude.empty() && stiffness.empty() && lossAngle.empty();
-    }
-};
 
 struct ImportOptions {
     ColumnMapping mapping;
@@ -40,9 +22,9 @@ struct ImportOptions {
 // What the importer found in the header (for the preview).
 struct DetectedColumn {
     std::string header;  // as in the file
-    std::string role;    // "time", "displacement", ..., or "" if unused
-    std::string
-        unit;  // as read from the header ("kN", "m", ...) or the override; "" (default unit)
+    std::string role;    // columnRoleKey of the column's role, or "" if unused
+    // as read from the header ("kN", "m", ...) or the override; "" (default unit)
+    std::string unit;
     double scale = 1.0;  // multiplier to the core unit (N, mm, s, Hz, N/mm, deg)
 };
 
@@ -130,16 +112,18 @@ CsvPreview previewMeasured(const std::string& text, std::size_t maxRows = 20);
 void analyseMeasuredLoop(MeasuredLoop& loop, const std::string& sourceName);
 
 // ---- deviation table ----
+// One test, measured and modelled. Units are the direction's: for rx, ry, rz read mm as
+// deg and N as N*mm.
 struct DeviationRow {
     std::string test;
     bool timeSeries = true;  // false for table points
     LoopShape shape = LoopShape::Sine;
     double amplitudeMm = 0.0, frequencyHz = 0.0;
-    double measuredKDyn = 0.0, modelKDyn = 0.0, kDynDeviationPct = 0.0;
+    double measuredKDynNPerMm = 0.0, modelKDynNPerMm = 0.0, kDynDeviationPct = 0.0;  // |K*|
     double measuredLossDeg = 0.0, modelLossDeg = 0.0, lossDifferenceDeg = 0.0;
     double measuredEnergyNmm = 0.0, modelEnergyNmm = 0.0, energyDeviationPct = 0.0;  // loops only
-    double rmsForceErrorPct = 0.0;                   // loops only, % of peak force
-    double measuredSecant = 0.0, modelSecant = 0.0;  // loops only
+    double rmsForceErrorPct = 0.0;                               // loops only, % of peak force
+    double measuredSecantNPerMm = 0.0, modelSecantNPerMm = 0.0;  // loops only
 };
 
 struct AmplitudeAverage {

@@ -1,5 +1,6 @@
 #pragma once
-// One FIELD's state as the Adams FIESUB library keeps it (Qt-free, solver-independent).
+// One FIELD's state as the Adams FIESUB library keeps it (solver-independent; the library
+// and the tests that drive it without dlopen link it as bushing_field).
 //
 // State scheme. The solver calls many times per step with trial values and may step
 // back. The instance keeps the states it knows to be accepted (a ring of the last
@@ -21,7 +22,7 @@
 #include "bushing/core/adams.hpp"
 #include "bushing/core/model.hpp"
 
-namespace bushing::core {
+namespace bushing::adams {
 
 class FieldInstance {
   public:
@@ -38,15 +39,18 @@ class FieldInstance {
                   double* field, double* dfddis, double* dfdvel);
 
     int direction() const { return direction_; }
-    const ModelParameters& parameters() const { return model_.parameters(); }
+    // The model the instance runs, in the par-list's unit system (see
+    // core::ModelUnitParameters): the solver's displacements go in as they are.
+    const core::ModelParameters& modelUnitParameters() const { return model_.parameters(); }
 
   private:
-    explicit FieldInstance(ParList decoded);  // the par-list is decoded (and realised) once
+    // the par-list is decoded (and realised) once
+    explicit FieldInstance(core::ParList decoded);
 
     struct State {
         double timeS = 0.0;
         double x = 0.0;
-        BergState friction;
+        core::BergState friction;
         double extra[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  // see ModelState::extra
         std::array<double, kMaxBranches> branch{};
     };
@@ -54,7 +58,7 @@ class FieldInstance {
     const double* decaysFor(double h);
     void copyState(State& dst, const State& src) const;  // copies the used branches only
 
-    Model model_;
+    core::Model model_;
     int direction_;
     int branches_;
     bool initialised_ = false;
@@ -66,7 +70,7 @@ class FieldInstance {
     bool hasPending_ = false;
     double cachedH_ = -1.0;
     std::array<double, kMaxBranches> cachedDecays_{};
-    HydroStep cachedHydro_{};
+    core::HydroStep cachedHydro_{};
 };
 
-}  // namespace bushing::core
+}  // namespace bushing::adams

@@ -5,8 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace bushing::core {
+namespace bushing::cli {
 
-int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `args` without the program name (argv[1..]).
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-}  // namespace bushing::core
+}  // namespace bushing::cli

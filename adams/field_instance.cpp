@@ -1,14 +1,19 @@
-#include "bushing/core/fiesub_instance.hpp"
+#include "field_instance.hpp"
 
 #include <algorithm>
 
-namespace bushing::core {
+namespace bushing::adams {
+
+using core::InputError;
 
 FieldInstance::FieldInstance(const double* par, int npar)
-    : FieldInstance(decodeParList(par, npar)) {}
+    : FieldInstance(core::decodeParList(par, npar)) {}
 
-FieldInstance::FieldInstance(ParList decoded)
-    : model_(std::move(decoded.parameters)),
+// The model runs on the par-list's numbers as they are (the model is unit-covariant):
+// converting them to mm-N-s and the solver's displacements with them would change the
+// library's forces in the last bit.
+FieldInstance::FieldInstance(core::ParList decoded)
+    : model_(std::move(decoded.modelUnits.values)),
       direction_(decoded.direction),
       branches_(static_cast<int>(model_.branchCount())) {
     if (model_.branchCount() > static_cast<std::size_t>(kMaxBranches))
@@ -95,4 +100,4 @@ void FieldInstance::evaluate(double t, const double* disp, const double* velo, b
     }
 }
 
-}  // namespace bushing::core
+}  // namespace bushing::adams

@@ -1,5 +1,6 @@
 #pragma once
-// Non-negative least squares, Lawson & Hanson (1974) active-set algorithm:
+// Non-negative least squares (internal to the core: viscous.cpp realises the Maxwell
+// network with it), Lawson & Hanson (1974) active-set algorithm:
 //   minimise ||A w - y||_2 subject to w >= 0.
 #include <Eigen/Dense>
 

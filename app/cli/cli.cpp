@@ -1,4 +1,4 @@
-#include "bushing/core/cli.hpp"
+#include "cli.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -20,7 +20,9 @@
 #include "bushing/core/units.hpp"
 #include "bushing/core/validity.hpp"
 
-namespace bushing::core {
+namespace bushing::cli {
+
+using namespace bushing::core;
 
 namespace {
 
@@ -455,8 +457,8 @@ ojson deviationJson(const DeviationTable& t) {
                                                          : "triangle"},
                    {"amplitude", r.amplitudeMm},
                    {"frequency_hz", r.frequencyHz},
-                   {"k_dyn_measured", r.measuredKDyn},
-                   {"k_dyn_model", r.modelKDyn},
+                   {"k_dyn_measured", r.measuredKDynNPerMm},
+                   {"k_dyn_model", r.modelKDynNPerMm},
                    {"k_dyn_deviation_pct", r.kDynDeviationPct},
                    {"loss_angle_measured_deg", r.measuredLossDeg},
                    {"loss_angle_model_deg", r.modelLossDeg},
@@ -466,8 +468,8 @@ ojson deviationJson(const DeviationTable& t) {
             j["energy_model"] = r.modelEnergyNmm;
             j["energy_deviation_pct"] = r.energyDeviationPct;
             j["rms_force_error_pct_of_peak"] = r.rmsForceErrorPct;
-            j["secant_stiffness_measured"] = r.measuredSecant;
-            j["secant_stiffness_model"] = r.modelSecant;
+            j["secant_stiffness_measured"] = r.measuredSecantNPerMm;
+            j["secant_stiffness_model"] = r.modelSecantNPerMm;
         }
         rows.push_back(j);
     }
@@ -758,7 +760,7 @@ int cmdSynthesize(const Args& a, std::ostream& out) {
 
 }  // namespace
 
-int runCli(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
     try {
         if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
             (argv.empty() ? err : out) << kUsage;
@@ -820,4 +822,4 @@ int runCli(const std::vector<std::string>& argv, std::ostream& out, std::ostream
     }
 }
 
-}  // namespace bushing::core
+}  // namespace bushing::cli
