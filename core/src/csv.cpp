@@ -16,45 +16,21 @@ std::string formatNumber(double v) {
     return std::string(buf, r.ptr);
 }
 
-namespace {
-
-using detail::lower;
-using detail::trim;
-const auto split = detail::splitCells;
-
-}  // namespace
-
-DisplacementHistory parseDisplacementCsv(const std::string& textIn, const std::string& src) {
-    std::string text = textIn;
-    if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+DisplacementHistory parseDisplacementCsv(const std::string& text, const std::string& src) {
     if (text.find('\0') != std::string::npos)
         throw InputError(src, 0, 0, "", "binary content: not a CSV file");
     DisplacementHistory h;
-    int lineNo = 0;
-    std::size_t pos = 0;
     int timeCol = -1, dispCol = -1;
     std::size_t ncols = 0;
     char delim = ',';
     bool header = false;
-    while (pos <= text.size()) {
-        std::size_t nl = text.find('\n', pos);
-        if (nl == std::string::npos) nl = text.size();
-        std::string line = text.substr(pos, nl - pos);
-        pos = nl + 1;
-        ++lineNo;
-        const std::string t = trim(line);
-        if (t.empty() || t[0] == '#') {
-            if (nl >= text.size()) break;
-            continue;
-        }
+    detail::forEachCsvLine(text, [&](int lineNo, std::string_view line) {
         if (!header) {
-            delim = t.find(';') != std::string::npos    ? ';'
-                    : t.find('\t') != std::string::npos ? '\t'
-                                                        : ',';
-            const auto cols = split(t, delim);
+            delim = detail::detectDelimiter(line);
+            const auto cols = detail::splitCells(std::string(line), delim);
             ncols = cols.size();
             for (std::size_t i = 0; i < cols.size(); ++i) {
-                const std::string c = lower(cols[i]);
+                const std::string c = detail::lower(cols[i]);
                 if (c == "time_s" || c == "time" || c == "t") timeCol = static_cast<int>(i);
                 if (c == "displacement" || c == "displacement_mm" || c == "disp" || c == "x")
                     dispCol = static_cast<int>(i);
@@ -67,37 +43,37 @@ DisplacementHistory parseDisplacementCsv(const std::string& textIn, const std::s
                     src, lineNo, 0, "displacement",
                     "header has no displacement column (expected 'displacement' in mm)");
             header = true;
-        } else {
-            const auto cells = split(t, delim);
-            if (cells.size() != ncols)
-                throw InputError(src, lineNo, 0, "",
-                                 "ragged row: " + std::to_string(cells.size()) +
-                                     " cells, the header has " + std::to_string(ncols));
-            double vals[2];
-            const int cols[2] = {timeCol, dispCol};
-            for (int k = 0; k < 2; ++k) {
-                const std::string& cell = cells[static_cast<std::size_t>(cols[k])];
-                const char* b = cell.data();
-                const char* e = b + cell.size();
-                double v = 0.0;
-                auto r = std::from_chars(b, e, v);
-                if (cell.empty() || r.ec != std::errc() || r.ptr != e)
-                    throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement",
-                                     "not a number: '" + cell + "'");
-                if (!std::isfinite(v))
-                    throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement",
-                                     "NaN or infinite value");
-                vals[k] = v;
-            }
-            if (!h.timeS.empty() && !(vals[0] > h.timeS.back()))
-                throw InputError(src, lineNo, timeCol + 1, "time_s",
-                                 "time does not increase (" + formatNumber(vals[0]) + " after " +
-                                     formatNumber(h.timeS.back()) + ")");
-            h.timeS.push_back(vals[0]);
-            h.displacementMm.push_back(vals[1]);
+            return true;
         }
-        if (nl >= text.size()) break;
-    }
+        const auto cells = detail::splitCells(std::string(line), delim);
+        if (cells.size() != ncols)
+            throw InputError(src, lineNo, 0, "",
+                             "ragged row: " + std::to_string(cells.size()) +
+                                 " cells, the header has " + std::to_string(ncols));
+        double vals[2];
+        const int cols[2] = {timeCol, dispCol};
+        for (int k = 0; k < 2; ++k) {
+            const std::string& cell = cells[static_cast<std::size_t>(cols[k])];
+            const char* b = cell.data();
+            const char* e = b + cell.size();
+            double v = 0.0;
+            auto r = std::from_chars(b, e, v);
+            if (cell.empty() || r.ec != std::errc() || r.ptr != e)
+                throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement",
+                                 "not a number: '" + cell + "'");
+            if (!std::isfinite(v))
+                throw InputError(src, lineNo, cols[k] + 1, k == 0 ? "time_s" : "displacement",
+                                 "NaN or infinite value");
+            vals[k] = v;
+        }
+        if (!h.timeS.empty() && !(vals[0] > h.timeS.back()))
+            throw InputError(src, lineNo, timeCol + 1, "time_s",
+                             "time does not increase (" + formatNumber(vals[0]) + " after " +
+                                 formatNumber(h.timeS.back()) + ")");
+        h.timeS.push_back(vals[0]);
+        h.displacementMm.push_back(vals[1]);
+        return true;
+    });
     if (!header)
         throw InputError(src, 0, 0, "",
                          "empty file: expected a header 'time_s,displacement' and rows");

@@ -19,7 +19,102 @@ namespace {
 
 using detail::lower;
 using detail::trim;
-const auto split = detail::splitCells;
+using detail::trimView;
+
+// What a column measures: it decides the units the column may be written in.
+enum class Quantity { Time, Length, Force, Frequency, Stiffness, Angle, Text };
+
+// One row per column role: its key, what it measures, and the header names (normalised:
+// lower case, '_' for blanks and dashes, unit removed) it is found by without a mapping.
+struct RoleRow {
+    ColumnRole role;
+    std::string_view key;
+    Quantity quantity;
+    std::vector<std::string_view> aliases;
+};
+
+const std::vector<RoleRow>& roleTable() {
+    static const std::vector<RoleRow> rows = {
+        {ColumnRole::Time, "time", Quantity::Time, {"time", "t", "zeit"}},
+        {ColumnRole::Displacement,
+         "displacement",
+         Quantity::Length,
+         {"displacement", "disp", "x", "deflection", "travel", "position"}},
+        {ColumnRole::Force, "force", Quantity::Force, {"force", "f", "load"}},
+        {ColumnRole::Frequency, "frequency", Quantity::Frequency, {"frequency", "freq"}},
+        {ColumnRole::Amplitude, "amplitude", Quantity::Length, {"amplitude", "amp", "x0"}},
+        {ColumnRole::Stiffness,
+         "stiffness",
+         Quantity::Stiffness,
+         {"stiffness", "k_dyn", "kdyn", "dynamic_stiffness", "k", "k*"}},
+        {ColumnRole::LossAngle,
+         "loss_angle",
+         Quantity::Angle,
+         {"loss_angle", "lossangle", "phase", "delta", "phase_angle", "loss"}},
+        {ColumnRole::Test, "test", Quantity::Text, {"test", "test_id", "id", "case", "run"}},
+    };
+    return rows;
+}
+
+const RoleRow& roleRow(ColumnRole r) {
+    return roleTable()[static_cast<std::size_t>(r)];  // rows in enum order
+}
+
+// The units a column may be written in, with the factor to the core unit. Spellings are
+// matched without case; `listed` ones are offered in the designer, the others are
+// accepted spellings of the same units.
+struct UnitRow {
+    Quantity quantity;
+    std::string_view spelling;
+    double toCoreUnit;
+    bool listed = true;
+};
+
+const std::vector<UnitRow>& unitTable() {
+    static const std::vector<UnitRow> rows = {
+        {Quantity::Time, "s", 1.0},
+        {Quantity::Time, "ms", 1e-3},
+        {Quantity::Time, "min", 60.0},
+        {Quantity::Time, "sec", 1.0, false},
+        {Quantity::Length, "mm", 1.0},
+        {Quantity::Length, "m", mToMm(1.0)},
+        {Quantity::Length, "um", 1e-3},
+        {Quantity::Length, "cm", 10.0},
+        {Quantity::Length, "in", 25.4},
+        {Quantity::Length, "\u00B5m", 1e-3, false},
+        {Quantity::Force, "N", 1.0},
+        {Quantity::Force, "kN", kNToN(1.0)},
+        {Quantity::Force, "lbf", 4.4482216152605},
+        {Quantity::Frequency, "Hz", 1.0},
+        {Quantity::Frequency, "rad/s", radPerSToHz(1.0)},
+        {Quantity::Stiffness, "N/mm", 1.0},
+        {Quantity::Stiffness, "kN/mm", kNToN(1.0)},
+        {Quantity::Stiffness, "N/m", nPerMToNPerMm(1.0)},
+        {Quantity::Stiffness, "kN/m", 1.0, false},
+        {Quantity::Angle, "deg", 1.0},
+        {Quantity::Angle, "rad", radToDeg(1.0)},
+        {Quantity::Angle, "\u00B0", 1.0, false},
+        {Quantity::Angle, "degree", 1.0, false},
+        {Quantity::Angle, "degrees", 1.0, false},
+    };
+    return rows;
+}
+
+// Scale of a unit to the core unit of a role; NaN if unknown. Blanks are ignored, '_'
+// reads as '/' and "per" between two units as '/' ("kn_per_mm" = "kN/mm").
+double unitScale(ColumnRole role, const std::string& unitIn) {
+    const Quantity q = roleRow(role).quantity;
+    std::string u = lower(unitIn);
+    u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
+    if (u.empty() || q == Quantity::Text) return 1.0;
+    if (u == "_per_mm") u = "n/mm";
+    std::replace(u.begin(), u.end(), '_', '/');
+    for (auto at = u.find("/per/"); at != std::string::npos; at = u.find("/per/"))
+        u.replace(at, 5, "/");
+    for (const UnitRow& row : unitTable())
+        if (row.quantity == q && lower(std::string(row.spelling)) == u) return row.toCoreUnit;
+    return std::nan("");
+}
 
 // Header cell -> (normalised name, unit text).
 std::pair<std::string, std::string> nameAndUnit(const std::string& cell) {
@@ -53,58 +148,6 @@ std::pair<std::string, std::string> nameAndUnit(const std::string& cell) {
     return {n, unit};
 }
 
-const std::map<std::string, std::vector<std::string>>& aliases() {
-    static const std::map<std::string, std::vector<std::string>> a = {
-        {"time", {"time", "t", "zeit"}},
-        {"displacement", {"displacement", "disp", "x", "deflection", "travel", "position"}},
-        {"force", {"force", "f", "load"}},
-        {"frequency", {"frequency", "freq"}},
-        {"amplitude", {"amplitude", "amp", "x0"}},
-        {"stiffness", {"stiffness", "k_dyn", "kdyn", "dynamic_stiffness", "k", "k*"}},
-        {"loss_angle", {"loss_angle", "lossangle", "phase", "delta", "phase_angle", "loss"}},
-        {"test", {"test", "test_id", "id", "case", "run"}},
-    };
-    return a;
-}
-
-// Scale of a unit to the core unit of a role; NaN if unknown.
-double unitScale(const std::string& role, const std::string& unitIn) {
-    std::string u = lower(unitIn);
-    u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
-    if (u.empty()) return 1.0;
-    if (u == "_per_mm") u = "n/mm";
-    std::replace(u.begin(), u.end(), '_', '/');
-    if (role == "time") {
-        if (u == "s" || u == "sec") return 1.0;
-        if (u == "ms") return 1e-3;
-        if (u == "min") return 60.0;
-    } else if (role == "displacement" || role == "amplitude") {
-        if (u == "mm") return 1.0;
-        if (u == "m") return 1000.0;
-        if (u == "um" || u == "µm") return 1e-3;
-        if (u == "cm") return 10.0;
-        if (u == "in") return 25.4;
-    } else if (role == "force") {
-        if (u == "n") return 1.0;
-        if (u == "kn") return 1000.0;
-        if (u == "lbf") return 4.4482216152605;
-    } else if (role == "frequency") {
-        if (u == "hz") return 1.0;
-        if (u == "rad/s") return 1.0 / (2.0 * kPi);
-    } else if (role == "stiffness") {
-        if (u == "n/mm" || u == "n/per/mm") return 1.0;
-        if (u == "kn/mm" || u == "kn/per/mm") return 1000.0;
-        if (u == "n/m" || u == "n/per/m") return 1e-3;
-        if (u == "kn/m") return 1.0;
-    } else if (role == "loss_angle") {
-        if (u == "deg" || u == "°" || u == "degree" || u == "degrees") return 1.0;
-        if (u == "rad") return 180.0 / kPi;
-    } else if (role == "test") {
-        return 1.0;
-    }
-    return std::nan("");
-}
-
 bool parseCell(std::string_view cell, bool decimalComma, double& v) {
     char buf[64];
     if (decimalComma && cell.find(',') != std::string_view::npos) {
@@ -121,15 +164,73 @@ bool parseCell(std::string_view cell, bool decimalComma, double& v) {
     return r.ec == std::errc() && r.ptr == e;
 }
 
-std::string_view trimView(std::string_view s) {
-    while (!s.empty() &&
-           (s.front() == ' ' || s.front() == '\t' || s.front() == '"' || s.front() == '\r'))
-        s.remove_prefix(1);
-    while (!s.empty() &&
-           (s.back() == ' ' || s.back() == '\t' || s.back() == '"' || s.back() == '\r'))
-        s.remove_suffix(1);
-    return s;
+}  // namespace
+
+std::string_view columnRoleKey(ColumnRole r) {
+    return roleRow(r).key;
 }
+
+std::vector<std::string_view> columnRoleUnits(ColumnRole r) {
+    std::vector<std::string_view> out;
+    const Quantity q = roleRow(r).quantity;
+    for (const UnitRow& u : unitTable())
+        if (u.quantity == q && u.listed) out.push_back(u.spelling);
+    return out;
+}
+
+std::string& ColumnMapping::operator[](ColumnRole r) {
+    switch (r) {
+        case ColumnRole::Time:
+            return time;
+        case ColumnRole::Displacement:
+            return displacement;
+        case ColumnRole::Force:
+            return force;
+        case ColumnRole::Frequency:
+            return frequency;
+        case ColumnRole::Amplitude:
+            return amplitude;
+        case ColumnRole::Stiffness:
+            return stiffness;
+        case ColumnRole::LossAngle:
+            return lossAngle;
+        case ColumnRole::Test:
+            break;
+    }
+    return test;
+}
+
+const std::string& ColumnMapping::operator[](ColumnRole r) const {
+    return const_cast<ColumnMapping&>(*this)[r];
+}
+
+std::string* ColumnUnits::operator[](ColumnRole r) {
+    switch (r) {
+        case ColumnRole::Time:
+            return &time;
+        case ColumnRole::Displacement:
+            return &displacement;
+        case ColumnRole::Force:
+            return &force;
+        case ColumnRole::Frequency:
+            return &frequency;
+        case ColumnRole::Amplitude:
+            return &amplitude;
+        case ColumnRole::Stiffness:
+            return &stiffness;
+        case ColumnRole::LossAngle:
+            return &lossAngle;
+        case ColumnRole::Test:
+            break;
+    }
+    return nullptr;
+}
+
+const std::string* ColumnUnits::operator[](ColumnRole r) const {
+    return const_cast<ColumnUnits&>(*this)[r];
+}
+
+namespace {
 
 // Splits a data row into reusable views (quotes are not special in data rows).
 void splitView(std::string_view line, char delim, std::vector<std::string_view>& out) {
@@ -212,29 +313,66 @@ HarmonicResult analyseWindow(const Window& w, double frequencyHz, int cycles) {
     return h;
 }
 
-}  // namespace
+// ---- the steps of analyseMeasuredLoop and their thresholds ----
 
-void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
-    const auto& t = m.timeS;
+// Fewer samples cannot hold a cycle the analysis resolves.
+constexpr std::size_t kMinLoopSamples = 8;
+// An upward crossing of the centre counts only after the displacement was this fraction of
+// the amplitude below the centre: sensor noise on a slow crossing then gives one crossing.
+constexpr double kCrossingHysteresisFraction = 0.25;
+// A record starting this close to the centre (fraction of the amplitude), rising, starts on
+// an upward crossing: its first cycle is complete.
+constexpr double kStartOnCrossingFraction = 0.05;
+// Steady cycles: the trailing run of cycles whose amplitude and |K*| lie within 3 % of the
+// last cycle's and whose loss angle within 1 deg; a run-in (the rubber softening, the rig
+// settling) differs by more, rig noise of a few percent spread by less.
+constexpr double kSteadyRelativeTolerance = 0.03;
+constexpr double kSteadyLossAngleToleranceDeg = 1.0;
+// First harmonic over half the peak-to-peak displacement: 1 for a sine, 8/pi^2 = 0.81 for
+// a triangle; below this the test is taken as a triangle.
+constexpr double kTriangleHarmonicRatio = 0.9;
+// The reconstructed period: up to 25 harmonics of the fundamental, at least 4 samples of
+// the record per period of the highest (coarser sampling would alias noise into it), on
+// a grid of 1024 points.
+constexpr int kMaxPeriodHarmonics = 25;
+constexpr double kSamplesPerHarmonicPeriod = 4.0;
+constexpr int kPeriodPoints = 1024;
+
+// Centre and amplitude [mm] of the excitation, from the second half of the record (after
+// any run-in).
+struct ExcitationLevel {
+    double centreMm = 0.0, amplitudeMm = 0.0;
+};
+ExcitationLevel excitationLevel(const MeasuredLoop& m, const std::string& src) {
     const auto& x = m.displacementMm;
-    const std::size_t n = t.size();
-    if (n < 8)
+    const std::size_t n = x.size();
+    if (n < kMinLoopSamples)
         throw InputError(src, 0, 0, m.name,
                          "too few samples for a cycle (" + std::to_string(n) + ")");
-    // level and amplitude from the second half (after any run-in)
     const auto [mn, mx] = std::minmax_element(x.begin() + static_cast<long>(n / 2), x.end());
-    const double centre = 0.5 * (*mn + *mx), a0 = 0.5 * (*mx - *mn);
-    if (!(a0 > 0.0))
+    const ExcitationLevel level{0.5 * (*mn + *mx), 0.5 * (*mx - *mn)};
+    if (!(level.amplitudeMm > 0.0))
         throw InputError(src, 0, 0, m.name, "displacement does not move: no cycle to analyse");
-    // upward crossings of the centre with hysteresis (robust to noise)
+    return level;
+}
+
+// Times [s] of the upward crossings of the centre (interpolated), with hysteresis; cycle
+// boundaries. Throws InputError for less than one complete cycle.
+std::vector<double> upwardCrossingsS(const MeasuredLoop& m, const ExcitationLevel& level,
+                                     const std::string& src) {
+    const auto& t = m.timeS;
+    const auto& x = m.displacementMm;
+    const double centre = level.centreMm;
+    const double armBelow = centre - kCrossingHysteresisFraction * level.amplitudeMm;
     std::vector<double> up;
-    bool armed = x[0] < centre - 0.25 * a0;
-    if (!armed && std::abs(x[0] - centre) < 0.05 * a0 && x[1] > x[0]) {
+    bool armed = x[0] < armBelow;
+    if (!armed && std::abs(x[0] - centre) < kStartOnCrossingFraction * level.amplitudeMm &&
+        x[1] > x[0]) {
         // the record starts on an upward crossing
         up.push_back(std::max(t[0], t[0] + (centre - x[0]) / (x[1] - x[0]) * (t[1] - t[0])));
     }
-    for (std::size_t k = 1; k < n; ++k) {
-        if (x[k] < centre - 0.25 * a0) armed = true;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+        if (x[k] < armBelow) armed = true;
         if (armed && x[k - 1] < centre && x[k] >= centre) {
             up.push_back(t[k - 1] + (centre - x[k - 1]) / (x[k] - x[k - 1]) * (t[k] - t[k - 1]));
             armed = false;
@@ -244,28 +382,41 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
         throw InputError(src, 0, 0, m.name,
                          "too few samples for a cycle: the record holds less than one complete "
                          "cycle of displacement");
-    m.totalCycles = static_cast<int>(up.size()) - 1;
-    // per-cycle amplitude and stiffness; the steady part is the trailing run within 3 %
+    return up;
+}
+
+// Index of the first steady cycle (cycle c runs from up[c] to up[c + 1]): each cycle is
+// analysed on its own, and the run of cycles like the last one is steady.
+std::size_t firstSteadyCycle(const MeasuredLoop& m, const std::vector<double>& up) {
     std::vector<double> amp, kmag, kph;
     for (std::size_t c = 0; c + 1 < up.size(); ++c) {
-        const Window w = window(t, x, m.forceN, up[c], up[c + 1]);
+        const Window w = window(m.timeS, m.displacementMm, m.forceN, up[c], up[c + 1]);
         const HarmonicResult h = analyseCycle(w.t, w.x, w.f, 1.0 / (up[c + 1] - up[c]));
         amp.push_back(h.amplitudeMm);
         kmag.push_back(h.kDynNPerMm);
         kph.push_back(h.lossAngleDeg);
     }
-    const std::size_t nc = amp.size();
-    std::size_t s = nc - 1;
-    const double aRef = amp[nc - 1], kRef = kmag[nc - 1], pRef = kph[nc - 1];
-    while (s > 0 && std::abs(amp[s - 1] / aRef - 1.0) < 0.03 &&
-           std::abs(kmag[s - 1] / kRef - 1.0) < 0.03 && std::abs(kph[s - 1] - pRef) < 1.0)
-        --s;
-    m.skippedCycles = static_cast<int>(s);
-    const int steady = static_cast<int>(nc - s);
-    m.steadyBeginS = up[s];
-    m.steadyEndS = up[nc];
+    const std::size_t last = amp.size() - 1;
+    const auto likeLast = [&](std::size_t c) {
+        return std::abs(amp[c] / amp[last] - 1.0) < kSteadyRelativeTolerance &&
+               std::abs(kmag[c] / kmag[last] - 1.0) < kSteadyRelativeTolerance &&
+               std::abs(kph[c] - kph[last]) < kSteadyLossAngleToleranceDeg;
+    };
+    std::size_t s = last;
+    while (s > 0 && likeLast(s - 1)) --s;
+    return s;
+}
+
+// Frequency, harmonic analysis, sample range, offset, peak force, shape, amplitude and
+// secant stiffness of the steady cycles up[first] .. up.back(); returns their window.
+Window analyseSteadyCycles(MeasuredLoop& m, const std::vector<double>& up, std::size_t first) {
+    const auto& t = m.timeS;
+    const int steady = static_cast<int>(up.size() - 1 - first);
+    m.skippedCycles = static_cast<int>(first);
+    m.steadyBeginS = up[first];
+    m.steadyEndS = up.back();
     m.frequencyHz = steady / (m.steadyEndS - m.steadyBeginS);
-    const Window w = window(t, x, m.forceN, m.steadyBeginS, m.steadyEndS);
+    Window w = window(t, m.displacementMm, m.forceN, m.steadyBeginS, m.steadyEndS);
     m.harmonic = analyseWindow(w, m.frequencyHz, steady);
     m.steadyBegin =
         static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), m.steadyBeginS) - t.begin());
@@ -283,14 +434,21 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     m.offsetMm = sum / static_cast<double>(w.t.size());
     // sine: first harmonic = half peak-to-peak; triangle: 8/pi^2 of it
     const double ratio = m.harmonic.amplitudeMm / (0.5 * (xmax - xmin));
-    m.shape = ratio < 0.9 ? LoopShape::Triangle : LoopShape::Sine;
+    m.shape = ratio < kTriangleHarmonicRatio ? LoopShape::Triangle : LoopShape::Sine;
     m.amplitudeMm = m.shape == LoopShape::Sine ? m.harmonic.amplitudeMm
                                                : m.harmonic.amplitudeMm * kPi * kPi / 8.0;
-    std::vector<double> bounds(up.begin() + static_cast<long>(s), up.end());
+    const std::vector<double> bounds(up.begin() + static_cast<long>(first), up.end());
     m.secantStiffnessNPerMm = secant(w, bounds);
-    // Fourier reconstruction of one period: c_k = (1/Tw) int x e^{-i k th} dt, th = 2 pi f (t - ta)
+    return w;
+}
+
+// One period of the excitation as a Fourier series of the steady window `w` (`steady`
+// cycles): c_k = (1/Tw) int x e^{-i k th} dt, th = 2 pi f (t - steadyBeginS), by the
+// trapezoidal rule; sampled on kPeriodPoints + 1 points, the last equal to the first.
+void reconstructPeriod(MeasuredLoop& m, const Window& w, int steady) {
     const double perCycle = static_cast<double>(w.t.size()) / steady;
-    const int harmonics = std::max(1, std::min(25, static_cast<int>(perCycle / 4.0)));
+    const int harmonics = std::max(
+        1, std::min(kMaxPeriodHarmonics, static_cast<int>(perCycle / kSamplesPerHarmonicPeriod)));
     std::vector<std::complex<double>> coef(static_cast<std::size_t>(harmonics) + 1, {0.0, 0.0});
     const double omega = hzToRadPerS(m.frequencyHz);
     std::vector<std::complex<double>> prev(coef.size()), cur(coef.size());
@@ -309,7 +467,7 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
     }
     const double tw = m.steadyEndS - m.steadyBeginS;
     for (auto& c : coef) c /= tw;
-    const int np = 1024;
+    const int np = kPeriodPoints;
     m.periodTimeS.resize(np + 1);
     m.periodDisplacementMm.resize(np + 1);
     for (int k = 0; k <= np; ++k) {
@@ -321,6 +479,17 @@ void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
         m.periodDisplacementMm[static_cast<std::size_t>(k)] = v;
     }
     m.periodDisplacementMm[np] = m.periodDisplacementMm[0];
+}
+
+}  // namespace
+
+void analyseMeasuredLoop(MeasuredLoop& m, const std::string& src) {
+    const ExcitationLevel level = excitationLevel(m, src);
+    const std::vector<double> up = upwardCrossingsS(m, level, src);
+    m.totalCycles = static_cast<int>(up.size()) - 1;
+    const std::size_t first = firstSteadyCycle(m, up);
+    const Window steady = analyseSteadyCycles(m, up, first);
+    reconstructPeriod(m, steady, m.totalCycles - m.skippedCycles);
 }
 
 ModelLoopResponse modelResponse(const Model& model, const MeasuredLoop& l) {
@@ -361,199 +530,225 @@ ModelLoopResponse modelResponse(const ModelParameters& p, const MeasuredLoop& l)
     return modelResponse(Model(p), l);
 }
 
-CsvPreview previewMeasured(const std::string& textIn, std::size_t maxRows) {
+CsvPreview previewMeasured(const std::string& text, std::size_t maxRows) {
     CsvPreview p;
-    const std::string_view text(textIn);
-    std::size_t pos = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-    int lineNo = 0;
     bool haveHeader = false;
-    while (pos < text.size() && p.rows.size() < maxRows) {
-        std::size_t nl = text.find('\n', pos);
-        if (nl == std::string_view::npos) nl = text.size();
-        const std::string_view tl = trimView(text.substr(pos, nl - pos));
-        pos = nl + 1;
-        ++lineNo;
-        if (tl.empty() || tl[0] == '#') continue;
+    detail::forEachCsvLine(text, [&](int lineNo, std::string_view line) {
+        if (p.rows.size() >= maxRows) return false;
         if (!haveHeader) {
-            const auto count = [&](char c) { return std::count(tl.begin(), tl.end(), c); };
-            p.delimiter = count(';') > 0 && count(';') >= count(',') && count(';') >= count('\t')
-                              ? ';'
-                          : count('\t') > count(',') ? '\t'
-                                                     : ',';
-            p.header = split(std::string(tl), p.delimiter);
+            p.delimiter = detail::detectDelimiter(line);
+            p.header = detail::splitCells(std::string(line), p.delimiter);
             haveHeader = true;
-            continue;
+        } else {
+            p.rows.push_back(detail::splitCells(std::string(line), p.delimiter));
+            p.lines.push_back(lineNo);
         }
-        p.rows.push_back(split(std::string(tl), p.delimiter));
-        p.lines.push_back(lineNo);
-    }
+        return true;
+    });
     return p;
 }
 
-MeasuredData importMeasured(const std::string& textIn, const std::string& src,
+namespace {
+
+// The header of a measured-data file as the importer reads it.
+struct ImportHeader {
+    int line = 0;
+    std::vector<std::string> cells;
+    std::array<int, kColumnRoles.size()> columnOf;  // by role: 0-based column, -1 if none
+    std::vector<double> scales;                     // by column: factor to the core unit
+
+    int column(ColumnRole r) const { return columnOf[static_cast<std::size_t>(r)]; }
+    bool has(ColumnRole r) const { return column(r) >= 0; }
+};
+
+// Whether header cell `cell` (normalised name `name`) is the column of `role`: the
+// mapping's name when it gives one, else one of the role's aliases.
+bool namesRole(const std::string& cell, const std::string& name, ColumnRole role,
+               const ColumnMapping& mapping) {
+    const std::string& mapped = mapping[role];
+    if (!mapped.empty()) return lower(trim(mapped)) == lower(trim(cell)) || lower(mapped) == name;
+    const auto& aliases = roleRow(role).aliases;
+    return std::find(aliases.begin(), aliases.end(), name) != aliases.end();
+}
+
+// Reads the header row: each column's role (the first column naming a role takes it) and
+// unit, the file's kind, delimiter and decimal separator (into `d`).
+ImportHeader readHeader(std::string_view line, int lineNo, const std::string& src,
+                        const ImportOptions& o, MeasuredData& d) {
+    ImportHeader h;
+    h.line = lineNo;
+    h.columnOf.fill(-1);
+    d.delimiter = detail::detectDelimiter(line);
+    h.cells = detail::splitCells(std::string(line), d.delimiter);
+    h.scales.assign(h.cells.size(), 1.0);
+    for (std::size_t c = 0; c < h.cells.size(); ++c) {
+        const auto [name, unit] = nameAndUnit(h.cells[c]);
+        DetectedColumn dc{h.cells[c], "", unit, 1.0};
+        for (ColumnRole role : kColumnRoles) {
+            if (h.has(role) || !namesRole(h.cells[c], name, role, o.mapping)) continue;
+            h.columnOf[static_cast<std::size_t>(role)] = static_cast<int>(c);
+            const std::string key(columnRoleKey(role));
+            dc.role = key;
+            const std::string* unitOverride = o.units[role];
+            const bool overridden = unitOverride && !unitOverride->empty();
+            if (overridden) dc.unit = *unitOverride;
+            dc.scale = unitScale(role, dc.unit);
+            if (std::isnan(dc.scale))
+                throw InputError(src, lineNo, static_cast<int>(c) + 1, h.cells[c],
+                                 "unknown unit '" + dc.unit + "' for " + key +
+                                     (overridden ? " (unit override)" : ""));
+            h.scales[c] = dc.scale;
+            break;
+        }
+        d.columns.push_back(dc);
+    }
+    for (ColumnRole role : kColumnRoles) {
+        const std::string& mapped = o.mapping[role];
+        if (!mapped.empty() && !h.has(role))
+            throw InputError(src, lineNo, 0, mapped,
+                             "the mapping names column '" + mapped + "' for " +
+                                 std::string(columnRoleKey(role)) +
+                                 ", but the header has no such column");
+    }
+    using R = ColumnRole;
+    const bool loops = h.has(R::Time) && h.has(R::Displacement) && h.has(R::Force);
+    const bool table = h.has(R::Frequency) && h.has(R::Stiffness) && h.has(R::LossAngle);
+    if (!loops && !table)
+        throw InputError(src, lineNo, 0, "",
+                         "header names neither a time series (time, displacement, force) "
+                         "nor a stiffness table (frequency, stiffness, loss angle)");
+    d.kind = loops ? MeasuredData::Kind::Loops : MeasuredData::Kind::Table;
+    // a semicolon file may use decimal commas
+    d.decimalComma = d.delimiter == ';';
+    return h;
+}
+
+// One data row, split, with the header it is read by.
+struct ImportRow {
+    const ImportHeader& header;
+    const std::vector<std::string_view>& cells;
+    int line;
+    bool decimalComma;
+    const std::string& src;
+
+    // The role's value in the core unit (0 if the file has no such column); InputError
+    // naming the cell for text or a non-finite number.
+    double value(ColumnRole role) const {
+        const int c = header.column(role);
+        if (c < 0) return 0.0;
+        const auto col = static_cast<std::size_t>(c);
+        double v = 0.0;
+        if (!parseCell(cells[col], decimalComma, v))
+            throw InputError(src, line, c + 1, header.cells[col],
+                             "not a number: '" + std::string(cells[col]) + "'");
+        if (!std::isfinite(v))
+            throw InputError(src, line, c + 1, header.cells[col], "NaN or infinite value");
+        return v * header.scales[col];
+    }
+    std::string_view text(ColumnRole role) const {
+        const int c = header.column(role);
+        return c < 0 ? std::string_view() : cells[static_cast<std::size_t>(c)];
+    }
+    // InputError at the role's cell.
+    [[noreturn]] void fail(ColumnRole role, const std::string& message) const {
+        const int c = header.column(role);
+        throw InputError(src, line, c + 1, header.cells[static_cast<std::size_t>(c)], message);
+    }
+};
+
+// The loop tests of a time-series file in the order they first appear; rows of one test
+// need not be contiguous.
+class LoopGroups {
+  public:
+    explicit LoopGroups(const std::string& src) : src_(src) {}
+
+    void add(const ImportRow& row) {
+        const std::string_view id = row.text(ColumnRole::Test);
+        if (!last_ || id != lastId_) {
+            auto [it, fresh] = groups_.try_emplace(std::string(id));
+            if (fresh) {
+                order_.emplace_back(id);
+                it->second.name = id.empty() ? src_ : src_ + " [" + std::string(id) + "]";
+            }
+            last_ = &it->second;
+            lastId_ = std::string(id);
+        }
+        MeasuredLoop& g = *last_;
+        const double t = row.value(ColumnRole::Time), x = row.value(ColumnRole::Displacement),
+                     f = row.value(ColumnRole::Force);
+        if (!g.timeS.empty() && !(t > g.timeS.back()))
+            row.fail(ColumnRole::Time, "time does not increase (" + formatNumber(t) + " after " +
+                                           formatNumber(g.timeS.back()) + ")");
+        g.timeS.push_back(t);
+        g.displacementMm.push_back(x);
+        g.forceN.push_back(f);
+    }
+    bool empty() const { return groups_.empty(); }
+    // Analyses every test (analyseMeasuredLoop) into `out`.
+    void analyseInto(std::vector<MeasuredLoop>& out) {
+        for (const auto& id : order_) {
+            MeasuredLoop& g = groups_.at(id);
+            analyseMeasuredLoop(g, src_);
+            out.push_back(std::move(g));
+        }
+    }
+
+  private:
+    const std::string& src_;
+    std::map<std::string, MeasuredLoop> groups_;
+    std::vector<std::string> order_;
+    MeasuredLoop* last_ = nullptr;
+    std::string lastId_;
+};
+
+StiffnessPoint readStiffnessPoint(const ImportRow& row) {
+    using R = ColumnRole;
+    const StiffnessPoint p{row.value(R::Frequency), row.value(R::Amplitude),
+                           row.value(R::Stiffness), row.value(R::LossAngle), row.line};
+    if (!(p.frequencyHz > 0.0)) row.fail(R::Frequency, "frequency must be positive");
+    if (!(p.kDynNPerMm > 0.0)) row.fail(R::Stiffness, "stiffness must be positive");
+    if (row.header.has(R::Amplitude) && !(p.amplitudeMm > 0.0))
+        row.fail(R::Amplitude, "amplitude must be positive");
+    if (!(p.lossAngleDeg > -90.0 && p.lossAngleDeg < 90.0))
+        row.fail(R::LossAngle, "loss angle must lie between -90 and 90 degrees");
+    return p;
+}
+
+}  // namespace
+
+MeasuredData importMeasured(const std::string& text, const std::string& src,
                             const ImportOptions& o) {
-    if (textIn.size() > o.maxBytes)
+    if (text.size() > o.maxBytes)
         throw InputError(src, 0, 0, "",
-                         "file too large (" + std::to_string(textIn.size()) + " bytes)");
-    if (textIn.find('\0') != std::string::npos)
+                         "file too large (" + std::to_string(text.size()) + " bytes)");
+    if (text.find('\0') != std::string::npos)
         throw InputError(src, 0, 0, "", "binary content (NUL bytes): not a CSV file");
-    std::size_t pos = textIn.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
     MeasuredData d;
     d.source = src;
-    int lineNo = 0;
-    std::vector<std::string> header;
-    std::vector<int> colOfRole(8, -1);
-    const char* roles[] = {"time",      "displacement", "force",      "frequency",
-                           "amplitude", "stiffness",    "loss_angle", "test"};
-    const std::string* explicitNames[] = {
-        &o.mapping.time,      &o.mapping.displacement, &o.mapping.force,     &o.mapping.frequency,
-        &o.mapping.amplitude, &o.mapping.stiffness,    &o.mapping.lossAngle, &o.mapping.test};
-    static const std::string kNoUnit;
-    const std::string* unitOverrides[] = {
-        &o.units.time,      &o.units.displacement, &o.units.force,     &o.units.frequency,
-        &o.units.amplitude, &o.units.stiffness,    &o.units.lossAngle, &kNoUnit};
-    std::vector<double> scales;
-    std::map<std::string, MeasuredLoop> groups;
-    std::vector<std::string> groupOrder;
+    std::optional<ImportHeader> header;
+    LoopGroups groups(src);
     std::vector<std::string_view> cells;
-    MeasuredLoop* lastGroup = nullptr;
-    std::string lastId;
-    const std::string_view text(textIn);
-    const std::size_t total = text.size();
-    while (pos < total) {
-        std::size_t nl = text.find('\n', pos);
-        if (nl == std::string_view::npos) nl = total;
-        const std::string_view tl = trimView(text.substr(pos, nl - pos));
-        pos = nl + 1;
-        ++lineNo;
-        if (tl.empty() || tl[0] == '#') continue;
-        if (header.empty()) {
-            const auto count = [&](char c) { return std::count(tl.begin(), tl.end(), c); };
-            d.delimiter = count(';') > 0 && count(';') >= count(',') && count(';') >= count('\t')
-                              ? ';'
-                          : count('\t') > count(',') ? '\t'
-                                                     : ',';
-            header = split(std::string(tl), d.delimiter);
-            scales.assign(header.size(), 1.0);
-            for (std::size_t c = 0; c < header.size(); ++c) {
-                const auto [name, unit] = nameAndUnit(header[c]);
-                DetectedColumn dc{header[c], "", unit, 1.0};
-                for (int r = 0; r < 8; ++r) {
-                    const bool byName =
-                        !explicitNames[r]->empty()
-                            ? lower(trim(*explicitNames[r])) == lower(trim(header[c])) ||
-                                  lower(*explicitNames[r]) == name
-                            : std::find(aliases().at(roles[r]).begin(),
-                                        aliases().at(roles[r]).end(),
-                                        name) != aliases().at(roles[r]).end();
-                    if (byName && colOfRole[static_cast<std::size_t>(r)] < 0) {
-                        colOfRole[static_cast<std::size_t>(r)] = static_cast<int>(c);
-                        dc.role = roles[r];
-                        const bool overridden = !unitOverrides[r]->empty();
-                        if (overridden) dc.unit = *unitOverrides[r];
-                        dc.scale = unitScale(roles[r], dc.unit);
-                        if (std::isnan(dc.scale))
-                            throw InputError(src, lineNo, static_cast<int>(c) + 1, header[c],
-                                             "unknown unit '" + dc.unit + "' for " +
-                                                 std::string(roles[r]) +
-                                                 (overridden ? " (unit override)" : ""));
-                        scales[c] = dc.scale;
-                        break;
-                    }
-                }
-                d.columns.push_back(dc);
-            }
-            for (int r = 0; r < 8; ++r)
-                if (!explicitNames[r]->empty() && colOfRole[static_cast<std::size_t>(r)] < 0)
-                    throw InputError(src, lineNo, 0, *explicitNames[r],
-                                     std::string("the mapping names column '") + *explicitNames[r] +
-                                         "' for " + roles[r] +
-                                         ", but the header has no such column");
-            const bool loops = colOfRole[0] >= 0 && colOfRole[1] >= 0 && colOfRole[2] >= 0;
-            const bool table = colOfRole[3] >= 0 && colOfRole[5] >= 0 && colOfRole[6] >= 0;
-            if (!loops && !table)
-                throw InputError(src, lineNo, 0, "",
-                                 "header names neither a time series (time, displacement, force) "
-                                 "nor a stiffness table (frequency, stiffness, loss angle)");
-            d.kind = loops ? MeasuredData::Kind::Loops : MeasuredData::Kind::Table;
-            // a semicolon file may use decimal commas
-            d.decimalComma = d.delimiter == ';';
-            continue;
+    detail::forEachCsvLine(text, [&](int lineNo, std::string_view line) {
+        if (!header) {
+            header = readHeader(line, lineNo, src, o, d);
+            return true;
         }
-        splitView(tl, d.delimiter, cells);
-        if (cells.size() != header.size())
+        splitView(line, d.delimiter, cells);
+        if (cells.size() != header->cells.size())
             throw InputError(src, lineNo, 0, "",
                              "ragged row: " + std::to_string(cells.size()) +
-                                 " cells, the header has " + std::to_string(header.size()));
-        auto value = [&](int role) {
-            const int c = colOfRole[static_cast<std::size_t>(role)];
-            if (c < 0) return 0.0;
-            double v = 0.0;
-            const std::string_view cell = cells[static_cast<std::size_t>(c)];
-            if (!parseCell(cell, d.decimalComma, v))
-                throw InputError(src, lineNo, c + 1, header[static_cast<std::size_t>(c)],
-                                 "not a number: '" + std::string(cell) + "'");
-            if (!std::isfinite(v))
-                throw InputError(src, lineNo, c + 1, header[static_cast<std::size_t>(c)],
-                                 "NaN or infinite value");
-            return v * scales[static_cast<std::size_t>(c)];
-        };
-        if (d.kind == MeasuredData::Kind::Loops) {
-            const std::string_view id = colOfRole[7] >= 0
-                                            ? cells[static_cast<std::size_t>(colOfRole[7])]
-                                            : std::string_view();
-            if (!lastGroup || id != lastId) {
-                auto [it, fresh] = groups.try_emplace(std::string(id));
-                if (fresh) {
-                    groupOrder.emplace_back(id);
-                    it->second.name = id.empty() ? src : src + " [" + std::string(id) + "]";
-                }
-                lastGroup = &it->second;
-                lastId = std::string(id);
-            }
-            MeasuredLoop& g = *lastGroup;
-            const double tv = value(0), xv = value(1), fv = value(2);
-            if (!g.timeS.empty() && !(tv > g.timeS.back()))
-                throw InputError(src, lineNo, colOfRole[0] + 1,
-                                 header[static_cast<std::size_t>(colOfRole[0])],
-                                 "time does not increase (" + formatNumber(tv) + " after " +
-                                     formatNumber(g.timeS.back()) + ")");
-            g.timeS.push_back(tv);
-            g.displacementMm.push_back(xv);
-            g.forceN.push_back(fv);
-        } else {
-            StiffnessPoint p{value(3), value(4), value(5), value(6), lineNo};
-            if (!(p.frequencyHz > 0.0))
-                throw InputError(src, lineNo, colOfRole[3] + 1,
-                                 header[static_cast<std::size_t>(colOfRole[3])],
-                                 "frequency must be positive");
-            if (!(p.kDynNPerMm > 0.0))
-                throw InputError(src, lineNo, colOfRole[5] + 1,
-                                 header[static_cast<std::size_t>(colOfRole[5])],
-                                 "stiffness must be positive");
-            if (colOfRole[4] >= 0 && !(p.amplitudeMm > 0.0))
-                throw InputError(src, lineNo, colOfRole[4] + 1,
-                                 header[static_cast<std::size_t>(colOfRole[4])],
-                                 "amplitude must be positive");
-            if (!(p.lossAngleDeg > -90.0 && p.lossAngleDeg < 90.0))
-                throw InputError(src, lineNo, colOfRole[6] + 1,
-                                 header[static_cast<std::size_t>(colOfRole[6])],
-                                 "loss angle must lie between -90 and 90 degrees");
-            d.table.push_back(p);
-        }
-    }
-    if (header.empty())
-        throw InputError(src, 0, 0, "", "empty file: expected a header row and data rows");
-    if (d.kind == MeasuredData::Kind::Table) {
-        if (d.table.empty()) throw InputError(src, 0, 0, "", "no data rows after the header");
-        return d;
-    }
-    if (groups.empty()) throw InputError(src, 0, 0, "", "no data rows after the header");
-    for (const auto& id : groupOrder) {
-        MeasuredLoop& g = groups.at(id);
-        analyseMeasuredLoop(g, src);
-        d.loops.push_back(std::move(g));
-    }
+                                 " cells, the header has " + std::to_string(header->cells.size()));
+        const ImportRow row{*header, cells, lineNo, d.decimalComma, src};
+        if (d.kind == MeasuredData::Kind::Loops)
+            groups.add(row);
+        else
+            d.table.push_back(readStiffnessPoint(row));
+        return true;
+    });
+    if (!header) throw InputError(src, 0, 0, "", "empty file: expected a header row and data rows");
+    const bool noRows = d.kind == MeasuredData::Kind::Table ? d.table.empty() : groups.empty();
+    if (noRows) throw InputError(src, 0, 0, "", "no data rows after the header");
+    groups.analyseInto(d.loops);
     return d;
 }
 

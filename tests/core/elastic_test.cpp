@@ -79,7 +79,6 @@ TEST(Units, ConversionsRoundTrip) {
     EXPECT_DOUBLE_EQ(radPerSToHz(hzToRadPerS(15.0)), 15.0);
     EXPECT_DOUBLE_EQ(mToMm(0.0025), 2.5);
     EXPECT_DOUBLE_EQ(mmToM(2.5), 0.0025);
-    EXPECT_DOUBLE_EQ(nPerMmToNPerM(600.0), 600000.0);
     EXPECT_DOUBLE_EQ(nPerMToNPerMm(600000.0), 600.0);
     EXPECT_DOUBLE_EQ(kNToN(1.5), 1500.0);
 }

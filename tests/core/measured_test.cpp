@@ -2,7 +2,9 @@
 // steady cycles from the signal, and the deviation table.
 #include "bushing/core/measured.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "bushing/core/csv.hpp"
@@ -246,4 +248,101 @@ TEST(Deviation, AnotherRoutineShowsItsKnownBias) {
     // 15 Hz: both match the dynamic point (up to the run-in transient of the short record)
     EXPECT_LT(std::abs(t.rows[1].kDynDeviationPct), 0.3);
     EXPECT_FALSE(formatDeviationTable(t).empty());
+}
+
+TEST(MeasuredColumns, RolesNameTheirMappingAndUnitFields) {
+    ColumnMapping m;
+    ColumnUnits u;
+    for (ColumnRole r : kColumnRoles) {
+        m[r] = "col_" + std::string(columnRoleKey(r));
+        if (std::string* unit = u[r]) *unit = "unit_" + std::string(columnRoleKey(r));
+    }
+    EXPECT_EQ(m.time, "col_time");
+    EXPECT_EQ(m.displacement, "col_displacement");
+    EXPECT_EQ(m.force, "col_force");
+    EXPECT_EQ(m.frequency, "col_frequency");
+    EXPECT_EQ(m.amplitude, "col_amplitude");
+    EXPECT_EQ(m.stiffness, "col_stiffness");
+    EXPECT_EQ(m.lossAngle, "col_loss_angle");
+    EXPECT_EQ(m.test, "col_test");
+    EXPECT_EQ(u.force, "unit_force");
+    EXPECT_EQ(u.lossAngle, "unit_loss_angle");
+    EXPECT_EQ(u[ColumnRole::Test], nullptr);  // a test id has no unit
+}
+
+// The units offered for a role are read with the factor the unit means.
+TEST(MeasuredColumns, EveryListedUnitIsReadWithItsFactor) {
+    const std::map<std::string, double> factor = {{"s", 1.0},
+                                                  {"ms", 1e-3},
+                                                  {"min", 60.0},
+                                                  {"mm", 1.0},
+                                                  {"m", 1000.0},
+                                                  {"um", 1e-3},
+                                                  {"cm", 10.0},
+                                                  {"in", 25.4},
+                                                  {"N", 1.0},
+                                                  {"kN", 1000.0},
+                                                  {"lbf", 4.4482216152605},
+                                                  {"Hz", 1.0},
+                                                  {"rad/s", 1.0 / (2.0 * kPi)},
+                                                  {"N/mm", 1.0},
+                                                  {"kN/mm", 1e3},
+                                                  {"N/m", 1e-3},
+                                                  {"deg", 1.0},
+                                                  {"rad", 180.0 / kPi}};
+    const std::map<ColumnRole, std::string> header = {
+        {ColumnRole::Time, "time,displacement,force\n"},
+        {ColumnRole::Displacement, "time,displacement,force\n"},
+        {ColumnRole::Force, "time,displacement,force\n"},
+        {ColumnRole::Frequency, "frequency,amplitude,stiffness,loss_angle\n"},
+        {ColumnRole::Amplitude, "frequency,amplitude,stiffness,loss_angle\n"},
+        {ColumnRole::Stiffness, "frequency,amplitude,stiffness,loss_angle\n"},
+        {ColumnRole::LossAngle, "frequency,amplitude,stiffness,loss_angle\n"}};
+    const std::string loopRows = [] {
+        std::string rows;
+        for (int k = 0; k <= 64; ++k)
+            rows += std::to_string(k / 32.0) + "," + std::to_string(std::sin(kPi * k / 16.0)) +
+                    "," + std::to_string(500.0 * std::sin(kPi * k / 16.0)) + "\n";
+        return rows;
+    }();
+    for (const auto& [role, head] : header) {
+        const std::vector<std::string_view> units = columnRoleUnits(role);
+        ASSERT_FALSE(units.empty()) << columnRoleKey(role);
+        for (std::string_view unit : units) {
+            ImportOptions o;
+            *o.units[role] = std::string(unit);
+            const bool loops = head[0] == 't';
+            const std::string text = head + (loops ? loopRows : "15,0.5,1100,0.1\n");
+            const MeasuredData d = importMeasured(text, "u.csv", o);
+            const auto column = std::find_if(d.columns.begin(), d.columns.end(), [&](auto& c) {
+                return c.role == columnRoleKey(role);
+            });
+            ASSERT_NE(column, d.columns.end());
+            ASSERT_TRUE(factor.count(std::string(unit))) << unit;
+            EXPECT_DOUBLE_EQ(column->scale, factor.at(std::string(unit))) << unit;
+        }
+    }
+    EXPECT_TRUE(columnRoleUnits(ColumnRole::Test).empty());
+}
+
+// The importer, its preview and the displacement-history reader detect the delimiter alike.
+TEST(MeasuredColumns, OneDelimiterDetectionForImportPreviewAndHistories) {
+    struct Case {
+        std::string header;
+        char delimiter;
+    };
+    for (const Case& c :
+         {Case{"time;displacement;force", ';'}, Case{"time,displacement,force", ','},
+          Case{"time\tdisplacement\tforce", '\t'}, Case{"\"time; s\",displacement,force", ','}}) {
+        std::string text = "# rig\n" + c.header + "\n";
+        for (int k = 0; k <= 64; ++k) {
+            const std::string row[] = {std::to_string(k), std::to_string(std::sin(kPi * k / 16.0)),
+                                       std::to_string(100.0 * std::sin(kPi * k / 16.0))};
+            text += row[0] + c.delimiter + row[1] + c.delimiter + row[2] + "\n";
+        }
+        EXPECT_EQ(previewMeasured(text).delimiter, c.delimiter) << c.header;
+        if (c.header[0] == '"') continue;  // a quoted ';' does not count; no such role
+        EXPECT_EQ(importMeasured(text, "d.csv").delimiter, c.delimiter) << c.header;
+        EXPECT_EQ(parseDisplacementCsv(text, "h.csv").timeS.size(), 65u) << c.header;
+    }
 }

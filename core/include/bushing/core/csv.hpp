@@ -10,9 +10,10 @@ struct DisplacementHistory {
     std::vector<double> displacementMm;
 };
 
-// Reads a CSV with header "time_s,displacement" (comma-separated; '#' comment lines and
-// a UTF-8 BOM tolerated). InputError with file, line and column for a non-numeric cell,
-// a ragged row, NaN/Inf, non-increasing time, missing columns, or fewer than 2 rows.
+// Reads a CSV with header "time_s,displacement" (',', ';' or tab, detected as the measured
+// importer does; '#' comment lines and a UTF-8 BOM tolerated). InputError with file, line and
+// column for a non-numeric cell, a ragged row, NaN/Inf, non-increasing time, missing columns, or
+// fewer than 2 rows.
 DisplacementHistory parseDisplacementCsv(const std::string& text, const std::string& sourceName);
 DisplacementHistory readDisplacementCsv(const std::string& path);
 

@@ -1,15 +1,46 @@
 #pragma once
-// The columns of a measured-data CSV file: how a user names a role's column and its unit (kept in
-// the design file for each reference, so the design header needs this and not the importer).
+// The columns of a measured-data CSV file: the roles the importer gives them, and how a
+// user names a role's column and its unit (kept in the design file for each reference,
+// so the design header needs this and not the importer).
+#include <array>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace bushing::core {
+
+// What a column of a measured-data file holds. Loops: time, displacement, force (test
+// tells several tests of one file apart); stiffness tables: frequency, stiffness, loss
+// angle (amplitude optional).
+enum class ColumnRole {
+    Time,
+    Displacement,
+    Force,
+    Frequency,
+    Amplitude,
+    Stiffness,
+    LossAngle,
+    Test
+};
+inline constexpr std::array<ColumnRole, 8> kColumnRoles = {
+    ColumnRole::Time,      ColumnRole::Displacement, ColumnRole::Force,     ColumnRole::Frequency,
+    ColumnRole::Amplitude, ColumnRole::Stiffness,    ColumnRole::LossAngle, ColumnRole::Test};
+
+// The role's name in the importer's messages and in DetectedColumn::role: "time",
+// "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle", "test".
+std::string_view columnRoleKey(ColumnRole r);
+// The unit spellings the importer reads for a role, the core unit first (s, mm, N, Hz,
+// N/mm, deg); none for the test id.
+std::vector<std::string_view> columnRoleUnits(ColumnRole r);
 
 // Explicit column names (header text without unit); empty = find by alias.
 struct ColumnMapping {
     std::string time, displacement, force;                   // loops
     std::string frequency, amplitude, stiffness, lossAngle;  // tables
     std::string test;                                        // tells tests apart in one file
+
+    std::string& operator[](ColumnRole r);
+    const std::string& operator[](ColumnRole r) const;
 };
 
 // Units to read a column in instead of its header's (a rig that writes force in kN
@@ -22,6 +53,9 @@ struct ColumnUnits {
         return time.empty() && displacement.empty() && force.empty() && frequency.empty() &&
                amplitude.empty() && stiffness.empty() && lossAngle.empty();
     }
+    // The override of a role; nullptr for the test id, which has no unit.
+    std::string* operator[](ColumnRole r);
+    const std::string* operator[](ColumnRole r) const;
 };
 
 }  // namespace bushing::core

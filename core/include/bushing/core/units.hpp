@@ -37,9 +37,6 @@ constexpr double mmToM(double mm) {
     return mm / 1000.0;
 }
 // Stiffness: 1 N/mm = 1000 N/m.
-constexpr double nPerMmToNPerM(double k) {
-    return k * 1000.0;
-}
 constexpr double nPerMToNPerMm(double k) {
     return k / 1000.0;
 }
