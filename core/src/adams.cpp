@@ -344,133 +344,229 @@ std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) 
     return out.str();
 }
 
-std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& src) {
-    std::vector<AdmStatement> out;
+namespace {
+
+// ---- reading .adm fragments: lines to tokens, tokens to statements ----
+
+// A token of an .adm fragment: a run of text (a name, a number, "lib::Routine") or one
+// punctuation character.
+struct AdmToken {
+    enum class Kind { Text, Slash, Comma, Equals, Open, Close, Backslash } kind;
+    std::string text;
+    int line = 0, column = 0;  // 1-based, where the token starts
+    bool startsLine = false;   // the first token of its line
+};
+
+constexpr std::size_t kMaxAdmLineLength = 80;  // Adams reads no more of a line
+
+std::optional<AdmToken::Kind> punctuation(char c) {
+    using K = AdmToken::Kind;
+    switch (c) {
+        case '/':
+            return K::Slash;
+        case ',':
+            return K::Comma;
+        case '=':
+            return K::Equals;
+        case '(':
+            return K::Open;
+        case ')':
+            return K::Close;
+        case '\\':
+            return K::Backslash;
+        default:
+            return std::nullopt;
+    }
+}
+
+// Tokens of the whole text: lines of at most 80 characters (CR LF accepted), blanks
+// between tokens, '!' starting a comment to the end of its line.
+std::vector<AdmToken> tokeniseAdm(const std::string& text, const std::string& src) {
+    std::vector<AdmToken> out;
     std::istringstream in(text);
     std::string raw;
     int lineNo = 0;
-    // Join each statement's lines, remembering where each character came from.
-    struct Piece {
-        std::string text;
-        int line;
-    };
-    std::vector<std::vector<Piece>> statements;
     while (std::getline(in, raw)) {
         ++lineNo;
         if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-        if (raw.size() > 80)
-            throw InputError(src, lineNo, 81, "", "line longer than 80 characters");
-        const auto first = raw.find_first_not_of(" \t");
-        if (first == std::string::npos || raw[first] == '!') continue;
-        if (raw[first] == ',') {
-            if (statements.empty())
-                throw InputError(src, lineNo, static_cast<int>(first) + 1, "",
-                                 "continuation line without a statement");
-            statements.back().push_back({raw.substr(first), lineNo});
-        } else {
-            statements.push_back({{raw.substr(first), lineNo}});
+        if (raw.size() > kMaxAdmLineLength)
+            throw InputError(src, lineNo, static_cast<int>(kMaxAdmLineLength) + 1, "",
+                             "line longer than 80 characters");
+        const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+        bool first = true;
+        std::size_t i = 0;
+        while (i < raw.size() && raw[i] != '!') {
+            if (blank(raw[i])) {
+                ++i;
+                continue;
+            }
+            AdmToken t{AdmToken::Kind::Text, "", lineNo, static_cast<int>(i) + 1, first};
+            if (const auto k = punctuation(raw[i])) {
+                t.kind = *k;
+                t.text = std::string(1, raw[i++]);
+            } else {
+                const std::size_t start = i;
+                while (i < raw.size() && !blank(raw[i]) && raw[i] != '!' && !punctuation(raw[i]))
+                    ++i;
+                t.text = raw.substr(start, i - start);
+            }
+            out.push_back(std::move(t));
+            first = false;
         }
     }
-    for (const auto& pieces : statements) {
-        std::string s;
-        for (const auto& p : pieces) s += p.text;
-        AdmStatement st;
-        st.line = pieces.front().line;
-        const auto slash = s.find('/');
-        if (slash == std::string::npos)
-            throw InputError(src, st.line, 0, "", "statement without NAME/id");
-        for (char c : s.substr(0, slash))
-            st.name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-        st.name.erase(st.name.find_last_not_of(" \t") + 1);
-        // a statement name is a word: "/1" or "FI>LD/1" is not a statement
-        const bool word = !st.name.empty() &&
-                          std::isalpha(static_cast<unsigned char>(st.name[0])) &&
-                          std::all_of(st.name.begin(), st.name.end(), [](char c) {
-                              return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                          });
-        if (!word)
-            throw InputError(src, st.line, 0, "",
-                             "statement name '" + st.name + "' is not a word (expected NAME/id)");
-        std::size_t pos = slash + 1;
-        const auto idEnd = s.find_first_of(", ", pos);
-        const std::string idText = s.substr(pos, idEnd - pos);
-        auto r = std::from_chars(idText.data(), idText.data() + idText.size(), st.id);
-        if (idText.empty() || r.ec != std::errc() || r.ptr != idText.data() + idText.size() ||
-            st.id <= 0)
-            throw InputError(src, st.line, 0, st.name,
-                             "identifier '" + idText + "' is not a positive integer");
-        pos = idEnd;
-        // arguments: ", KEY = value" separated by commas outside parentheses
-        while (pos != std::string::npos && pos < s.size()) {
-            pos = s.find_first_not_of(", ", pos);
-            if (pos == std::string::npos) break;
-            std::size_t end = pos;
-            int depth = 0;
-            while (end < s.size() && !(depth == 0 && s[end] == ',')) {
-                if (s[end] == '(') ++depth;
-                if (s[end] == ')') --depth;
-                ++end;
-            }
-            std::string arg = s.substr(pos, end - pos);
-            while (!arg.empty() && (arg.back() == ' ' || arg.back() == '\\')) arg.pop_back();
-            const auto eq = arg.find('=');
-            std::string key = arg.substr(0, eq),
-                        value = eq == std::string::npos ? "" : arg.substr(eq + 1);
-            auto trim = [](std::string& t) {
-                t.erase(0, t.find_first_not_of(' '));
-                t.erase(t.find_last_not_of(' ') + 1);
-            };
-            trim(key);
-            trim(value);
-            for (char& c : key) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return out;
+}
+
+using AdmTokens = std::vector<AdmToken>;
+using TokenIt = AdmTokens::const_iterator;
+
+std::string upper(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+// The text of tokens [b, e): adjacent runs of text separated by one blank, punctuation
+// without blanks ("USER(1,2,3)"); backslashes left out.
+std::string joined(TokenIt b, TokenIt e) {
+    std::string s;
+    bool lastText = false;
+    for (; b != e; ++b) {
+        if (b->kind == AdmToken::Kind::Backslash) continue;
+        const bool text = b->kind == AdmToken::Kind::Text;
+        if (text && lastText) s += ' ';
+        s += b->text;
+        lastText = text;
+    }
+    return s;
+}
+
+// The statements' tokens: a statement starts on a line whose first token is not a comma;
+// a line starting with a comma continues the statement before it.
+std::vector<AdmTokens> statementTokens(const AdmTokens& tokens, const std::string& src) {
+    std::vector<AdmTokens> out;
+    for (const AdmToken& t : tokens) {
+        if (t.startsLine && t.kind != AdmToken::Kind::Comma) out.emplace_back();
+        if (out.empty())
+            throw InputError(src, t.line, t.column, "", "continuation line without a statement");
+        out.back().push_back(t);
+    }
+    return out;
+}
+
+// A Fortran real ("1.5", "2.5D+0", "3E-2"); nullopt if the text is not one.
+std::optional<double> fortranReal(std::string s) {
+    for (char& c : s)
+        if (c == 'D' || c == 'd') c = 'E';  // Fortran double exponent
+    double x = 0.0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(x))
+        return std::nullopt;
+    return x;
+}
+
+// FUNCTION = USER(r1, ..., rN): the constants of `value` (the tokens after '='), at most
+// kMaxUserConstants. `at` locates errors when the value is empty.
+std::vector<double> userConstants(TokenIt b, TokenIt e, const AdmToken& at,
+                                  const std::string& src) {
+    using K = AdmToken::Kind;
+    std::vector<AdmToken> v;
+    for (; b != e; ++b)
+        if (b->kind != K::Backslash) v.push_back(*b);
+    if (v.size() < 3 || v[0].kind != K::Text || upper(v[0].text) != "USER" ||
+        v[1].kind != K::Open || v.back().kind != K::Close)
+        throw InputError(src, v.empty() ? at.line : v[0].line, v.empty() ? at.column : v[0].column,
+                         "FUNCTION", "expected USER(r1, ..., rN)");
+    std::vector<double> out;
+    auto element = v.cbegin() + 2;
+    const auto end = v.cend() - 1;  // the closing parenthesis
+    for (;;) {
+        const auto comma =
+            std::find_if(element, end, [](const AdmToken& t) { return t.kind == K::Comma; });
+        const std::optional<double> x = fortranReal(joined(element, comma));
+        if (!x) {
+            const AdmToken& where = element != comma ? *element : *(element - 1);
+            throw InputError(src, where.line, where.column, "FUNCTION",
+                             "USER constant " + std::to_string(out.size() + 1) +
+                                 " is not a number: '" + joined(element, comma) + "'");
+        }
+        out.push_back(*x);
+        if (comma == end) break;
+        element = comma + 1;
+    }
+    if (out.size() > static_cast<std::size_t>(kMaxUserConstants))
+        throw InputError(src, v[0].line, v[0].column, "FUNCTION",
+                         "more than 30 constants in USER()");
+    return out;
+}
+
+// NAME/id, then arguments KEY = value separated by commas outside parentheses.
+AdmStatement readStatement(const AdmTokens& toks, const std::string& src) {
+    using K = AdmToken::Kind;
+    AdmStatement st;
+    st.line = toks.front().line;
+    const auto slash = std::find_if(toks.begin(), toks.end(),
+                                    [](const AdmToken& t) { return t.kind == K::Slash; });
+    if (slash == toks.end())
+        throw InputError(src, st.line, toks.front().column, "", "statement without NAME/id");
+    st.name = upper(joined(toks.begin(), slash));
+    // a statement name is a word: "/1" or "FI>LD/1" is not a statement
+    const bool word = !st.name.empty() && std::isalpha(static_cast<unsigned char>(st.name[0])) &&
+                      std::all_of(st.name.begin(), st.name.end(), [](char c) {
+                          return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                      });
+    if (!word)
+        throw InputError(src, st.line, toks.front().column, "",
+                         "statement name '" + st.name + "' is not a word (expected NAME/id)");
+    auto it = slash + 1;
+    const std::string idText = it != toks.end() && it->kind == K::Text ? it->text : "";
+    const auto r = std::from_chars(idText.data(), idText.data() + idText.size(), st.id);
+    if (idText.empty() || r.ec != std::errc() || r.ptr != idText.data() + idText.size() ||
+        st.id <= 0)
+        throw InputError(src, slash->line, slash->column + 1, st.name,
+                         "identifier '" + idText + "' is not a positive integer");
+    ++it;
+    while (it != toks.end()) {
+        // one argument: up to the next comma outside parentheses
+        auto end = it;
+        int depth = 0;
+        bool backslash = false;
+        for (; end != toks.end() && !(depth == 0 && end->kind == K::Comma); ++end) {
+            if (end->kind == K::Open) ++depth;
+            if (end->kind == K::Close) --depth;
+            if (end->kind == K::Backslash) backslash = true;
+        }
+        const bool empty =
+            std::all_of(it, end, [](const AdmToken& t) { return t.kind == K::Backslash; });
+        if (!empty) {
+            const auto eq =
+                std::find_if(it, end, [](const AdmToken& t) { return t.kind == K::Equals; });
+            const std::string key = upper(joined(it, eq));
+            const std::string value = eq == end ? "" : joined(eq + 1, end);
             if (st.arguments.count(key))
                 throw InputError(
-                    src, st.line, 0, key,
+                    src, it->line, it->column, key,
                     "argument given twice in " + st.name + "/" + std::to_string(st.id));
             st.arguments[key] = value;
             if (key == "FUNCTION") {
-                std::string v = value;
-                std::string upper;
-                for (char c : v)
-                    upper += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-                if (upper.rfind("USER(", 0) != 0 || v.back() != ')')
-                    throw InputError(src, st.line, 0, "FUNCTION", "expected USER(r1, ..., rN)");
-                std::string list = v.substr(5, v.size() - 6);
-                std::size_t p = 0;
-                while (p <= list.size()) {
-                    const auto comma = list.find(',', p);
-                    std::string tok =
-                        list.substr(p, comma == std::string::npos ? std::string::npos : comma - p);
-                    trim(tok);
-                    for (char& c : tok)
-                        if (c == 'D' || c == 'd') c = 'E';  // Fortran double exponent
-                    double x = 0.0;
-                    auto rr = std::from_chars(tok.data(), tok.data() + tok.size(), x);
-                    if (tok.empty() || rr.ec != std::errc() || rr.ptr != tok.data() + tok.size() ||
-                        !std::isfinite(x))
-                        throw InputError(src, st.line, 0, "FUNCTION",
-                                         "USER constant " +
-                                             std::to_string(st.userConstants.size() + 1) +
-                                             " is not a number: '" + tok + "'");
-                    st.userConstants.push_back(x);
-                    if (comma == std::string::npos) break;
-                    p = comma + 1;
-                }
-                if (st.userConstants.size() > static_cast<std::size_t>(kMaxUserConstants))
-                    throw InputError(src, st.line, 0, "FUNCTION",
-                                     "more than 30 constants in USER()");
+                st.userConstants = userConstants(eq == end ? end : eq + 1, end, *it, src);
                 // FUNCTION = USER(...) must be the last argument or be followed by a backslash
-                const bool last = s.find_first_not_of(" ", end) == std::string::npos;
-                const std::string tail = s.substr(pos, end - pos);
-                if (!last && tail.find('\\') == std::string::npos)
+                if (end != toks.end() && !backslash)
                     throw InputError(
-                        src, st.line, 0, "FUNCTION",
+                        src, it->line, it->column, "FUNCTION",
                         "USER(...) must be the last argument or be followed by a backslash");
             }
-            pos = end;
         }
-        out.push_back(std::move(st));
+        it = end == toks.end() ? end : end + 1;
     }
+    return st;
+}
+
+}  // namespace
+
+std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& src) {
+    std::vector<AdmStatement> out;
+    for (const AdmTokens& statement : statementTokens(tokeniseAdm(text, src), src))
+        out.push_back(readStatement(statement, src));
     return out;
 }
 

@@ -255,8 +255,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadAdm{"no_backslash", "FIELD/1\n, FUNCTION = USER(1, 2)\n, ROUTINE = a::b\n", "backslash"},
         BadAdm{"bad_number", "FIELD/1\n, FUNCTION = USER(1, x2)\n", "not a number"},
         BadAdm{"bad_id", "FIELD/one\n, I = 1\n", "f.adm:1"},
-        BadAdm{"orphan", ", I = 1\n", "f.adm:1:1"}),
+        BadAdm{"orphan", ", I = 1\n", "f.adm:1:1"},
+        // errors name the token's own line and column, also on a continuation line
+        BadAdm{"bad_number_on_continuation", "FIELD/1\n, FUNCTION = USER(1\n, x2)\n", "f.adm:3:3"},
+        BadAdm{"twice", "FIELD/1\n, I = 1\n, i = 2\n", "f.adm:3:3"}),
     [](const auto& p) { return std::string(p.param.name); });
+
+// '!' starts a comment anywhere on a line (Adams' rule), not only at its start.
+TEST(AdamsField, ReaderSkipsTrailingComments) {
+    const auto st = parseAdm(
+        "FIELD/4 ! the x direction\n, I = 11 ! marker on the arm\n! a comment line\n"
+        ", FUNCTION = USER(1.5, 2.5D+0)\\ ! two constants\n, ROUTINE = lib::Fiesub\n",
+        "c.adm");
+    ASSERT_EQ(st.size(), 1u);
+    EXPECT_EQ(st[0].id, 4);
+    EXPECT_EQ(st[0].arguments.at("I"), "11");
+    EXPECT_EQ(st[0].arguments.at("ROUTINE"), "lib::Fiesub");
+    EXPECT_EQ(st[0].userConstants, (std::vector<double>{1.5, 2.5}));
+}
 
 TEST(AdamsBus, GoldenTextOfTheDefaultDesign) {
     BusExportOptions o;
