@@ -29,7 +29,7 @@ struct Context {
     std::string stage;
     DirectionDesign best;
     double bestValue = HUGE_VAL;
-    nlopt::opt* current = nullptr;
+    std::string objectiveError;  // what the objective threw (NLopt reports only "failure")
 };
 
 double toSearch(const std::string& key, double v) {
@@ -79,16 +79,43 @@ double nloptObjective(const std::vector<double>& u, std::vector<double>& /*grad*
     // current population before they look at the stop flag)
     if (c.sink && c.sink->cancelRequested()) throw nlopt::forced_stop();
     ++c.evaluations;
-    if (c.sink)
-        c.sink->progress(std::min(1.0, static_cast<double>(c.evaluations) / c.budget), c.stage);
-    const DirectionDesign d = designAt(c, u);
-    const double v = objectiveOf(d, *c.data, c.problem->objective);
-    if (v < c.bestValue) {
-        c.bestValue = v;
-        c.best = d;
+    try {
+        if (c.sink)
+            c.sink->progress(std::min(1.0, static_cast<double>(c.evaluations) / c.budget), c.stage);
+        const DirectionDesign d = designAt(c, u);
+        const double v = objectiveOf(d, *c.data, c.problem->objective);
+        if (v < c.bestValue) {
+            c.bestValue = v;
+            c.best = d;
+        }
+        // a finite penalty keeps the search away from invalid corners
+        return std::isfinite(v) ? v : 1e30;
+    } catch (const std::exception& e) {
+        // NLopt stops the pass and rethrows it as a bare "nlopt failure": keep the reason
+        c.objectiveError = e.what();
+        throw;
     }
-    // a finite penalty keeps the search away from invalid corners
-    return std::isfinite(v) ? v : 1e30;
+}
+
+// Runs one pass (`run` sets the optimiser up and calls optimize); "" when it ended by a
+// stopping criterion or was cancelled, else why it failed. `what` names the pass.
+template <class Run>
+std::string runPass(Context& c, const std::string& what, Run&& run) {
+    c.stage = what;
+    c.objectiveError.clear();
+    try {
+        const nlopt::result r = run();
+        // the C++ interface throws for NLopt's negative codes; this guards against a
+        // version that returns them instead
+        if (r < 0) return what + " failed (NLopt code " + std::to_string(r) + ")";
+        return "";
+    } catch (const nlopt::forced_stop&) {
+        return "";  // cancelled: reported as such, not as a failure
+    } catch (const nlopt::roundoff_limited&) {
+        return what + " failed: roundoff errors limited the progress";
+    } catch (const std::exception& e) {
+        return what + " failed: " + (c.objectiveError.empty() ? e.what() : c.objectiveError);
+    }
 }
 
 }  // namespace
@@ -174,53 +201,55 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     const unsigned n = static_cast<unsigned>(c.free.size());
     c.budget = std::max(problem.maxEvaluations, 20);
     const int globalEvals = c.budget * 2 / 5;
-    try {
-        nlopt::opt global(nlopt::GN_CRS2_LM, n);
-        global.set_lower_bounds(lb);
-        global.set_upper_bounds(ub);
-        global.set_min_objective(nloptObjective, &c);
-        global.set_maxeval(globalEvals);
-        global.set_population(10 * (n + 1));
+    // A failed pass keeps the best point found so far; the next pass (or the result)
+    // starts from it, and the result reports the failure.
+    std::vector<std::string> failures;
+    const std::string global = runPass(c, "global search", [&] {
+        nlopt::opt opt(nlopt::GN_CRS2_LM, n);
+        opt.set_lower_bounds(lb);
+        opt.set_upper_bounds(ub);
+        opt.set_min_objective(nloptObjective, &c);
+        opt.set_maxeval(globalEvals);
+        opt.set_population(10 * (n + 1));
         nlopt::srand(20261213);
-        c.stage = "global search";
-        c.current = &global;
         std::vector<double> u = u0;
         double f = 0.0;
-        global.optimize(u, f);
-    } catch (const nlopt::forced_stop&) {
-    } catch (const std::exception&) {
-        // a failed global pass still leaves the best point found
-    }
+        return opt.optimize(u, f);
+    });
+    if (!global.empty()) failures.push_back(global);
     const bool cancelledEarly = sink && sink->cancelRequested();
     if (!cancelledEarly) {
-        try {
-            nlopt::opt local(nlopt::LN_BOBYQA, n);
-            local.set_lower_bounds(lb);
-            local.set_upper_bounds(ub);
-            local.set_min_objective(nloptObjective, &c);
-            local.set_maxeval(c.budget - c.evaluations > 10 ? c.budget - c.evaluations : 10);
-            local.set_xtol_rel(1e-7);
-            local.set_ftol_rel(1e-10);
-            c.stage = "local refinement";
-            c.current = &local;
+        const std::string local = runPass(c, "local refinement", [&] {
+            nlopt::opt opt(nlopt::LN_BOBYQA, n);
+            opt.set_lower_bounds(lb);
+            opt.set_upper_bounds(ub);
+            opt.set_min_objective(nloptObjective, &c);
+            opt.set_maxeval(c.budget - c.evaluations > 10 ? c.budget - c.evaluations : 10);
+            opt.set_xtol_rel(1e-7);
+            opt.set_ftol_rel(1e-10);
             std::vector<double> u;
             for (std::size_t i = 0; i < n; ++i)
                 u.push_back(toSearch(c.free[i].key, *designInput(c.best, c.free[i].key)));
             double f = 0.0;
-            local.optimize(u, f);
-        } catch (const nlopt::forced_stop&) {
-        } catch (const std::exception&) {
-        }
+            return opt.optimize(u, f);
+        });
+        if (!local.empty()) failures.push_back(local);
     }
     res.cancelled = sink && sink->cancelRequested();
     res.evaluations = c.evaluations;
     res.design = c.best;
     res.objectiveEnd = c.bestValue;
     res.ok = calibrate(res.design).ok();
+    for (const std::string& f : failures)
+        res.optimiserError += (res.optimiserError.empty() ? "" : "; ") + f;
+    res.converged = !res.cancelled && failures.empty();
     res.after = compareWithMeasured(res.ok ? res.design : problem.start, data);
     res.status = res.cancelled ? "cancelled; best design so far kept"
-                 : res.ok      ? "converged"
-                               : "no valid design found";
+                 : !res.optimiserError.empty()
+                     ? "optimiser failed (" + res.optimiserError + "); " +
+                           (res.ok ? "best design so far kept" : "no valid design found")
+                 : res.ok ? "converged"
+                          : "no valid design found";
     if (sink) sink->progress(1.0, "done");
     return res;
 }

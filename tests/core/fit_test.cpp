@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/synthetic.hpp"
@@ -51,6 +52,8 @@ TEST(Fit, RecoversFreedCalibrationInputsWithinThreePercent) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(r.ok) << r.status;
+    EXPECT_TRUE(r.converged) << r.status;
+    EXPECT_EQ(r.optimiserError, "");
     EXPECT_TRUE(relNear(r.design.calibration.kQsNPerMm, 950.0, 0.03));
     EXPECT_TRUE(relNear(r.design.calibration.phaseQsDeg, 5.0, 0.03));
     EXPECT_TRUE(relNear(r.design.calibration.kDynNPerMm, 1180.0, 0.03));
@@ -84,9 +87,57 @@ TEST(Fit, CancelStopsEarlyAndKeepsAValidDesign) {
     CancelAfter sink(15);
     const FitResult r = fitDesign(p, {data}, &sink);
     EXPECT_TRUE(r.cancelled);
+    EXPECT_FALSE(r.converged);
+    EXPECT_EQ(r.optimiserError, "") << "a cancel is not a failure";
     EXPECT_LT(r.evaluations, 40);
     EXPECT_TRUE(r.ok);
     EXPECT_LE(r.objectiveEnd, r.objectiveStart);
+}
+
+// NLopt's global search needs a bounded box: an open upper bound makes it fail with
+// invalid arguments. The fit says so instead of calling the result converged.
+TEST(Fit, AFailedOptimiserPassIsReportedNotCalledConverged) {
+    const MeasuredData data = noisyLoops(test::defaultRubber(), 3);
+    FitProblem p;
+    p.start = test::defaultRubber();
+    p.free = {{"calibration.k_dyn", 500.0, HUGE_VAL}};
+    p.maxEvaluations = 60;
+    const FitResult r = fitDesign(p, {data});
+    EXPECT_FALSE(r.converged);
+    EXPECT_FALSE(r.cancelled);
+    EXPECT_NE(r.optimiserError.find("global search failed"), std::string::npos) << r.optimiserError;
+    EXPECT_NE(r.status.find("optimiser failed"), std::string::npos) << r.status;
+    EXPECT_EQ(r.status.find("converged"), std::string::npos) << r.status;
+}
+
+// An exception inside the objective (here from the progress sink, in the local pass only)
+// stops NLopt with a bare "failure": the result carries the exception's own message, keeps
+// the best design of the global pass and is not converged.
+TEST(Fit, AnExceptionInTheObjectiveIsReportedWithItsMessage) {
+    struct ThrowInLocalPass : ProgressSink {
+        void progress(double, const std::string& stage) override {
+            if (stage == "local refinement") throw std::runtime_error("rig database offline");
+        }
+        bool cancelRequested() override { return false; }
+    } sink;
+    const MeasuredData data = noisyLoops(test::defaultRubber(), 3);
+    FitProblem p;
+    p.start = test::defaultRubber();
+    p.start.calibration.kDynNPerMm = 1200.0;  // the data say 1100
+    p.free = {{"calibration.k_dyn", 0, 0}};
+    p.maxEvaluations = 60;
+    const FitResult r = fitDesign(p, {data}, &sink);
+    EXPECT_FALSE(r.converged);
+    EXPECT_FALSE(r.cancelled);
+    EXPECT_NE(r.optimiserError.find("local refinement failed: rig database offline"),
+              std::string::npos)
+        << r.optimiserError;
+    EXPECT_EQ(r.optimiserError.find("global search"), std::string::npos) << r.optimiserError;
+    ASSERT_TRUE(r.ok) << r.status;
+    EXPECT_NE(r.status.find("best design so far kept"), std::string::npos) << r.status;
+    // the global pass alone brought K_dyn closer to the data's 1100 N/mm than the start
+    EXPECT_LT(std::abs(r.design.calibration.kDynNPerMm - 1100.0), 100.0);
+    EXPECT_LT(r.objectiveEnd, r.objectiveStart);
 }
 
 TEST(Fit, RejectsBadProblems) {

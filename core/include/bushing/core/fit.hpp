@@ -29,9 +29,16 @@ struct FitProblem {
 };
 
 struct FitResult {
-    DirectionDesign design;  // an ordinary design that passes the validity checks
-    bool ok = false;
+    DirectionDesign design;  // the best design found (the start if nothing better)
+    bool ok = false;         // `design` passes the validity checks
     bool cancelled = false;
+    // Both passes ended by a stopping criterion (tolerance or evaluation budget): false when
+    // one was cancelled or failed.
+    bool converged = false;
+    // What went wrong in the optimiser ("" if nothing): the pass and NLopt's reason (a
+    // failure, invalid arguments, roundoff limits, an exception in the objective). The fit
+    // keeps the best design found before it.
+    std::string optimiserError;
     std::string status;  // human-readable
     int evaluations = 0;
     double objectiveStart = 0.0, objectiveEnd = 0.0;
