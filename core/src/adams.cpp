@@ -226,7 +226,7 @@ ParList decodeParList(const double* par, int npar) {
             p.hydro = {positive(7), positive(8), positive(9)};
             // the exact step's matrix exponential is accurate to track resonances of about
             // 1e7 Hz (NaN from 1e8 Hz on): refuse a track mass that puts it beyond 1 MHz
-            if (!(std::sqrt(p.hydro.kBulgeNPerMm / p.hydro.massNs2PerMm) <= 2.0 * kPi * 1e6))
+            if (!(std::sqrt(p.hydro.kBulgeNPerMm / p.hydro.massNs2PerMm) <= hzToRadPerS(1e6)))
                 fail(8, "track mass too small: the track would resonate above 1 MHz");
             p.viscousLaw = {1.0, 0.0};
         }
