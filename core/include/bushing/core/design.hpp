@@ -22,7 +22,7 @@
 #include "bushing/core/direction.hpp"
 #include "bushing/core/direction_design.hpp"
 #include "bushing/core/errors.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/measured_columns.hpp"
 
 namespace bushing::core {
 
