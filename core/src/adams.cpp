@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bushing/core/csv.hpp"
+#include "bushing/core/inputs.hpp"
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
 
@@ -18,7 +19,7 @@ namespace bushing::core {
 namespace {
 
 bool rotational(int direction) {
-    return direction >= 3;
+    return isRotational(kAllDirections[static_cast<std::size_t>(direction)]);
 }
 
 // Scales from design units (mm or deg; N or N*mm) to the export's model units.
@@ -81,9 +82,8 @@ std::string fortranNumber(double v) {
 }
 
 int directionIndex(const std::string& name) {
-    for (int i = 0; i < 6; ++i)
-        if (name == kDirectionNames[i]) return i;
-    return -1;
+    const auto d = directionFromName(name);
+    return d ? core::directionIndex(*d) : -1;
 }
 
 // Comment lines ("! text"), word-wrapped to at most 80 characters.
@@ -246,7 +246,9 @@ ParList decodeParList(const double* par, int npar) {
     if (!(p.realization.fLowHz < p.realization.anchorHz &&
           p.realization.anchorHz < p.realization.fHighHz))
         fail(18, "band must satisfy low < anchor < high");
-    p.realization.branchCount = integer(19, 1, 40);
+    const InputRange& branches = findInput("viscous.branches")->range;  // the design's range
+    p.realization.branchCount =
+        integer(19, static_cast<int>(branches.min), static_cast<int>(branches.max));
     p.realization.tauMargin = positive(20);
     if (out.routine == Routine::VariableFrequency) {
         p.variableFrequency = true;
@@ -292,7 +294,8 @@ std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) 
         const int dir = directionIndex(name);
         const CalibrationResult cal = calibrate(r);
         const CalibrationInputs& c = r.calibration;
-        const std::string xu = rotational(dir) ? "deg" : "mm", fu = rotational(dir) ? "N*mm" : "N";
+        const std::string xu = unitLabel(UnitKind::Length, rotational(dir)),
+                          fu = unitLabel(UnitKind::Force, rotational(dir));
         const std::string same = d.sameAs.count(name) ? " (same as " + d.sameAs.at(name) + ")" : "";
         if (r.type != BushingType::Rubber) {
             out << "!\n"

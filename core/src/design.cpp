@@ -77,22 +77,6 @@ std::vector<std::string> blockKeys(std::string_view block) {
     return keys;
 }
 
-// The measured-data reference's column names and units, by file key.
-struct ColumnField {
-    const char* key;
-    std::string ColumnMapping::*mapping;
-    std::string ColumnUnits::*units;  // nullptr: the column has no unit (test names)
-};
-const ColumnField kColumnFields[] = {
-    {"time", &ColumnMapping::time, &ColumnUnits::time},
-    {"displacement", &ColumnMapping::displacement, &ColumnUnits::displacement},
-    {"force", &ColumnMapping::force, &ColumnUnits::force},
-    {"frequency", &ColumnMapping::frequency, &ColumnUnits::frequency},
-    {"amplitude", &ColumnMapping::amplitude, &ColumnUnits::amplitude},
-    {"stiffness", &ColumnMapping::stiffness, &ColumnUnits::stiffness},
-    {"loss_angle", &ColumnMapping::lossAngle, &ColumnUnits::lossAngle},
-    {"test", &ColumnMapping::test, nullptr}};
-
 // Detects duplicate keys, which nlohmann would silently resolve to the last one.
 struct DuplicateKeyCheck {
     std::vector<std::set<std::string>> seen;
@@ -275,7 +259,7 @@ Design parseDesign(const std::string& text, const std::string& src) {
                 if (!e["visible"].is_boolean()) r.fail(p + ".visible", "must be true or false");
                 m.visible = e["visible"].get<bool>();
             }
-            // column names and units, one table for both (kColumnFields)
+            // column names and units by role (measured_columns.hpp)
             for (const char* block : {"mapping", "units"}) {
                 if (!e.contains(block)) continue;
                 const bool units = std::string_view(block) == "units";
@@ -283,16 +267,16 @@ Design parseDesign(const std::string& text, const std::string& src) {
                 const json& jb = e[block];
                 r.object(jb, bp);
                 std::vector<std::string> keys;
-                for (const ColumnField& f : kColumnFields)
-                    if (!units || f.units) keys.emplace_back(f.key);
+                for (ColumnRole role : kColumnRoles)
+                    if (!units || m.units[role]) keys.emplace_back(columnRoleKey(role));
                 r.allowOnly(jb, bp, keys);
-                for (const ColumnField& f : kColumnFields) {
-                    if ((units && !f.units) || !jb.contains(f.key)) continue;
-                    if (!jb[f.key].is_string())
-                        r.fail(bp + "." + f.key,
+                for (ColumnRole role : kColumnRoles) {
+                    const std::string key(columnRoleKey(role));
+                    if ((units && !m.units[role]) || !jb.contains(key)) continue;
+                    if (!jb[key].is_string())
+                        r.fail(bp + "." + key,
                                units ? "must be a unit such as \"kN\"" : "must be a column name");
-                    (units ? m.units.*f.units : m.mapping.*f.mapping) =
-                        jb[f.key].get<std::string>();
+                    (units ? *m.units[role] : m.mapping[role]) = jb[key].get<std::string>();
                 }
             }
             if (e.contains("direction")) {
@@ -391,9 +375,10 @@ std::string designToJson(const Design& d) {
             ojson e = {{"path", m.path}, {"visible", m.visible}};
             if (m.direction != "x") e["direction"] = m.direction;
             ojson mp = ojson::object(), un = ojson::object();
-            for (const ColumnField& f : kColumnFields) {
-                if (!(m.mapping.*f.mapping).empty()) mp[f.key] = m.mapping.*f.mapping;
-                if (f.units && !(m.units.*f.units).empty()) un[f.key] = m.units.*f.units;
+            for (ColumnRole role : kColumnRoles) {
+                const std::string key(columnRoleKey(role));
+                if (!m.mapping[role].empty()) mp[key] = m.mapping[role];
+                if (const std::string* u = m.units[role]; u && !u->empty()) un[key] = *u;
             }
             if (!mp.empty()) e["mapping"] = mp;
             if (!un.empty()) e["units"] = un;
