@@ -17,6 +17,7 @@ add_library(bushing_core
   src/cli.cpp
   src/adams.cpp
   src/curves.cpp
+  src/evaluation.cpp
   src/measured.cpp
   src/fit.cpp
   src/synthetic.cpp

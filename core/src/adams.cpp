@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bushing/core/csv.hpp"
+#include "bushing/core/evaluation.hpp"
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
 
@@ -487,10 +488,7 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
         dd.damping = r.type == BushingType::Linear
                          ? r.linear.dampingNsPerMm()
                          : m.equivalentStiffnessNPerMm(w, r.calibration.amplitudeMm).imag() / w;
-        dd.travel = o.travelMm > 0.0 ? o.travelMm
-                    : r.type == BushingType::Rubber
-                        ? 1.25 * std::max({3.0, r.elastic.x2Mm, r.calibration.amplitudeMm})
-                        : 5.0;
+        dd.travel = o.travelMm > 0.0 ? o.travelMm : staticCurveRangeMm(r);
     }
     out << "$------------------------------------------------------------------------DAMPING\n["
            "DAMPING]\n";
@@ -515,11 +513,11 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
                 out << " " << fortranNumber(x * (rot ? 10.0 : 5.0)) << "  0.0\n";
             continue;
         }
-        const ElasticCurve e(dirs[i].p.elastic);
-        for (double x : linSpace(-dirs[i].travel, dirs[i].travel, points)) {
-            const double f = e.forceN(x) + bergForceN(dirs[i].p.friction, 0.0, 0.0, x);
-            out << " " << fortranNumber(x) << "  " << fortranNumber(f == 0.0 ? 0.0 : f) << "\n";
-        }
+        const std::vector<double> xs = linSpace(-dirs[i].travel, dirs[i].travel, points);
+        const std::vector<double> fs = staticBackboneForceN(dirs[i].p, xs);
+        for (std::size_t k = 0; k < xs.size(); ++k)
+            out << " " << fortranNumber(xs[k]) << "  " << fortranNumber(fs[k] == 0.0 ? 0.0 : fs[k])
+                << "\n";
     }
     return out.str();
 }

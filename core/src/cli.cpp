@@ -430,10 +430,11 @@ int cmdExport(const Args& a, std::ostream& out) {
                     .value_or(d.directions.count("x") ? "x" : d.directions.begin()->first);
             if (!d.directions.count(direction))
                 throw UsageError("--direction: '" + direction + "' is not modelled in this design");
-            const auto& r = d.directions.at(direction);
-            const CalibrationResult c = calibrate(r);
-            if (!c.ok()) throw InputError("", 0, 0, "", "the design has errors, export refused");
-            text = curvesToCsv(designCurves(r));
+            PlotOptions o;  // the designer's defaults: its Export CSV writes the same curves
+            o.direction = direction;
+            const Evaluation e = evaluate(d.directions.at(direction), o);
+            if (!e.ok()) throw InputError("", 0, 0, "", "the design has errors, export refused");
+            text = curvesToCsv(evaluationCurves(e));
         } else {
             throw UsageError("--format: expected adams-field, adams-bus or csv, got '" + *format +
                              "'");

@@ -1,38 +1,33 @@
 #include "bushing/core/curves.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "bushing/core/csv.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/units.hpp"
 
 namespace bushing::core {
 
-std::vector<Curve> designCurves(const DirectionDesign& d, const CurveOptions& o) {
+namespace {
+
+constexpr const char* kFrequencyLabel = "Frequency f [Hz]";
+constexpr const char* kLossAngleLabel = "Loss angle \u03b4 [deg]";
+
+}  // namespace
+
+std::vector<Curve> evaluationCurves(const Evaluation& e) {
     std::vector<Curve> out;
-    const CalibrationResult c = calibrate(d);
-    if (!c.ok()) return out;
-    const Model m(c.parameters);
-    const double floop = o.loopFrequencyHz > 0.0 ? o.loopFrequencyHz : d.calibration.frequencyHz;
-    for (double a : o.amplitudesMm) {
-        const LoopResult l = simulateSteadyLoop(m, a, floop, o.loopPoints);
-        out.push_back({"loop x0=" + formatNumber(a) + "mm f=" + formatNumber(floop) + "Hz",
-                       "displacement [mm]", "force [N]", l.displacementMm, l.forceN});
-    }
-    const auto freqs = logSpace(o.fMinHz, o.fMaxHz, o.sweepPoints);
-    for (double a : o.amplitudesMm) {
-        Curve k{"k_dyn x0=" + formatNumber(a) + "mm",
-                "frequency [Hz]",
-                "dynamic stiffness [N/mm]",
-                {},
-                {}};
-        Curve p{"loss_angle x0=" + formatNumber(a) + "mm",
-                "frequency [Hz]",
-                "loss angle [deg]",
-                {},
-                {}};
-        for (const SweepPoint& s : frequencySweep(m, a, freqs)) {
+    if (!e.ok()) return out;
+    const AxisTitles& t = e.titles;
+    const std::string& unit = t.displacementUnit;
+    const auto loop = [&](const LoopResult& l, const std::string& suffix) {
+        out.push_back({"loop x0=" + formatNumber(l.amplitudeMm) + unit +
+                           " f=" + formatNumber(l.frequencyHz) + "Hz" + suffix,
+                       t.displacement, t.force, l.displacementMm, l.forceN});
+    };
+    if (e.loops.size() > kQsLoopIndex) loop(e.loops[kQsLoopIndex], " (quasi-static)");
+    for (const LoopResult& l : e.curves.loops) loop(l, "");
+    for (std::size_t i = 0; i < e.curves.sweeps.size() && i < e.curves.loops.size(); ++i) {
+        const std::string x0 = " x0=" + formatNumber(e.curves.loops[i].amplitudeMm) + unit;
+        Curve k{"k_dyn" + x0, kFrequencyLabel, t.stiffness, {}, {}};
+        Curve p{"loss_angle" + x0, kFrequencyLabel, kLossAngleLabel, {}, {}};
+        for (const SweepPoint& s : e.curves.sweeps[i]) {
             k.x.push_back(s.frequencyHz);
             k.y.push_back(s.kDynNPerMm);
             p.x.push_back(s.frequencyHz);
@@ -41,39 +36,22 @@ std::vector<Curve> designCurves(const DirectionDesign& d, const CurveOptions& o)
         out.push_back(std::move(k));
         out.push_back(std::move(p));
     }
-    const double travel = 1.25 * std::max(3.0, d.elastic.x2Mm);
-    Curve el{"static elastic", "deflection [mm]", "force [N]", {}, {}};
-    Curve bb{"static elastic+friction backbone", "deflection [mm]", "force [N]", {}, {}};
-    const ElasticCurve e(c.parameters.elastic);
-    for (double x : linSpace(-travel, travel, 201)) {
-        el.x.push_back(x);
-        el.y.push_back(e.forceN(x));
-        bb.x.push_back(x);
-        bb.y.push_back(e.forceN(x) + bergForceN(c.parameters.friction, 0.0, 0.0, x));
+    const StaticCurveData& sc = e.staticCurve;
+    out.push_back({"static elastic", t.deflection, t.force, sc.displacementMm, sc.elasticForceN});
+    if (!sc.backboneForceN.empty())
+        out.push_back({"static elastic+friction backbone", t.deflection, t.force, sc.displacementMm,
+                       sc.backboneForceN});
+    for (const AmplitudeSweep& a : e.curves.amplitudeSweeps) {
+        const std::string f = " vs amplitude f=" + formatNumber(a.frequencyHz) + "Hz";
+        out.push_back({"k_dyn" + f, t.amplitude, t.stiffness, a.amplitudeMm, a.kDynNPerMm});
+        out.push_back(
+            {"loss_angle" + f, t.amplitude, kLossAngleLabel, a.amplitudeMm, a.lossAngleDeg});
     }
-    out.push_back(std::move(el));
-    out.push_back(std::move(bb));
-    Curve ka{"k_dyn vs amplitude f=" + formatNumber(d.calibration.frequencyHz) + "Hz",
-             "amplitude [mm]",
-             "dynamic stiffness [N/mm]",
-             {},
-             {}};
-    Curve pa{"loss_angle vs amplitude f=" + formatNumber(d.calibration.frequencyHz) + "Hz",
-             "amplitude [mm]",
-             "loss angle [deg]",
-             {},
-             {}};
-    const double w = hzToRadPerS(d.calibration.frequencyHz);
-    for (double a : logSpace(0.02, 3.0, 100)) {
-        const auto k = m.equivalentStiffnessNPerMm(w, a);
-        ka.x.push_back(a);
-        ka.y.push_back(std::abs(k));
-        pa.x.push_back(a);
-        pa.y.push_back(lossAngleDeg(k));
-    }
-    out.push_back(std::move(ka));
-    out.push_back(std::move(pa));
     return out;
+}
+
+std::vector<Curve> designCurves(const DirectionDesign& d, const PlotOptions& o) {
+    return evaluationCurves(evaluate(d, o));
 }
 
 namespace {

@@ -11,6 +11,8 @@
 
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 #include "bushing/core/adams.hpp"
 #include "bushing/core/design.hpp"
 
@@ -174,6 +176,71 @@ TEST(Cli, ExportWritesEveryFormat) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(slurp(csv).rfind("curve,x_label,y_label,x,y\n", 0), 0u);
     EXPECT_NE(slurp(csv).find("loop x0=0.5mm f=15Hz"), std::string::npos);
+}
+
+// The rows under "[<block>]" of a .bus file up to the next block: (x, F) pairs.
+std::vector<std::pair<double, double>> busCurve(const std::string& bus, const std::string& block) {
+    std::istringstream in(bus.substr(bus.find("[" + block + "]")));
+    std::string line;
+    std::getline(in, line);  // [FX_CURVE]
+    std::getline(in, line);  // { x  fx }
+    std::vector<std::pair<double, double>> out;
+    while (std::getline(in, line) && !line.empty() && line[0] == ' ') {
+        std::istringstream row(line);
+        double x = 0, f = 0;
+        if (row >> x >> f) out.emplace_back(x, f);
+    }
+    return out;
+}
+
+// The static curve's range is one rule for the .bus export and the curve CSV: both end at
+// the same deflection, and that end lies on the elastic element's straight Kmax part (past
+// the cap start, where K + 3 c1 (u - x1)^2 + 3 c2 (u - x2)^2 reaches Kmax), so continuing
+// the table beyond its end with its end slope continues the model. The two
+// earlier rules (1.25 max(3, x2[, x0]) = 3.75 mm) ended before the default design's cap.
+TEST(Cli, BusCurveAndCsvStaticCurveEndOnTheKmaxLine) {
+    const fs::path bus = dir() / "range.bus", csv = dir() / "range.csv";
+    ASSERT_EQ(cli("export " + defaultDesign() + " --format adams-bus --out " + bus.string()).code,
+              0);
+    ASSERT_EQ(cli("export " + defaultDesign() + " --format csv --out " + csv.string()).code, 0);
+    const bushing::core::ElasticParameters e =
+        bushing::core::loadDesign(defaultDesign()).directions.at("x").elastic;
+    double lo = e.x2Mm, hi = 100.0;  // the tangent grows monotonically past x2
+    const auto tangent = [&](double u) {
+        return e.kNPerMm + 3.0 * e.c1NPerMm3 * (u - e.x1Mm) * (u - e.x1Mm) +
+               3.0 * e.c2NPerMm3 * (u - e.x2Mm) * (u - e.x2Mm);
+    };
+    for (int i = 0; i < 200; ++i)
+        (tangent(0.5 * (lo + hi)) < e.kmaxNPerMm ? lo : hi) = 0.5 * (lo + hi);
+    const double capStartMm = lo;
+    EXPECT_NEAR(capStartMm, 4.45, 0.05);  // the default design's
+
+    const auto curve = busCurve(slurp(bus), "FX_CURVE");
+    ASSERT_EQ(curve.size(), 41u);
+    const double endMm = curve.back().first;
+    EXPECT_EQ(curve.front().first, -endMm);
+    EXPECT_GT(endMm, capStartMm);
+    // last segment: slope Kmax plus the friction backbone's small tangent there
+    const auto& [x1, f1] = curve[curve.size() - 2];
+    const auto& [x2, f2] = curve.back();
+    ASSERT_GT(x1, capStartMm);
+    const double slope = (f2 - f1) / (x2 - x1);
+    EXPECT_GT(slope, e.kmaxNPerMm);
+    EXPECT_LT(slope, 1.02 * e.kmaxNPerMm);
+
+    // the CSV's static curves end at the same deflection
+    std::istringstream rows(slurp(csv));
+    std::string line;
+    double csvEndMm = 0.0;
+    int staticRows = 0;
+    while (std::getline(rows, line)) {
+        if (line.rfind("static elastic", 0) != 0) continue;
+        ++staticRows;
+        csvEndMm = std::max(
+            csvEndMm, std::stod(line.substr(line.find_last_of(',', line.rfind(',') - 1) + 1)));
+    }
+    EXPECT_GT(staticRows, 0);
+    EXPECT_EQ(csvEndMm, endMm);
 }
 
 TEST(Cli, CompareAndFitTheShippedExampleData) {

@@ -85,7 +85,7 @@ std::vector<AdmStatement> parseAdm(const std::string& text, const std::string& s
 
 // ---- Adams/Car bushing property file (.bus, TeimOrbit) ----
 struct BusExportOptions {
-    double travelMm = 0.0;  // curve range +-travel; 0: 1.25 x the largest of 3 mm, x2 and x0
+    double travelMm = 0.0;  // curve range +-travel; 0: staticCurveRangeMm (evaluation.hpp)
     int points = 41;        // curve points (odd, so 0 is one of them)
     std::string timestamp;
 };
