@@ -26,7 +26,10 @@ set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_tests PRIVATE bushing_ui bushing_warnings GTest::gtest Qt6::Test)
 target_compile_definitions(ui_tests PRIVATE
   BUSHING_UI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BUSHING_UI_SHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+  BUSHING_UI_SHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots"
+  BUSHING_CLI_PATH="$<TARGET_FILE:bushing-cli>")
+# curve_csv_test runs the CLI's export next to the designer's
+add_dependencies(ui_tests bushing-cli)
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 120
   PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 

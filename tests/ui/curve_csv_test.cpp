@@ -4,9 +4,17 @@
 
 #include <QFile>
 #include <QTemporaryDir>
+#include <algorithm>
+#include <cstdlib>
+#include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
+
+#include "bushing/core/design.hpp"
+#include "bushing/ui/main_window.hpp"
+#include "ui_test_support.hpp"
 
 namespace bushing::ui {
 namespace {
@@ -107,6 +115,116 @@ TEST(CurveCsv, WritesThroughQSaveFile) {
                                 plottedCurves(axes(), c), &error));
     EXPECT_FALSE(error.isEmpty());
 }
+
+// ---- the designer's Export CSV and `bushing-cli export --format csv` ----
+
+struct ParsedCurve {
+    std::string xLabel, yLabel;
+    std::vector<double> x, y;
+};
+
+// One record of the curve layout (RFC 4180: quoted fields, doubled quotes).
+std::vector<std::string> splitRecord(const std::string& line) {
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+            cells.back() += '"';
+            ++i;
+        } else if (c == '"') {
+            quoted = !quoted;
+        } else if (c == ',' && !quoted) {
+            cells.emplace_back();
+        } else {
+            cells.back() += c;
+        }
+    }
+    return cells;
+}
+
+// curve name -> its points, from a file in the curve layout.
+std::map<std::string, ParsedCurve> readCurves(const QString& path) {
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+    std::istringstream in(f.readAll().toStdString());
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "curve,x_label,y_label,x,y");
+    std::map<std::string, ParsedCurve> out;
+    while (std::getline(in, line)) {
+        const std::vector<std::string> cells = splitRecord(line);
+        EXPECT_EQ(cells.size(), 5u) << line;
+        if (cells.size() != 5) continue;
+        ParsedCurve& c = out[cells[0]];
+        c.xLabel = cells[1];
+        c.yLabel = cells[2];
+        c.x.push_back(std::stod(cells[3]));
+        c.y.push_back(std::stod(cells[4]));
+    }
+    return out;
+}
+
+class SameCurvesInBothExports : public ::testing::TestWithParam<const char*> {};
+
+// The same design exported by the CLI and by the designer (Export > All Plotted Curves):
+// every curve the CLI writes is one the designer writes, point for point, with the same
+// axis labels, and every model curve the designer plots is one the CLI writes (the
+// designer adds only the calibration inputs as markers). A rubber direction and a
+// rotational linear one of the default design.
+TEST_P(SameCurvesInBothExports, PointForPoint) {
+    const std::string direction = GetParam();
+    QTemporaryDir dir;
+    const QString design = dir.filePath(QStringLiteral("design.json"));
+    core::saveDesign(core::defaultDesign(), design.toStdString());
+    const QString cliCsv = dir.filePath(QStringLiteral("cli.csv"));
+    const auto quoted = [](const QString& path) { return "'" + path.toStdString() + "'"; };
+    const std::string command = std::string(BUSHING_CLI_PATH) + " export " + quoted(design) +
+                                " --format csv --direction " + direction + " --out " +
+                                quoted(cliCsv) + " >/dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+
+    MainWindow w;
+    ASSERT_TRUE(w.openFile(design));
+    w.presenter()->setCurrentDirection(direction);
+    ASSERT_TRUE(test::waitForEvaluation(*w.presenter()));
+    ASSERT_TRUE(w.presenter()->latest()->ok());
+    const QString designerCsv = dir.filePath(QStringLiteral("designer.csv"));
+    QString error;
+    ASSERT_TRUE(writeCurvesCsv(designerCsv, w.allPlottedCurves(), &error)) << error.toStdString();
+
+    const std::map<std::string, ParsedCurve> cli = readCurves(cliCsv);
+    const std::map<std::string, ParsedCurve> designer = readCurves(designerCsv);
+    // loops: quasi-static + 4 amplitudes; sweeps: 2 x 4; static: elastic (+ backbone for
+    // rubber); amplitude dependence: 2 x 2
+    const bool rubber = direction == "x";
+    EXPECT_EQ(cli.size(), 5u + 8u + (rubber ? 2u : 1u) + 4u);
+    // the same curves: equal as multisets of (labels, points), names aside (a linear
+    // direction's sweeps at different amplitudes coincide)
+    using Points = std::tuple<std::string, std::string, std::vector<double>, std::vector<double>>;
+    std::vector<Points> fromCli, fromDesigner;
+    for (const auto& [name, c] : cli) fromCli.emplace_back(c.xLabel, c.yLabel, c.x, c.y);
+    for (const auto& [name, d] : designer)
+        if (name.find("calibration input") == std::string::npos)  // markers, not curves
+            fromDesigner.emplace_back(d.xLabel, d.yLabel, d.x, d.y);
+    std::sort(fromCli.begin(), fromCli.end());
+    std::sort(fromDesigner.begin(), fromDesigner.end());
+    ASSERT_EQ(fromCli.size(), fromDesigner.size());
+    for (std::size_t i = 0; i < fromCli.size(); ++i) {
+        EXPECT_EQ(std::get<0>(fromCli[i]), std::get<0>(fromDesigner[i])) << i;
+        EXPECT_EQ(std::get<1>(fromCli[i]), std::get<1>(fromDesigner[i])) << i;
+        EXPECT_EQ(std::get<2>(fromCli[i]), std::get<2>(fromDesigner[i]))
+            << i << " " << std::get<0>(fromCli[i]) << " / " << std::get<1>(fromCli[i]);
+        EXPECT_EQ(std::get<3>(fromCli[i]), std::get<3>(fromDesigner[i]))
+            << i << " " << std::get<0>(fromCli[i]) << " / " << std::get<1>(fromCli[i]);
+    }
+    // the curves carry the direction's units: degrees for a rotation
+    const std::string unit = rubber ? "[mm]" : "[deg]";
+    EXPECT_NE(cli.begin()->second.xLabel.find(unit), std::string::npos)
+        << cli.begin()->second.xLabel;
+}
+
+INSTANTIATE_TEST_SUITE_P(DefaultDesign, SameCurvesInBothExports, ::testing::Values("x", "rx"));
 
 }  // namespace
 }  // namespace bushing::ui

@@ -1,6 +1,7 @@
 // The layering of the UI, enforced: QCustomPlot is wrapped once (plot_view.cpp), the core's
-// solvers are called from evaluation.cpp only, and files are read and written by the
-// presenter and the curve export only. Widgets display; they do not compute.
+// solvers are called from the off-thread evaluation only (and the fit dialog's worker, the
+// Adams exports), and files are read and written by the presenter, the measured-data
+// readers and the curve export only. Widgets display; they do not compute.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -44,10 +46,116 @@ TEST(UiStructure, QCustomPlotIsWrappedOnce) {
               (std::set<std::string>{"plot_view.cpp"}));
 }
 
+// Every core entry point that runs the model, a calibration or a fit, and the only UI
+// files allowed to call it. The designer's computation is one off-thread evaluation
+// (evaluation.cpp, started by evaluation_runner.cpp); the fit dialog runs its fit in its
+// own worker; the presenter runs the Adams exports, one-shot on the user's command.
+struct EntryPoint {
+    const char* name;
+    std::set<std::string> allowed;
+};
+const std::vector<EntryPoint>& solverEntryPoints() {
+    static const std::vector<EntryPoint> points = {
+        {"evaluate", {"evaluation.cpp", "evaluation_runner.cpp"}},
+        {"designCurves", {}},
+        {"staticCurve", {}},
+        {"staticBackboneForceN", {}},
+        {"calibrate", {}},
+        {"calibrateHydro", {}},
+        {"calibrationElasticStiffness", {}},
+        {"validate", {}},
+        {"validateDesign", {}},
+        {"simulateSteadyLoop", {}},
+        {"simulateHistory", {}},
+        {"simulatePeriodic", {}},
+        {"frequencySweep", {}},
+        {"frequencySweepTimeDomain", {}},
+        {"modelResponse", {}},
+        {"compareWithMeasured", {}},
+        {"fitDesign", {"fit_dialog.cpp"}},
+        {"fitFractionalKelvinVoigt", {"fit_dialog.cpp"}},
+        {"realizeFractionalLaw", {}},
+        {"fractionalLawThrough", {}},
+        {"solveNnls", {}},
+        {"bergForceN", {}},
+        {"bergStep", {}},
+        {"bergTangentNPerMm", {}},
+        {"bergSteadyPeakForceN", {}},
+        {"bergSteadyEnergyNmm", {}},
+        {"bergFirstHarmonicNPerMm", {}},
+        {"elasticFirstHarmonicNPerMm", {}},
+        {"hydroLossPeak", {}},
+        {"synthesizeLoopCsv", {}},
+        {"synthesizeTriangleCsv", {}},
+        {"synthesizeStiffnessTableCsv", {}},
+        {"exportBusFile", {"design_presenter.cpp"}},
+        {"exportFieldStatements", {"design_presenter.cpp"}},
+    };
+    return points;
+}
+
+// Every core function that reads a file or parses a file's text, and the only UI files
+// allowed to call it: the presenter (designs), the measured-data controller (re-reads the
+// design's files), the import dialog (preview and import of the file chosen).
+const std::vector<EntryPoint>& fileReaders() {
+    static const std::vector<EntryPoint> points = {
+        {"loadDesign", {}},
+        {"parseDesign", {"design_presenter.cpp"}},
+        {"readTextFile", {"measured_import_dialog.cpp"}},
+        {"importMeasured", {"measured_import_dialog.cpp"}},
+        {"importMeasuredFile", {"measured_data.cpp"}},
+        {"previewMeasured", {"measured_import_dialog.cpp"}},
+        {"analyseMeasuredLoop", {}},
+        {"readDisplacementCsv", {}},
+        {"parseDisplacementCsv", {}},
+        {"parseAdm", {}},
+    };
+    return points;
+}
+
+// A call of `name`: qualified core::name( or unqualified name( (argument-dependent
+// lookup finds core functions too), not a member call (.name( ->name( X::name().
+std::regex callOf(const std::string& name) {
+    return std::regex("(^|[^\\w.>:]|core::)" + name + "\\s*[({]");
+}
+
+// The names are real: each is declared in a core header (a renamed entry point must be
+// renamed here too, or this list would check nothing).
+void expectDeclaredInCore(const std::vector<EntryPoint>& points) {
+    std::string headers;
+    const fs::path root = fs::path(BUSHING_UI_SOURCE_DIR) / "core" / "include";
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+        if (!e.is_regular_file()) continue;
+        std::ifstream in(e.path());
+        headers += std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    for (const EntryPoint& p : points)
+        EXPECT_TRUE(std::regex_search(headers, std::regex(std::string("\\b") + p.name + "\\(")))
+            << p.name << " is not declared in core/include";
+}
+
 TEST(UiStructure, OnlyTheEvaluationRunsTheSolvers) {
-    const std::regex solver(
-        R"(core::(calibrate|simulateSteadyLoop|simulateHistory|frequencySweep\w*|bergForceN|Model)\b)");
-    EXPECT_EQ(filesMatching(solver), (std::set<std::string>{"evaluation.cpp"}));
+    expectDeclaredInCore(solverEntryPoints());
+    for (const EntryPoint& p : solverEntryPoints()) {
+        const std::set<std::string> hits = filesMatching(callOf(p.name));
+        for (const std::string& file : hits)
+            EXPECT_TRUE(p.allowed.count(file)) << file << " calls " << p.name;
+    }
+    // the model itself: constructed nowhere in the UI
+    EXPECT_EQ(filesMatching(std::regex(R"(core::(Model|ElasticCurve)\b)")),
+              std::set<std::string>{});
+    // the designer's evaluation is the one call of the core's (whose result it numbers)
+    EXPECT_EQ(filesMatching(std::regex(R"(core::evaluate\s*\()")),
+              (std::set<std::string>{"evaluation.cpp"}));
+}
+
+TEST(UiStructure, OnlyTheReadersOfFilesReadFiles) {
+    expectDeclaredInCore(fileReaders());
+    for (const EntryPoint& p : fileReaders()) {
+        const std::set<std::string> hits = filesMatching(callOf(p.name));
+        for (const std::string& file : hits)
+            EXPECT_TRUE(p.allowed.count(file)) << file << " calls " << p.name;
+    }
 }
 
 // The presenter reads and writes designs, the curve export writes CSV; nothing else

@@ -10,7 +10,6 @@
 
 #include "bushing/core/errors.hpp"
 #include "bushing/core/units.hpp"
-#include "bushing/core/validity.hpp"
 #include "bushing/ui/evaluation_runner.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "edit_commands.hpp"
@@ -372,30 +371,8 @@ void DesignPresenter::showDirection(const std::string& direction) {
 }
 
 void DesignPresenter::updateOtherIssues() {
-    otherIssues_.clear();
-    const std::string shownTarget = sameAsTarget(direction_);  // its findings are shown
-    for (const char* name : core::kDirectionNames) {
-        if (name == direction_) continue;
-        const std::string prefix = std::string("directions.") + name + ".";
-        switch (directionState(name)) {
-            case DirectionState::Modelled:
-                if (name == shownTarget) break;
-                for (core::Issue i : core::validate(design_.directions.at(name))) {
-                    i.message = std::string("direction ") + name + ": " + i.message;
-                    for (std::string& k : i.inputs) k = prefix + k;
-                    otherIssues_.push_back(std::move(i));
-                }
-                break;
-            case DirectionState::SameAs:
-                break;  // its target's findings
-            case DirectionState::NotModelled:
-                otherIssues_.push_back({core::Severity::Warning,
-                                        {},
-                                        std::string("direction ") + name +
-                                            " is not modelled: it is exported as zero stiffness"});
-                break;
-        }
-    }
+    othersPending_ = true;  // the next request asks for them
+    othersFrom_ = 0;        // and results of earlier requests do not count
 }
 
 void DesignPresenter::setDirectionType(core::BushingType type) {
@@ -522,26 +499,59 @@ void DesignPresenter::replaceDesign(core::Design design, const QString& path) {
 }
 
 void DesignPresenter::changed() {
-    PlotOptions o = plotOptions_;
-    o.direction = direction_;
-    o.directionModelled = directionState() != DirectionState::NotModelled;
-    requested_ = runner_->request(rubber(), o);
+    requestEvaluation();
     if (viewChanged_) firstOfDocument_ = requested_;  // results for another view: dropped
     viewChanged_ = false;
     emit designChanged();
 }
 
-void DesignPresenter::setPlotOptions(PlotOptions options) {
-    plotOptions_ = std::move(options);
+void DesignPresenter::requestEvaluation() {
     PlotOptions o = plotOptions_;
     o.direction = direction_;
     o.directionModelled = directionState() != DirectionState::NotModelled;
+    o.measured = measured_;
+    if (othersPending_) {
+        // the directions not shown: validated with the evaluation, off the GUI thread
+        std::vector<core::OtherDirection> others;
+        const std::string shownTarget = sameAsTarget(direction_);  // its findings are shown
+        for (const char* name : core::kDirectionNames) {
+            if (name == direction_ || name == shownTarget) continue;
+            switch (directionState(name)) {
+                case DirectionState::Modelled:
+                    others.push_back({name, design_.directions.at(name)});
+                    break;
+                case DirectionState::SameAs:
+                    break;  // its target's findings
+                case DirectionState::NotModelled:
+                    others.push_back({name, std::nullopt});
+                    break;
+            }
+        }
+        o.otherDirections = std::move(others);
+    }
     requested_ = runner_->request(rubber(), o);
+    if (othersPending_ && othersFrom_ == 0) othersFrom_ = requested_;
+}
+
+void DesignPresenter::setPlotOptions(PlotOptions options) {
+    plotOptions_ = std::move(options);
+    requestEvaluation();
     emit plotOptionsChanged();
+}
+
+void DesignPresenter::setMeasuredData(std::vector<std::shared_ptr<const core::MeasuredData>> data) {
+    if (data == measured_) return;
+    measured_ = std::move(data);
+    requestEvaluation();
 }
 
 void DesignPresenter::onEvaluated(std::shared_ptr<const Evaluation> result) {
     if (result->sequence < firstOfDocument_) return;  // a design or direction replaced
+    if (othersPending_ && othersFrom_ != 0 && result->otherDirectionIssues &&
+        result->sequence >= othersFrom_) {
+        otherIssues_ = *result->otherDirectionIssues;
+        othersPending_ = false;
+    }
     latest_ = result;
     if (result->ok()) lastValid_ = result;
     if (!result->modelled) lastValid_.reset();  // nothing to grey out: no model at all

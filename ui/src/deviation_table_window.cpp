@@ -12,6 +12,7 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "bushing/ui/design_presenter.hpp"
@@ -228,35 +229,40 @@ void DeviationTableWindow::showEvent(QShowEvent* event) {
 }
 
 void DeviationTableWindow::refresh() {
-    const std::vector<core::MeasuredData> measured = controller_->activeData();
-    if (measured.empty()) {
+    const std::vector<MeasuredFile> files = controller_->activeFiles();
+    const QString direction = QString::fromStdString(controller_->presenter()->directionName());
+    status_->setStyleSheet(QString());
+    if (files.empty()) {
         view_->setTable({});
-        status_->setText(
-            QStringLiteral("No measured data shown for direction %1: import a file "
-                           "(File > Import Measured Data) or tick one in the list.")
-                .arg(QString::fromStdString(controller_->presenter()->directionName())));
+        status_->setText(QStringLiteral("No measured data shown for direction %1: import a file "
+                                        "(File > Import Measured Data) or tick one in the list.")
+                             .arg(direction));
         return;
     }
-    try {
-        // The current evaluation's calibrated model when it is up to date: no second
-        // calibration on the GUI thread per slider move.
-        const DesignPresenter* p = controller_->presenter();
-        const std::shared_ptr<const Evaluation> e = p->latest();
-        view_->setTable(e && e->ok() && !p->evaluationPending()
-                            ? core::compareWithMeasured(e->calibration.parameters,
-                                                        e->design.calibration.amplitudeMm, measured)
-                            : core::compareWithMeasured(p->rubber(), measured));
+    // The table comes with the evaluation (computed off the GUI thread); one made for
+    // other files (a file toggled, the evaluation on its way) is not shown.
+    const std::shared_ptr<const Evaluation> e = controller_->presenter()->latest();
+    const bool current = e && e->options.measured.size() == files.size() &&
+                         std::equal(files.begin(), files.end(), e->options.measured.begin(),
+                                    [](const MeasuredFile& f, const auto& evaluated) {
+                                        return f.data == evaluated;
+                                    });
+    if (!current) {
         status_->setText(
-            QStringLiteral("Direction %1, %2 file%3. Deviation = model \u2212 measured.")
-                .arg(QString::fromStdString(controller_->presenter()->directionName()))
-                .arg(measured.size())
-                .arg(measured.size() == 1 ? "" : "s"));
-        status_->setStyleSheet(QString());
-    } catch (const std::exception& e) {
-        view_->setTable({});
-        status_->setText(QString::fromStdString(e.what()));
-        status_->setStyleSheet(QStringLiteral("color: #b00020"));
+            QStringLiteral("Direction %1: computing the deviations\u2026").arg(direction));
+        return;
     }
+    if (!e->deviation) {
+        view_->setTable({});
+        status_->setText(QString::fromStdString(e->deviationError));
+        status_->setStyleSheet(QStringLiteral("color: #b00020"));
+        return;
+    }
+    view_->setTable(*e->deviation);
+    status_->setText(QStringLiteral("Direction %1, %2 file%3. Deviation = model \u2212 measured.")
+                         .arg(direction)
+                         .arg(files.size())
+                         .arg(files.size() == 1 ? "" : "s"));
 }
 
 QString DeviationTableWindow::message() const {

@@ -497,7 +497,13 @@ DeviationTableWindow* MainWindow::deviationTableWindow() {
 }
 
 void MainWindow::showMeasuredOnPlots() {
-    plots_->setMeasured(measured_->activeFiles());
+    const std::vector<MeasuredFile> files = measured_->activeFiles();
+    // the evaluation runs the model at these tests (the points are drawn now, the model's
+    // loops at them and the deviation table with the evaluation that follows)
+    std::vector<std::shared_ptr<const core::MeasuredData>> shown;
+    for (const MeasuredFile& f : files) shown.push_back(f.data);
+    presenter_->setMeasuredData(std::move(shown));
+    plots_->setMeasured(files);
     if (const auto latest = presenter_->latest())
         plots_->showEvaluation(*latest, presenter_->lastValid().get());
 }

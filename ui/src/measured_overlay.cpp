@@ -1,6 +1,5 @@
 #include "bushing/ui/measured_overlay.hpp"
 
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
@@ -78,14 +77,18 @@ MarkerShape measuredMarker(int index) {
 }
 
 MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
-                                const core::ModelParameters* model,
+                                const std::vector<core::MeasuredModel>& model,
                                 const std::vector<double>& amplitudesMm,
                                 const core::CalibrationInputs& c) {
     MeasuredOverlay o;
-    QElapsedTimer timer;
     bool modelInLegend = false;
     for (const MeasuredFile& f : files) {
         if (!f.data) continue;
+        const auto fileModel =
+            std::find_if(model.begin(), model.end(),
+                         [&](const core::MeasuredModel& m) { return m.data == f.data; });
+        const std::vector<core::ModelLoopResponse>* responses =
+            fileModel == model.end() ? nullptr : &fileModel->loops;
         // the file name without its suffix keeps the small plots' legends short
         const QString name =
             QStringLiteral("measured: %1").arg(QFileInfo(f.fileName()).completeBaseName());
@@ -93,7 +96,8 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         std::vector<Point> k, d, ampK, ampD;
         // loops: points beneath, the model's loop at the test's excitation on top
         bool loopLegend = true;
-        for (const core::MeasuredLoop& l : f.data->loops) {
+        for (std::size_t li = 0; li < f.data->loops.size(); ++li) {
+            const core::MeasuredLoop& l = f.data->loops[li];
             Series pts;
             pts.name = name;
             pts.color = withAlpha(pointColor(amplitudesMm, l.amplitudeMm), 140);
@@ -114,14 +118,14 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
                 pts.y.push_back(l.forceN[i]);
             }
             o.loops.push_back(std::move(pts));
-            if (model && !l.periodDisplacementMm.empty()) {
-                timer.start();
-                const core::ModelLoopResponse r = core::modelResponse(*model, l);
-                o.computeMs += static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+            const core::ModelLoopResponse* r =
+                responses && li < responses->size() ? &(*responses)[li] : nullptr;
+            if (r && !l.periodDisplacementMm.empty() &&
+                r->periodForceN.size() == l.periodDisplacementMm.size()) {
                 Series m;
                 m.name = QStringLiteral("model at the measured tests");
                 m.x = l.periodDisplacementMm;
-                m.y = r.periodForceN;
+                m.y = r->periodForceN;
                 m.color = QColor(30, 30, 30);
                 m.widthPx = 1.1;
                 m.parametric = true;

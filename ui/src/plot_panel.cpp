@@ -71,9 +71,9 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
     for (const core::LoopResult& l : model->curves.loops) amplitudes.push_back(l.amplitudeMm);
     MeasuredOverlay overlay;
     if (!measured_.empty()) {
-        overlay = measuredOverlay(measured_, model->ok() ? &model->calibration.parameters : nullptr,
+        overlay = measuredOverlay(measured_, model->measured,
                                   amplitudes.empty() ? e.options.amplitudesMm : amplitudes, c);
-        measuredComputeMs_ = overlay.computeMs;
+        measuredComputeMs_ = model->measuredComputeMs;
         // the model's loops at the tests come from the last valid model: grey like the rest
         if (!e.ok())
             for (Series& s : overlay.loops)

@@ -50,9 +50,10 @@ class DesignPresenter : public QObject {
     std::vector<std::string> sameAsCandidates(const std::string& direction) const;
     // Findings of the directions not shown (core validity, inputs as "directions.z.<key>",
     // messages starting "direction z: "), and a warning per direction that is not
-    // modelled. Export needs all of them free of errors. Recomputed when another direction
-    // is shown or the design is replaced, never per slider step (an edit changes only the
-    // direction shown, whose findings come with its evaluation).
+    // modelled. Export needs all of them free of errors. Asked of the evaluation (off the
+    // GUI thread) when another direction is shown or the design is replaced, never per
+    // slider step (an edit changes only the direction shown, whose findings come with its
+    // evaluation); they are current once that evaluation is delivered.
     const std::vector<core::Issue>& otherDirectionIssues() const { return otherIssues_; }
     // What "Model this direction" adds for a direction: the default design's own entry
     // for it when it has one, else a default of the direction's kind.
@@ -62,6 +63,13 @@ class DesignPresenter : public QObject {
     // routine). Window state: not an undo step, not saved in the design file.
     const PlotOptions& plotOptions() const { return plotOptions_; }
     void setPlotOptions(PlotOptions options);
+    // The measured data shown with the direction (the visible files of it): the evaluation
+    // runs the model at its tests and makes the deviation table. Window state, like the
+    // plot options; a change is re-evaluated.
+    void setMeasuredData(std::vector<std::shared_ptr<const core::MeasuredData>> data);
+    const std::vector<std::shared_ptr<const core::MeasuredData>>& measuredData() const {
+        return measured_;
+    }
 
     QUndoStack* undoStack() { return &undo_; }
     QString filePath() const { return filePath_; }  // empty: never saved
@@ -148,6 +156,7 @@ class DesignPresenter : public QObject {
     void watch(const QString& path, const QByteArray& contents);
     void updateOtherIssues();
     void changed();
+    void requestEvaluation();
     void onEvaluated(std::shared_ptr<const Evaluation> result);
 
     core::Design design_;
@@ -163,6 +172,11 @@ class DesignPresenter : public QObject {
     QUndoStack undo_;
     int editSession_ = 0;  // bumped by finishEdit(); merging needs equal sessions
     PlotOptions plotOptions_;
+    std::vector<std::shared_ptr<const core::MeasuredData>> measured_;
+    // The other directions' findings are asked of every request from the one numbered
+    // othersFrom_ on until a result that carries them arrives.
+    bool othersPending_ = false;
+    std::uint64_t othersFrom_ = 0;
     EvaluationRunner* runner_;
     std::uint64_t requested_ = 0;        // sequence of the newest request
     std::uint64_t firstOfDocument_ = 0;  // first request after new/open

@@ -1,7 +1,7 @@
 #pragma once
 // Measured > Deviation Table: per imported test, model against measurement (|K*| in %,
 // loss angle in degrees, energy per cycle in %, loop RMS force error in % of peak), with
-// the per-amplitude averages of thesis Table 6.1. Updated when the design changes;
+// the per-amplitude averages of thesis Table 6.1. Updated with each evaluation;
 // Ctrl+C copies the selection and "Copy All" the whole table as tab-separated text.
 #include <QString>
 #include <QWidget>
@@ -48,7 +48,7 @@ class DeviationTableWindow : public QWidget {
   public:
     explicit DeviationTableWindow(MeasuredController* controller, QWidget* parent = nullptr);
     DeviationTableView* view() const { return view_; }
-    // Recomputes from the presenter's design and the active files.
+    // Shows the table of the presenter's latest evaluation (which carries the active files).
     void refresh();
     QString message() const;
 

@@ -4,7 +4,7 @@
 // loss angle as markers on the frequency and amplitude plots. One legend entry per file.
 #include <vector>
 
-#include "bushing/core/calibration.hpp"
+#include "bushing/core/evaluation.hpp"
 #include "bushing/ui/measured_data.hpp"
 #include "bushing/ui/plot_view.hpp"
 
@@ -15,18 +15,19 @@ struct MeasuredOverlay {
     std::vector<Series> stiffness;  // |K*| against frequency
     std::vector<Series> lossAngle;  // loss angle against frequency
     std::vector<Series> amplitude;  // |K*| (left) and loss angle (right) against amplitude
-    double computeMs = 0.0;         // time spent on the model loops
 };
 
 // Marker shape of the file with Design::measured index `index`.
 MarkerShape measuredMarker(int index);
 
-// `model`: the calibrated parameters the model loops come from (null: points only).
-// `amplitudesMm`: the plotted amplitudes; a measured point within 3 % of one takes its
+// `model`: the evaluation's model at the measured tests (core::Evaluation::measured); a
+// file's model loops are drawn when it holds that file's data (the same MeasuredData),
+// else its points only. Nothing is computed here: the evaluation ran the model off the GUI
+// thread. `amplitudesMm`: the plotted amplitudes; a measured point within 3 % of one takes its
 // colour (as the model curve it is compared with), others are dark grey. On the amplitude
 // plot only points within 10 % of f_qs or f_cal of `c` are shown.
 MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
-                                const core::ModelParameters* model,
+                                const std::vector<core::MeasuredModel>& model,
                                 const std::vector<double>& amplitudesMm,
                                 const core::CalibrationInputs& c);
 

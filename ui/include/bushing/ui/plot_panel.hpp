@@ -37,7 +37,7 @@ class PlotPanel : public QWidget {
     // files of the edited direction; empty: none).
     void setMeasured(std::vector<MeasuredFile> files);
     const std::vector<MeasuredFile>& measured() const { return measured_; }
-    // Time the last showEvaluation() spent on the model loops at the measured tests.
+    // Time the evaluation shown spent on the model at the measured tests (off the GUI thread).
     double measuredComputeMs() const { return measuredComputeMs_; }
 
   private:
