@@ -6,6 +6,11 @@
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <cmath>
+#include <memory>
+
+#include "bushing/core/measured.hpp"
+#include "bushing/core/synthetic.hpp"
 
 #include "ui_test_support.hpp"
 
@@ -49,6 +54,37 @@ TEST(DesignPresenter, AnEditChangesTheDesignAndIsReEvaluated) {
     p.setValue(kKDyn, 1250.0);  // no change: no undo step, no signal
     EXPECT_EQ(changed.count(), 1);
     EXPECT_EQ(p.undoStack()->count(), 1);
+}
+
+// The measured data shown is window state: setting it re-evaluates (no undo step) and the
+// evaluation carries the model at its tests and the deviation table; data of the design's
+// own model deviates by ~0.
+TEST(DesignPresenter, MeasuredDataIsEvaluatedWithTheDesign) {
+    DesignPresenter p;
+    ASSERT_TRUE(waitForEvaluation(p));
+    core::SyntheticLoopSpec spec;
+    spec.amplitudesMm = {0.5};
+    spec.frequenciesHz = {15.0};
+    spec.noise = 0.002;
+    const auto data = std::make_shared<const core::MeasuredData>(
+        core::importMeasured(core::synthesizeLoopCsv(p.rubber(), spec), "synthetic.csv"));
+    p.setMeasuredData({data});
+    EXPECT_TRUE(p.evaluationPending());
+    ASSERT_TRUE(waitForEvaluation(p));
+    EXPECT_EQ(p.undoStack()->count(), 0);
+    ASSERT_EQ(p.latest()->measured.size(), 1u);
+    ASSERT_TRUE(p.latest()->deviation.has_value());
+    ASSERT_EQ(p.latest()->deviation->rows.size(), 1u);
+    EXPECT_LT(std::abs(p.latest()->deviation->rows[0].kDynDeviationPct), 1.0);
+    // a stiffer design: the model's |K*| rises by the same 10 %, the data stays
+    p.setValue(kKDyn, p.rubber().calibration.kDynNPerMm * 1.1);
+    ASSERT_TRUE(waitForEvaluation(p));
+    ASSERT_TRUE(p.latest()->deviation.has_value());
+    EXPECT_NEAR(p.latest()->deviation->rows[0].kDynDeviationPct, 10.0, 1.0);
+    p.setMeasuredData({});
+    ASSERT_TRUE(waitForEvaluation(p));
+    EXPECT_TRUE(p.latest()->measured.empty());
+    EXPECT_FALSE(p.latest()->deviation.has_value());
 }
 
 // Tiled-style merging: one slider drag (many values, one interaction) is one undo step.

@@ -5,12 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "bushing/core/units.hpp"
 #include "bushing/ui/input_catalog.hpp"
 
 #include "bushing/core/design.hpp"
+#include "bushing/core/measured.hpp"
+#include "bushing/core/synthetic.hpp"
 #include "ui_test_support.hpp"
 
 namespace bushing::ui {
@@ -217,6 +221,88 @@ TEST(Evaluation, PhiDynBelowPhiQsIsAnErrorNamingBothAndNoModelCurves) {
     EXPECT_TRUE(e.amplitudeSweeps.empty());
     EXPECT_TRUE(e.staticCurve.backboneForceN.empty());
     EXPECT_FALSE(e.staticCurve.elasticForceN.empty());  // the elastic curve needs no calibration
+}
+
+// The model at measured tests runs with the evaluation (off the GUI thread). Data made by
+// the design's own model: the model's loop at each test has the test's peak force and
+// first harmonic, the deviation table is ~0, and the measured |K*| at (x0, f_cal) is the
+// design's K_dyn input. Without a model there is nothing at the tests and the table says why.
+TEST(Evaluation, TheModelAtMeasuredTestsComesWithItAndReproducesItsOwnData) {
+    core::DirectionDesign d = defaultRubber();
+    core::SyntheticLoopSpec spec;
+    spec.amplitudesMm = {d.calibration.amplitudeMm, 1.0};
+    spec.frequenciesHz = {d.calibration.frequencyHz};
+    spec.noise = 0.002;
+    const auto data = std::make_shared<const core::MeasuredData>(
+        core::importMeasured(core::synthesizeLoopCsv(d, spec), "synthetic.csv"));
+    ASSERT_EQ(data->loops.size(), 2u);
+    PlotOptions o;
+    o.measured = {data};
+    const Evaluation e = evaluate(d, 0, o);
+    ASSERT_TRUE(e.ok());
+    ASSERT_EQ(e.measured.size(), 1u);
+    EXPECT_EQ(e.measured[0].data, data);  // shared, not copied
+    ASSERT_EQ(e.measured[0].loops.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const core::MeasuredLoop& l = data->loops[i];
+        const core::ModelLoopResponse& m = e.measured[0].loops[i];
+        ASSERT_EQ(m.periodForceN.size(), l.periodDisplacementMm.size());
+        double peak = 0.0;
+        for (double f : m.periodForceN) peak = std::max(peak, std::abs(f));
+        EXPECT_LT(relativeError(peak, l.peakForceN), 0.02) << i;
+        EXPECT_LT(relativeError(m.harmonic.kDynNPerMm, l.harmonic.kDynNPerMm), 0.01) << i;
+    }
+    ASSERT_TRUE(e.deviation.has_value());
+    ASSERT_EQ(e.deviation->rows.size(), 2u);
+    for (const core::DeviationRow& r : e.deviation->rows) {
+        EXPECT_LT(std::abs(r.kDynDeviationPct), 1.0) << r.test;
+        EXPECT_LT(std::abs(r.lossDifferenceDeg), 0.3) << r.test;
+    }
+    const core::DeviationRow& cal =
+        e.deviation->rows[0].amplitudeMm < e.deviation->rows[1].amplitudeMm ? e.deviation->rows[0]
+                                                                            : e.deviation->rows[1];
+    EXPECT_LT(relativeError(cal.measuredKDyn, d.calibration.kDynNPerMm), 0.01);
+
+    d.calibration.phaseDynDeg = 3.0;  // below phi_qs: no model
+    const Evaluation bad = evaluate(d, 0, o);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_TRUE(bad.measured.empty());
+    EXPECT_FALSE(bad.deviation.has_value());
+    EXPECT_FALSE(bad.deviationError.empty());
+    // no data: no table and no message
+    const Evaluation none = evaluate(defaultRubber());
+    EXPECT_FALSE(none.deviation.has_value());
+    EXPECT_TRUE(none.deviationError.empty());
+}
+
+// The other directions' findings are made by the evaluation when asked, named after their
+// direction: an error of z names z's inputs, a direction not modelled is a warning.
+TEST(Evaluation, OtherDirectionsAreValidatedWhenAskedAndNamed) {
+    const core::DirectionDesign d = defaultRubber();
+    EXPECT_FALSE(evaluate(d).otherDirectionIssues.has_value());  // not asked
+    core::DirectionDesign z = d;
+    z.calibration.phaseDynDeg = 3.0;  // below phi_qs
+    PlotOptions o;
+    o.otherDirections = std::vector<core::OtherDirection>{{"z", z}, {"y", d}, {"ry", std::nullopt}};
+    const Evaluation e = evaluate(d, 0, o);
+    EXPECT_TRUE(e.ok());  // the direction shown is not affected
+    ASSERT_TRUE(e.otherDirectionIssues.has_value());
+    const std::vector<core::Issue>& issues = *e.otherDirectionIssues;
+    ASSERT_GE(issues.size(), 2u);
+    bool zNamed = false;
+    for (const core::Issue& i : issues) {
+        EXPECT_FALSE(i.severity == core::Severity::Error && i.message.rfind("direction y", 0) == 0)
+            << i.message;
+        if (i.message.rfind("direction z: ", 0) != 0) continue;
+        for (const std::string& k : i.inputs) EXPECT_EQ(k.rfind("directions.z.", 0), 0u) << k;
+        zNamed = zNamed || (i.severity == core::Severity::Error &&
+                            std::find(i.inputs.begin(), i.inputs.end(),
+                                      "directions.z.calibration.phase_dyn_deg") != i.inputs.end());
+    }
+    EXPECT_TRUE(zNamed);
+    EXPECT_EQ(issues.back().severity, core::Severity::Warning);
+    EXPECT_EQ(issues.back().message.rfind("direction ry is not modelled", 0), 0u)
+        << issues.back().message;
 }
 
 TEST(Evaluation, TargetsFollowTheRoutineInputs) {
