@@ -96,6 +96,7 @@ void widen(std::pair<double, double>& range, double f) {
 
 // The model at the measured tests and the deviation table (e calibrated and finite).
 void evaluateMeasured(Evaluation& e, const Model& model) {
+    const auto start = std::chrono::steady_clock::now();
     std::vector<MeasuredData> all;
     for (const std::shared_ptr<const MeasuredData>& data : e.options.measured) {
         if (!data) continue;
@@ -107,6 +108,8 @@ void evaluateMeasured(Evaluation& e, const Model& model) {
         e.measured.push_back(std::move(m));
         all.push_back(*data);
     }
+    e.measuredComputeMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     try {
         e.deviation =
             compareWithMeasured(e.calibration.parameters, e.design.calibration.amplitudeMm, all);
@@ -351,6 +354,7 @@ Evaluation evaluate(const DirectionDesign& design, const PlotOptions& options) {
             e.deviationError = "direction " + options.direction + " is not modelled";
         return e;
     }
+    e.targets = calibrationTargets(design);
     e.calibration = calibrate(design);
     e.staticCurve = staticCurve(design, e.ok() ? &e.calibration.parameters : nullptr);
     if (e.ok()) {
@@ -376,11 +380,7 @@ Evaluation evaluate(const DirectionDesign& design, const PlotOptions& options) {
             e.amplitudeSweeps.clear();
             sc.backboneForceN.clear();
         } else if (!options.measured.empty()) {
-            const auto start = std::chrono::steady_clock::now();
             evaluateMeasured(e, model);
-            e.measuredComputeMs =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                    .count();
         }
     }
     if (!e.ok() && !options.measured.empty())

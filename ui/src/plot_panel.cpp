@@ -45,9 +45,7 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
                              (e.modelled ? "" : "/not modelled");
     if (view != shownView_) resetViews();
     shownView_ = view;
-    // a direction that is not modelled fits nothing: no calibration inputs to mark
-    const std::vector<CalibrationTarget> targets =
-        e.modelled ? calibrationTargets(e.design) : std::vector<CalibrationTarget>{};
+    const std::vector<CalibrationTarget>& targets = e.targets;
     loops_->setTitles(e.titles);
     stiffness_->setTitles(e.titles);
     phase_->setTitles(e.titles);

@@ -105,6 +105,19 @@ struct ModelCurves {
     std::vector<AmplitudeSweep> amplitudeSweeps;  // at f_qs, then f_cal
 };
 
+// A calibration point the routine fits, for the sweep plots: the inputs at one frequency.
+// NaN where the routine does not take the number as an input.
+struct CalibrationTarget {
+    double frequencyHz = 0.0;
+    double kDynNPerMm = 0.0;    // |K*| target
+    double lossAngleDeg = 0.0;  // loss-angle target
+};
+// Rubber: (f_qs: K_qs, phi_qs) and (f_cal: K_dyn, phi_dyn), each number only if the
+// routine uses it. Linear: the loss angle at its frequency and |K*| = k / cos(delta) there
+// (with c: the |K*| and angle c gives at the loss-angle frequency). Hydro: the loss-angle
+// peak (peak frequency, peak angle; no |K*|).
+std::vector<CalibrationTarget> calibrationTargets(const DirectionDesign& d);
+
 // The model at the loop tests of one measured file (PlotOptions::measured).
 struct MeasuredModel {
     std::shared_ptr<const MeasuredData> data;  // the file
@@ -137,13 +150,16 @@ struct Evaluation {
     std::pair<double, double> frequencyRangeHz{0.1, 100.0};
     std::pair<double, double> amplitudeRangeMm{0.02, 3.0};
     double referenceAmplitudeMm = 0.5;
+    // The calibration inputs marked on the plots (calibrationTargets(design)); none for a
+    // direction that is not modelled (it fits nothing).
+    std::vector<CalibrationTarget> targets;
     // The model at the measured tests, one per options.measured (empty unless ok()), and
     // the deviation table of the model against all of them (null: no data, or no model:
     // deviationError says why).
     std::vector<MeasuredModel> measured;
     std::optional<DeviationTable> deviation;
     std::string deviationError;
-    double measuredComputeMs = 0.0;  // wall time of the two above (informational only)
+    double measuredComputeMs = 0.0;  // wall time of `measured` (informational only)
     // Findings of options.otherDirections, in their order: validate()'s issues with the
     // message prefixed "direction z: " and the inputs "directions.z.<key>", and a warning
     // per direction that is not modelled. Null when not asked.
@@ -151,19 +167,6 @@ struct Evaluation {
 
     bool ok() const { return calibration.ok(); }
 };
-
-// A calibration point the routine fits, for the sweep plots: the inputs at one frequency.
-// NaN where the routine does not take the number as an input.
-struct CalibrationTarget {
-    double frequencyHz = 0.0;
-    double kDynNPerMm = 0.0;    // |K*| target
-    double lossAngleDeg = 0.0;  // loss-angle target
-};
-// Rubber: (f_qs: K_qs, phi_qs) and (f_cal: K_dyn, phi_dyn), each number only if the
-// routine uses it. Linear: the loss angle at its frequency and |K*| = k / cos(delta) there
-// (with c: the |K*| and angle c gives at the loss-angle frequency). Hydro: the loss-angle
-// peak (peak frequency, peak angle; no |K*|).
-std::vector<CalibrationTarget> calibrationTargets(const DirectionDesign& d);
 
 inline constexpr int kLoopPointsPerCycle = 1024;
 inline constexpr int kSweepPoints = 200;
