@@ -46,10 +46,10 @@ TEST(UiStructure, QCustomPlotIsWrappedOnce) {
               (std::set<std::string>{"plot_view.cpp"}));
 }
 
-// Every core entry point that runs the model, a calibration or a fit, and the only UI
-// files allowed to call it. The designer's computation is one off-thread evaluation
-// (evaluation.cpp, started by evaluation_runner.cpp); the fit dialog runs its fit in its
-// own worker; the presenter runs the Adams exports, one-shot on the user's command.
+// Every core entry point that runs the model, a calibration or a fit (or evaluates one of
+// the model's elements), and the only UI files allowed to call it. The designer's computation is
+// one off-thread evaluation (evaluation.cpp, started by evaluation_runner.cpp); the fit dialog runs
+// its fit in its own worker; the presenter runs the Adams exports, one-shot on the user's command.
 struct EntryPoint {
     const char* name;
     std::set<std::string> allowed;
@@ -84,7 +84,19 @@ const std::vector<EntryPoint>& solverEntryPoints() {
         {"bergSteadyEnergyNmm", {}},
         {"bergFirstHarmonicNPerMm", {}},
         {"elasticFirstHarmonicNPerMm", {}},
+        {"bergSteadyStateAscending", {}},
+        {"bergShape", {}},
+        {"bergEnergyRatio", {}},
+        {"bergPeakRatio", {}},
         {"hydroLossPeak", {}},
+        {"hydroBranchStiffnessNPerMm", {}},
+        {"hydroStepMatrices", {}},
+        {"viscousStiffnessNPerMm", {}},
+        {"springPotStiffnessNPerMm", {}},
+        {"fractionalLawNPerMm", {}},
+        {"maxwellMatchingLaw", {}},
+        {"estimateFrequencyRadPerS", {}},
+        {"analyseCycle", {}},
         {"synthesizeLoopCsv", {}},
         {"synthesizeTriangleCsv", {}},
         {"synthesizeStiffnessTableCsv", {}},
