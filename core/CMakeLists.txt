@@ -20,6 +20,7 @@ add_library(bushing_core
   src/atomic_file.cpp
   src/adams.cpp
   src/curves.cpp
+  src/evaluation.cpp
   src/measured.cpp
   src/fit.cpp
   src/synthetic.cpp

@@ -45,9 +45,7 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
                              (e.modelled ? "" : "/not modelled");
     if (view != shownView_) resetViews();
     shownView_ = view;
-    // a direction that is not modelled fits nothing: no calibration inputs to mark
-    const std::vector<CalibrationTarget> targets =
-        e.modelled ? calibrationTargets(e.design) : std::vector<CalibrationTarget>{};
+    const std::vector<CalibrationTarget>& targets = e.targets;
     loops_->setTitles(e.titles);
     stiffness_->setTitles(e.titles);
     phase_->setTitles(e.titles);
@@ -71,9 +69,9 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
     for (const core::LoopResult& l : model->curves.loops) amplitudes.push_back(l.amplitudeMm);
     MeasuredOverlay overlay;
     if (!measured_.empty()) {
-        overlay = measuredOverlay(measured_, model->ok() ? &model->calibration.parameters : nullptr,
+        overlay = measuredOverlay(measured_, model->measured,
                                   amplitudes.empty() ? e.options.amplitudesMm : amplitudes, c);
-        measuredComputeMs_ = overlay.computeMs;
+        measuredComputeMs_ = model->measuredComputeMs;
         // the model's loops at the tests come from the last valid model: grey like the rest
         if (!e.ok())
             for (Series& s : overlay.loops)
