@@ -583,7 +583,7 @@ int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
     if (auto am = a.opt("amplitude")) {
         const double x0 = a.number("amplitude", std::nullopt);
         for (const StiffnessPoint& p : all)
-            if (std::abs(p.amplitudeMm - x0) <= 0.05 * x0) points.push_back(p);
+            if (sameAmplitude(x0, p.amplitudeMm)) points.push_back(p);
         if (points.empty())
             throw UsageError("--amplitude: no stiffness point within 5 % of " + *am + " mm");
     } else {

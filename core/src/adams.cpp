@@ -627,7 +627,7 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
         const std::string n = kCurveNames[i];
         out << "$" << std::string(std::max<std::size_t>(1, 79 - (n.size() + 6)), '-') << n
             << "_CURVE\n[" << n << "_CURVE]\n";
-        const bool rot = i >= 3;
+        const bool rot = rotational(i);
         const std::string xcol = rot ? std::string("a") + static_cast<char>('x' + (i - 3))
                                      : std::string(1, static_cast<char>('x' + i));
         out << " { " << xcol << "  " << static_cast<char>(std::tolower(n[0]))

@@ -39,7 +39,7 @@ DirectionUnits directionUnitsFor(bool rotational, UnitText text) {
     u.damping = unitLabel(UnitKind::Damping, rotational, text);
     u.cubic = unitLabel(UnitKind::Cubic, rotational, text);
     if (rotational) {
-        u.displacementSymbol = "theta";
+        u.displacementSymbol = text == UnitText::Unicode ? "\u03b8" : "theta";
         u.forceSymbol = "T";
         u.displacementName = "Rotation";
         u.forceName = "Torque";

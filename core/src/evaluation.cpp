@@ -181,14 +181,16 @@ double plotLoopFrequencyHz(const PlotOptions& o, const CalibrationInputs& c) {
                                                                        : c.frequencyHz;
 }
 
-AxisTitles axisTitles(const DirectionUnits& units) {
-    if (!units.rotational) return {};
-    return {.displacement = "Rotation \u03b8 [deg]",
-            .deflection = "Rotation \u03b8 [deg]",
-            .force = "Torque T [N\u00b7mm]",
-            .stiffness = "|K*| [N\u00b7mm/deg]",
-            .amplitude = "Amplitude \u03b8\u2080 [deg]",
-            .displacementUnit = "deg"};
+AxisTitles axisTitles(bool rotational) {
+    const DirectionUnits u = directionUnitsFor(rotational, UnitText::Unicode);
+    const std::string x = u.displacementSymbol + " [" + u.displacement + "]";
+    return {.displacement = u.displacementName + " " + x,
+            // translational: the static curve's abscissa is a deflection
+            .deflection = (rotational ? u.displacementName : std::string("Deflection")) + " " + x,
+            .force = u.forceName + " " + u.forceSymbol + " [" + u.force + "]",
+            .stiffness = "|K*| [" + u.stiffness + "]",
+            .amplitude = "Amplitude " + u.displacementSymbol + "\u2080 [" + u.displacement + "]",
+            .displacementUnit = u.displacement};
 }
 
 double characteristicFrequencyHz(const DirectionDesign& d) {
@@ -245,11 +247,7 @@ std::vector<CalibrationTarget> calibrationTargets(const DirectionDesign& d) {
             return {};
         return {{d.hydro.peakFrequencyHz, nan, d.hydro.peakLossAngleDeg}};
     }
-    const auto uses = [&](const char* key) {
-        for (const std::string& k : routineInputs(d.routine))
-            if (k == key) return true;
-        return false;
-    };
+    const auto uses = [&](const char* key) { return inputUsed(d, key); };
     const CalibrationInputs& c = d.calibration;
     std::vector<CalibrationTarget> out;
     // Not a point to mark (the amplitude plot puts the targets at x0): an input is not a
@@ -338,7 +336,7 @@ Evaluation evaluate(const DirectionDesign& design, const PlotOptions& options) {
     e.direction = options.direction;
     e.modelled = options.directionModelled;
     e.units = directionUnits(options.direction);
-    e.titles = axisTitles(e.units);
+    e.titles = axisTitles(e.units.rotational);
     e.frequencyRangeHz = sweepRangeHz(design);
     e.amplitudeRangeMm = amplitudeRangeMm(design);
     e.referenceAmplitudeMm = referenceAmplitudeMm(design);
@@ -384,8 +382,7 @@ Evaluation evaluate(const DirectionDesign& design, const PlotOptions& options) {
             evaluateMeasured(e, model);
         }
     }
-    if (!e.ok() && !options.measured.empty())
-        e.deviationError = "the design has errors and cannot be compared";
+    if (!e.ok() && !options.measured.empty()) e.deviationError = kNotComparableMessage;
     if (options.compareRoutine && *options.compareRoutine != design.routine &&
         design.type == BushingType::Rubber) {
         DirectionDesign other = design;

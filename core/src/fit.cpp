@@ -16,8 +16,10 @@ namespace bushing::core {
 
 namespace {
 
+// Angles are searched linearly, everything else (positive) on a log scale.
 bool isPhase(const std::string& key) {
-    return key.find("phase") != std::string::npos;
+    const InputDef* in = findInput(key);
+    return in && in->unit == UnitKind::Angle;
 }
 
 struct Context {
@@ -121,6 +123,18 @@ std::string runPass(Context& c, const std::string& what, Run&& run) {
 
 }  // namespace
 
+bool sameAmplitude(double firstMm, double otherMm) {
+    return std::abs(otherMm - firstMm) <= 0.05 * std::max(firstMm, 1e-12);
+}
+
+FreeInput withDefaultBounds(const DirectionDesign& d, const std::string& key) {
+    DirectionDesign probe = d;
+    const double* v = designInput(probe, key);
+    if (!v) return {key, 0.0, 0.0};
+    if (isPhase(key)) return {key, 0.2, 45.0};
+    return {key, *v / 2.0, *v * 2.0};
+}
+
 std::vector<FreeInput> defaultFreeInputs(const DirectionDesign& d) {
     std::vector<FreeInput> out;
     for (const std::string& key : routineInputs(d.routine)) {
@@ -153,15 +167,7 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     for (FreeInput& f : c.free) {
         double* v = designInput(probe, f.key);
         if (!v) throw InputError("", 0, 0, f.key, "not a design input that can be fitted");
-        if (f.lower == 0.0 && f.upper == 0.0) {
-            if (isPhase(f.key)) {
-                f.lower = 0.2;
-                f.upper = 45.0;
-            } else {
-                f.lower = *v / 2.0;
-                f.upper = *v * 2.0;
-            }
-        }
+        if (f.lower == 0.0 && f.upper == 0.0) f = withDefaultBounds(problem.start, f.key);
         if (!(f.lower > 0.0 && f.upper > f.lower))
             throw InputError("", 0, 0, f.key, "bounds must satisfy 0 < lower < upper");
         const double start = std::clamp(*v, f.lower, f.upper);
@@ -245,8 +251,7 @@ KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& point
             throw InputError(
                 "", p.line, 0, "",
                 "the fractional Kelvin-Voigt fit needs positive frequencies and stiffnesses");
-        if (std::abs(p.amplitudeMm - points.front().amplitudeMm) >
-            0.05 * std::max(1e-9, points.front().amplitudeMm))
+        if (!sameAmplitude(points.front().amplitudeMm, p.amplitudeMm))
             throw InputError(
                 "", p.line, 0, "",
                 "the fractional Kelvin-Voigt fit takes points at one amplitude; this point is at " +

@@ -29,8 +29,8 @@ const char* kHydro = "Hydro-bushing";
 // get/set of a double field of DirectionDesign.
 #define BUSHING_FIELD(path) .field = [](DirectionDesign& d) -> double* { return &d.path; }
 
-// Slider spans follow the usual rubber-bushing values (thesis Table 6.1 and the validity
-// warnings); the spin boxes reach well beyond them.
+// Slider spans cover the values of rubber bushings (thesis Table 6.1); the spin boxes reach
+// well beyond them. The usual* columns are where validate() warns.
 const InputDef kInputs[] = {
     {.key = "calibration.frequency_hz",
      .type = BushingType::Rubber,
@@ -47,7 +47,10 @@ const InputDef kInputs[] = {
      .logScale = true,
      .editMin = 0.01,
      .editMax = 10000.0,
-     .decimals = 2},
+     .decimals = 2,
+     .usualMin = 5.0,
+     .usualMax = 30.0,
+     .usualNote = "suspension work calibrates near 15 Hz"},
     {.key = "calibration.qs_frequency_hz",
      .type = BushingType::Rubber,
      .unit = UnitKind::Frequency,
@@ -79,7 +82,10 @@ const InputDef kInputs[] = {
      .logScale = true,
      .editMin = 0.001,
      .editMax = 100.0,
-     .decimals = 3},
+     .decimals = 3,
+     .usualMin = 0.05,
+     .usualMax = 3.0,
+     .usualNote = "0.5 mm is typical"},
     {.key = "calibration.k_qs",
      .type = BushingType::Rubber,
      .unit = UnitKind::Stiffness,
@@ -110,7 +116,9 @@ const InputDef kInputs[] = {
      .typicalMax = 30.0,
      .editMin = 0.01,
      .editMax = 89.99,
-     .decimals = 2},
+     .decimals = 2,
+     .usualMax = 30.0,
+     .usualNote = "of rubber bushings"},
     {.key = "calibration.k_dyn",
      .type = BushingType::Rubber,
      .unit = UnitKind::Stiffness,
@@ -141,7 +149,9 @@ const InputDef kInputs[] = {
      .typicalMax = 30.0,
      .editMin = 0.01,
      .editMax = 89.99,
-     .decimals = 2},
+     .decimals = 2,
+     .usualMax = 30.0,
+     .usualNote = "of rubber bushings; a hydro-bushing peak is modelled separately"},
     {.key = "calibration.ffmax",
      .type = BushingType::Rubber,
      .unit = UnitKind::Force,
@@ -334,7 +344,9 @@ const InputDef kInputs[] = {
      .typicalMax = 45.0,
      .editMin = 0.0,
      .editMax = 89.99,
-     .decimals = 2},
+     .decimals = 2,
+     .usualMax = 45.0,
+     .usualNote = "of bushings"},
     {.key = "linear.frequency_hz",
      .type = BushingType::Linear,
      .unit = UnitKind::Frequency,
@@ -388,7 +400,10 @@ const InputDef kInputs[] = {
      .editMax = 10000.0,
      .decimals = 2,
      .rangeReason = "beyond it the fluid branch's mass and damping do not stay representable "
-                    "(hydro-bushings are tuned to 2-50 Hz)"},
+                    "(hydro-bushings are tuned to 2-50 Hz)",
+     .usualMin = 2.0,
+     .usualMax = 50.0,
+     .usualNote = "of hydro-bushings"},
     {.key = "hydro.peak_loss_angle_deg",
      .type = BushingType::Hydro,
      .unit = UnitKind::Angle,

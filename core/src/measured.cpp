@@ -759,7 +759,7 @@ MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o)
 DeviationTable compareWithMeasured(const DirectionDesign& design,
                                    const std::vector<MeasuredData>& data) {
     const CalibrationResult c = calibrate(design);
-    if (!c.ok()) throw InputError("", 0, 0, "", "the design has errors and cannot be compared");
+    if (!c.ok()) throw InputError("", 0, 0, "", kNotComparableMessage);
     return compareWithMeasured(c.parameters, design.calibration.amplitudeMm, data);
 }
 

@@ -142,38 +142,12 @@ void rubberWarnings(const DirectionDesign& d, std::vector<Issue>& out) {
                 " Maxwell branches the network may deviate from the viscous law by more than 1 % "
                 "between f_cal and the band edges (16 keep it within 0.5 %; the thesis element has "
                 "2 plus a damper)."));
-    if (uses(d, kPqs) && c.phaseQsDeg > 30.0)
-        out.push_back(warning(
-            {kPqs}, "quasi-static phase phi_qs of " + num(c.phaseQsDeg) +
-                        " deg is outside the usual 0-30 deg of rubber bushings: check the value."));
-    if (c.phaseDynDeg > 30.0)
-        out.push_back(
-            warning({kPdyn}, "dynamic phase phi_dyn of " + num(c.phaseDynDeg) +
-                                 " deg is outside the usual 0-30 deg of rubber bushings (a "
-                                 "hydro-bushing peak is modelled separately): check the value."));
-    if (c.frequencyHz < 5.0 || c.frequencyHz > 30.0)
-        out.push_back(warning(
-            {kFcal},
-            "calibration frequency f_cal of " + num(c.frequencyHz) +
-                " Hz is outside the usual 5-30 Hz (suspension work calibrates near 15 Hz)."));
-    if (c.amplitudeMm < 0.05 || c.amplitudeMm > 3.0)
-        out.push_back(
-            warning({kAmp}, "calibration amplitude x0 of " + num(c.amplitudeMm) +
-                                " mm is outside the usual 0.05-3 mm (0.5 mm is typical)."));
     if (c.amplitudeMm > d.elastic.x1Mm)
         out.push_back(warning(
             {kAmp, kEx1}, "calibration amplitude x0 (" + num(c.amplitudeMm) +
                               " mm) reaches the hardening part of the elastic curve (x1 = " +
                               num(d.elastic.x1Mm) +
                               " mm): Ke is taken as the curve's first-harmonic stiffness at x0."));
-}
-
-void checkLinear(const DirectionDesign& d, std::vector<Issue>& out) {
-    const LinearInputs& l = d.linear;
-    if (!hasErrors(out) && l.byLossAngle && l.lossAngleDeg > 45.0)
-        out.push_back(warning({"linear.loss_angle_deg"},
-                              "loss angle " + num(l.lossAngleDeg) +
-                                  " deg is unusually high for a bushing: check the value."));
 }
 
 void checkHydro(const DirectionDesign& d, std::vector<Issue>& out) {
@@ -198,11 +172,25 @@ void checkHydro(const DirectionDesign& d, std::vector<Issue>& out) {
                                 " deg, or lower k_high towards k_static."));
         return;
     }
-    if (in.peakFrequencyHz < 2.0 || in.peakFrequencyHz > 50.0)
-        out.push_back(warning({"hydro.peak_frequency_hz"},
-                              "peak frequency " + num(in.peakFrequencyHz) +
-                                  " Hz is outside the usual 2-50 Hz of hydro-bushings: check the "
-                                  "value."));
+}
+
+// Inputs in range but outside the usual values of bushings (inputs.hpp usual*).
+void usualRangeWarnings(const DirectionDesign& d, std::vector<Issue>& out) {
+    for (const InputDef& in : designInputs()) {
+        if (!inputUsed(d, in.key)) continue;
+        const double v = in.get(d);
+        if (!in.range.contains(v) || (v >= in.usualMin && v <= in.usualMax)) continue;
+        const std::string unit = unitLabel(in.unit, false), u = unit.empty() ? "" : " " + unit;
+        std::string usual = std::isinf(in.usualMin) ? "below " + num(in.usualMax) + u
+                            : std::isinf(in.usualMax)
+                                ? "above " + num(in.usualMin) + u
+                                : num(in.usualMin) + "-" + num(in.usualMax) + u;
+        out.push_back(
+            warning({std::string(in.key)},
+                    in.label() + " of " + num(v) + u + " is outside the usual " + usual +
+                        (in.usualNote.empty() ? "" : " (" + std::string(in.usualNote) + ")") +
+                        ": check the value."));
+    }
 }
 
 }  // namespace
@@ -216,12 +204,12 @@ std::vector<Issue> validate(const DirectionDesign& d) {
             rubberWarnings(d, out);
             break;
         case BushingType::Linear:
-            checkLinear(d, out);
-            break;
+            break;  // its rules are the ranges
         case BushingType::Hydro:
             checkHydro(d, out);
             break;
     }
+    usualRangeWarnings(d, out);
     return out;
 }
 

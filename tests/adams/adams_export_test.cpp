@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "adams_test_support.hpp"
 #include "bushing/core/adams.hpp"
 #include "bushing/core/atomic_file.hpp"
 #include "bushing/core/simulation.hpp"
@@ -70,23 +71,6 @@ Design xOnly() {
     return d;
 }
 
-Design threeDirections() {
-    Design d = xOnly();
-    DirectionDesign y = d.directions.at("x");
-    y.calibration.kQsNPerMm = 1.0 / 3.0 * 2700.0 + 1e-9;  // digits that need the full 17
-    y.calibration.kDynNPerMm = 1234.5678901234567;
-    y.calibration.phaseDynDeg = 10.123456789012345;
-    y.routine = Routine::QsPhase;
-    DirectionDesign z = d.directions.at("x");
-    z.elastic.kNPerMm = 300.0;
-    z.elastic.kmaxNPerMm = 2500.0;
-    z.calibration.kQsNPerMm = 450.0;
-    z.calibration.kDynNPerMm = 560.0;
-    d.directions["y"] = y;
-    d.directions["z"] = z;
-    return d;
-}
-
 }  // namespace
 
 TEST(AdamsField, GoldenTextOfTheDefaultDesign) {
@@ -101,7 +85,7 @@ TEST(AdamsField, GoldenTextOfTheDefaultDesign) {
 
 TEST(AdamsField, ReaderRecoversTheParListExactlyAndRespectsTheLimits) {
     for (UnitSystem u : {UnitSystem::MmNS, UnitSystem::MNS}) {
-        const Design d = threeDirections();
+        const Design d = test::threeDirectionDesign();
         FieldExportOptions o;
         o.timestamp = kStamp;
         o.units = u;

@@ -12,6 +12,7 @@
 
 #include "bushing/core/calibration.hpp"
 #include "bushing/core/design.hpp"
+#include "bushing/core/evaluation.hpp"
 #include "bushing/core/validity.hpp"
 #include "test_support.hpp"
 
@@ -270,4 +271,17 @@ TEST(Directions, NamesRotationAndUnitLabels) {
     EXPECT_EQ(directionUnits("y").stiffness, "N/mm");
     EXPECT_EQ(directionUnits(Direction::Rz).force, "N*mm");
     EXPECT_EQ(directionUnitsFor(true).displacement, "deg");
+    // the plots' axis titles are built from the same labels
+    const AxisTitles t = axisTitles(false), r = axisTitles(true), defaults{};
+    EXPECT_EQ(t.displacement, defaults.displacement);
+    EXPECT_EQ(t.deflection, defaults.deflection);
+    EXPECT_EQ(t.force, defaults.force);
+    EXPECT_EQ(t.stiffness, defaults.stiffness);
+    EXPECT_EQ(t.amplitude, defaults.amplitude);
+    EXPECT_EQ(t.displacementUnit, "mm");
+    EXPECT_EQ(r.displacement, "Rotation \u03b8 [deg]");
+    EXPECT_EQ(r.deflection, "Rotation \u03b8 [deg]");
+    EXPECT_EQ(r.force, "Torque T [N\u00b7mm]");
+    EXPECT_EQ(r.stiffness, "|K*| [N\u00b7mm/deg]");
+    EXPECT_EQ(r.amplitude, "Amplitude \u03b8\u2080 [deg]");
 }

@@ -44,6 +44,7 @@
 
 #include "../adams/adams_test_support.hpp"
 #include "bushing/core/adams.hpp"
+#include "bushing/core/evaluation.hpp"
 #include "bushing/core/model.hpp"
 #include "bushing/core/units.hpp"
 #include "fiesub.h"
@@ -504,7 +505,7 @@ TEST(FiesubSoak, TenMillionSolverCallsStayFiniteBoundedDissipativeAndEqualToTheC
         const DirectionDesign& r = d.directions.at(kDirectionNames[dir]);
         const CalibrationResult c = calibrate(r);
         ASSERT_TRUE(c.ok()) << kDirectionNames[dir];
-        const double travel = 1.25 * std::max({3.0, r.elastic.x2Mm, r.calibration.amplitudeMm});
+        const double travel = staticCurveRangeMm(r);  // the travel the .bus curves span
         fields.emplace_back(st.id, dir, dir == 1, st.userConstants, c.parameters, travel);
         roads.emplace_back(travel, seed++);  // road i drives fields[i]
     }

@@ -261,7 +261,7 @@ TEST(Evaluation, TheModelAtMeasuredTestsComesWithItAndReproducesItsOwnData) {
     const core::DeviationRow& cal =
         e.deviation->rows[0].amplitudeMm < e.deviation->rows[1].amplitudeMm ? e.deviation->rows[0]
                                                                             : e.deviation->rows[1];
-    EXPECT_LT(relativeError(cal.measuredKDyn, d.calibration.kDynNPerMm), 0.01);
+    EXPECT_LT(relativeError(cal.measuredKDynNPerMm, d.calibration.kDynNPerMm), 0.01);
 
     d.calibration.phaseDynDeg = 3.0;  // below phi_qs: no model
     const Evaluation bad = evaluate(d, 0, o);

@@ -420,8 +420,8 @@ TEST(MeasuredPersistence, MissingOrMalformedFileIsListedNotFatal) {
 struct Reference {
     std::string test;  // loops: the test id; table points: empty
     double amplitudeMm = 0.0, frequencyHz = 0.0;
-    double measuredKDyn = 0.0, measuredLossDeg = 0.0, measuredEnergyNmm = 0.0;
-    double modelKDyn = 0.0, modelLossDeg = 0.0, modelEnergyNmm = 0.0;
+    double measuredKDynNPerMm = 0.0, measuredLossDeg = 0.0, measuredEnergyNmm = 0.0;
+    double modelKDynNPerMm = 0.0, modelLossDeg = 0.0, modelEnergyNmm = 0.0;
 };
 
 std::vector<std::vector<std::string>> csvRows(const QString& path) {
@@ -471,7 +471,7 @@ void addModel(Reference& r, const core::Model& m) {
     const std::vector<double> x(l.displacementMm.begin(), l.displacementMm.end() - 1);
     const std::vector<double> f(l.forceN.begin(), l.forceN.end() - 1);
     const Harmonic h = harmonicOf(x, f, 1);
-    r.modelKDyn = std::abs(h.kStar);
+    r.modelKDynNPerMm = std::abs(h.kStar);
     r.modelLossDeg = lossDeg(h.kStar);
     r.modelEnergyNmm = h.energyPerCycleNmm;
 }
@@ -491,7 +491,7 @@ std::vector<Reference> referenceLoops(const core::Model& m) {
         r.test = id;
         r.frequencyHz = 1.0 / (256.0 * (t[1] - t[0]));
         r.amplitudeMm = std::stod(id.substr(3, id.find("mm") - 3));
-        r.measuredKDyn = std::abs(h.kStar);
+        r.measuredKDynNPerMm = std::abs(h.kStar);
         r.measuredLossDeg = lossDeg(h.kStar);
         r.measuredEnergyNmm = h.energyPerCycleNmm;
         addModel(r, m);
@@ -521,7 +521,7 @@ std::vector<Reference> referenceTable(const core::Model& m) {
         Reference r;
         r.frequencyHz = std::stod(row.at(0));
         r.amplitudeMm = std::stod(row.at(1));
-        r.measuredKDyn = std::stod(row.at(2));
+        r.measuredKDynNPerMm = std::stod(row.at(2));
         r.measuredLossDeg = std::stod(row.at(3));
         addModel(r, m);
         out.push_back(r);
@@ -552,11 +552,11 @@ void expectRowsMatch(const core::DeviationTable& shown, const core::DirectionDes
             // the measured loop, analysed over its steady cycles (1 % noise)
             EXPECT_NEAR(row.amplitudeMm, r.amplitudeMm, 0.02 * r.amplitudeMm);
             EXPECT_NEAR(row.frequencyHz, r.frequencyHz, 1e-3 * r.frequencyHz);
-            EXPECT_NEAR(row.measuredKDyn, r.measuredKDyn, 5e-3 * r.measuredKDyn);
+            EXPECT_NEAR(row.measuredKDynNPerMm, r.measuredKDynNPerMm, 5e-3 * r.measuredKDynNPerMm);
             EXPECT_NEAR(row.measuredLossDeg, r.measuredLossDeg, 0.1);
             EXPECT_NEAR(row.measuredEnergyNmm, r.measuredEnergyNmm, 0.02 * r.measuredEnergyNmm);
             // the model at the test's (reconstructed, hence slightly different) excitation
-            EXPECT_NEAR(row.modelKDyn, r.modelKDyn, 0.015 * r.modelKDyn);
+            EXPECT_NEAR(row.modelKDynNPerMm, r.modelKDynNPerMm, 0.015 * r.modelKDynNPerMm);
             EXPECT_NEAR(row.modelLossDeg, r.modelLossDeg, 0.2);
             EXPECT_NEAR(row.modelEnergyNmm, r.modelEnergyNmm, 0.04 * r.modelEnergyNmm);
             EXPECT_NEAR(row.energyDeviationPct,
@@ -566,13 +566,14 @@ void expectRowsMatch(const core::DeviationTable& shown, const core::DirectionDes
             // a table point is taken as written, the model at its frequency and amplitude
             EXPECT_EQ(row.frequencyHz, r.frequencyHz);
             EXPECT_EQ(row.amplitudeMm, r.amplitudeMm);
-            EXPECT_EQ(row.measuredKDyn, r.measuredKDyn);
+            EXPECT_EQ(row.measuredKDynNPerMm, r.measuredKDynNPerMm);
             EXPECT_EQ(row.measuredLossDeg, r.measuredLossDeg);
-            EXPECT_NEAR(row.modelKDyn, r.modelKDyn, 2e-3 * r.modelKDyn);
+            EXPECT_NEAR(row.modelKDynNPerMm, r.modelKDynNPerMm, 2e-3 * r.modelKDynNPerMm);
             EXPECT_NEAR(row.modelLossDeg, r.modelLossDeg, 0.02);
         }
         const double tolPct = isLoop ? 2.0 : 0.25;
-        EXPECT_NEAR(row.kDynDeviationPct, 100.0 * (r.modelKDyn - r.measuredKDyn) / r.measuredKDyn,
+        EXPECT_NEAR(row.kDynDeviationPct,
+                    100.0 * (r.modelKDynNPerMm - r.measuredKDynNPerMm) / r.measuredKDynNPerMm,
                     tolPct);
         EXPECT_NEAR(row.lossDifferenceDeg, r.modelLossDeg - r.measuredLossDeg, isLoop ? 0.3 : 0.03);
     }

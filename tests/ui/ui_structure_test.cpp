@@ -74,9 +74,15 @@ const std::vector<EntryPoint>& solverEntryPoints() {
         {"compareWithMeasured", {}},
         {"fitDesign", {"fit_dialog.cpp"}},
         {"fitFractionalKelvinVoigt", {"fit_dialog.cpp"}},
+        {"applyKelvinVoigtFit", {"fit_dialog.cpp"}},
+        {"encodeParList", {}},
+        {"decodeParList", {}},
+        {"designUnitParameters", {}},
+        {"hydroMinPeakLossAngleDeg", {}},
+        {"qsPhaseMaxPhaseQsDeg", {}},
+        {"originalMinFfmaxN", {}},
         {"realizeFractionalLaw", {}},
         {"fractionalLawThrough", {}},
-        {"solveNnls", {}},
         {"bergForceN", {}},
         {"bergStep", {}},
         {"bergTangentNPerMm", {}},
@@ -112,6 +118,9 @@ const std::vector<EntryPoint>& solverEntryPoints() {
 const std::vector<EntryPoint>& fileReaders() {
     static const std::vector<EntryPoint> points = {
         {"loadDesign", {}},
+        {"defaultDesign", {"design_presenter.cpp"}},
+        {"defaultDesignJson", {}},
+        {"writeFileAtomically", {}},
         {"parseDesign", {"design_presenter.cpp"}},
         {"readTextFile", {"measured_import_dialog.cpp"}},
         {"importMeasured", {"measured_import_dialog.cpp"}},
@@ -154,7 +163,7 @@ TEST(UiStructure, OnlyTheEvaluationRunsTheSolvers) {
             EXPECT_TRUE(p.allowed.count(file)) << file << " calls " << p.name;
     }
     // the model itself: constructed nowhere in the UI
-    EXPECT_EQ(filesMatching(std::regex(R"(core::(Model|ElasticCurve)\b)")),
+    EXPECT_EQ(filesMatching(std::regex(R"(core::(Model|ElasticCurve|GrunwaldLetnikov)\b)")),
               std::set<std::string>{});
     // the designer's evaluation is the one call of the core's (whose result it numbers)
     EXPECT_EQ(filesMatching(std::regex(R"(core::evaluate\s*\()")),

@@ -85,7 +85,8 @@ AdamsExportDialog::AdamsExportDialog(DesignPresenter* presenter, Format format, 
         travel_->setDecimals(2);
         travel_->setSpecialValueText(QStringLiteral("auto"));
         travel_->setToolTip(QStringLiteral(
-            "Curve range \u00b1travel [mm]; auto: 1.25 \u00d7 the largest of 3 mm, x2 and x0."));
+            "Curve range \u00b1travel [mm]; auto: the static-curve plot's range (past "
+            "1.5 \u00d7 x2, 2 \u00d7 x0 and the Kmax cap, rounded up)."));
         points_ = new QSpinBox;
         points_->setRange(3, 1001);
         points_->setSingleStep(2);

@@ -223,9 +223,9 @@ void FitDialog::fillInputs() {
         // 0, 0 means the core's default bounds (fit.hpp): shown as the numbers they are
         double lower = free[i].lower, upper = free[i].upper;
         if (lower == 0.0 && upper == 0.0 && v) {
-            const bool phase = free[i].key.find("phase") != std::string::npos;
-            lower = phase ? 0.2 : *v / 2.0;
-            upper = phase ? 45.0 : *v * 2.0;
+            const core::FreeInput bounds = core::withDefaultBounds(probe, free[i].key);
+            lower = bounds.lower;
+            upper = bounds.upper;
         }
         inputs_->setItem(row, kLower, new QTableWidgetItem(number(lower)));
         inputs_->setItem(row, kUpper, new QTableWidgetItem(number(upper)));
@@ -387,17 +387,16 @@ void FitDialog::fillKvAmplitudes() {
     std::vector<double> amplitudes;
     for (const core::StiffnessPoint& p : kvPoints_) {
         const bool known = std::any_of(amplitudes.begin(), amplitudes.end(), [&](double a) {
-            return std::abs(a - p.amplitudeMm) <= 0.05 * std::max(a, 1e-12);
+            return core::sameAmplitude(a, p.amplitudeMm);
         });
         if (!known) amplitudes.push_back(p.amplitudeMm);
     }
     std::sort(amplitudes.begin(), amplitudes.end());
     kvAmplitude_->clear();
     for (double a : amplitudes) {
-        const auto n =
-            std::count_if(kvPoints_.begin(), kvPoints_.end(), [&](const core::StiffnessPoint& p) {
-                return std::abs(p.amplitudeMm - a) <= 0.05 * std::max(a, 1e-12);
-            });
+        const auto n = std::count_if(
+            kvPoints_.begin(), kvPoints_.end(),
+            [&](const core::StiffnessPoint& p) { return core::sameAmplitude(a, p.amplitudeMm); });
         kvAmplitude_->addItem(
             a > 0.0 ? QStringLiteral("%1 mm (%2 points)").arg(QString::number(a, 'g', 4)).arg(n)
                     : QStringLiteral("no amplitude (%1 points)").arg(n),
@@ -405,8 +404,8 @@ void FitDialog::fillKvAmplitudes() {
     }
     // start at the design's x0 when the data has it
     for (int i = 0; i < kvAmplitude_->count(); ++i)
-        if (std::abs(kvAmplitude_->itemData(i).toDouble() - start_.calibration.amplitudeMm) <=
-            0.05 * start_.calibration.amplitudeMm)
+        if (core::sameAmplitude(start_.calibration.amplitudeMm,
+                                kvAmplitude_->itemData(i).toDouble()))
             kvAmplitude_->setCurrentIndex(i);
 }
 
@@ -420,7 +419,7 @@ bool FitDialog::fitKelvinVoigt() {
     const double a = kvAmplitude_->currentData().toDouble();
     std::vector<core::StiffnessPoint> points;
     for (const core::StiffnessPoint& p : kvPoints_)
-        if (std::abs(p.amplitudeMm - a) <= 0.05 * std::max(a, 1e-12)) points.push_back(p);
+        if (core::sameAmplitude(a, p.amplitudeMm)) points.push_back(p);
     try {
         const auto form = static_cast<core::KelvinVoigtForm>(kvForm_->currentData().toInt());
         kv_ = core::fitFractionalKelvinVoigt(points, form);

@@ -47,80 +47,11 @@ QString columnRoleLabel(ColumnRole r) {
     return {};
 }
 
-std::string columnRoleKey(ColumnRole r) {
-    static const char* keys[] = {"time",      "displacement", "force",      "frequency",
-                                 "amplitude", "stiffness",    "loss_angle", "test"};
-    return keys[static_cast<int>(r)];
-}
-
-std::string& mappingField(core::ColumnMapping& m, ColumnRole r) {
-    switch (r) {
-        case ColumnRole::Time:
-            return m.time;
-        case ColumnRole::Displacement:
-            return m.displacement;
-        case ColumnRole::Force:
-            return m.force;
-        case ColumnRole::Frequency:
-            return m.frequency;
-        case ColumnRole::Amplitude:
-            return m.amplitude;
-        case ColumnRole::Stiffness:
-            return m.stiffness;
-        case ColumnRole::LossAngle:
-            return m.lossAngle;
-        case ColumnRole::Test:
-            return m.test;
-    }
-    return m.test;
-}
-
-std::string* unitField(core::ColumnUnits& u, ColumnRole r) {
-    switch (r) {
-        case ColumnRole::Time:
-            return &u.time;
-        case ColumnRole::Displacement:
-            return &u.displacement;
-        case ColumnRole::Force:
-            return &u.force;
-        case ColumnRole::Frequency:
-            return &u.frequency;
-        case ColumnRole::Amplitude:
-            return &u.amplitude;
-        case ColumnRole::Stiffness:
-            return &u.stiffness;
-        case ColumnRole::LossAngle:
-            return &u.lossAngle;
-        case ColumnRole::Test:
-            return nullptr;
-    }
-    return nullptr;
-}
-
 QStringList roleUnits(ColumnRole r) {
-    switch (r) {
-        case ColumnRole::Time:
-            return {QStringLiteral("s"), QStringLiteral("ms"), QStringLiteral("min")};
-        case ColumnRole::Displacement:
-        case ColumnRole::Amplitude:
-            return {QStringLiteral("mm"), QStringLiteral("m"), QStringLiteral("um"),
-                    QStringLiteral("cm"), QStringLiteral("in")};
-        case ColumnRole::Force:
-            return {QStringLiteral("N"), QStringLiteral("kN"), QStringLiteral("lbf")};
-        case ColumnRole::Frequency:
-            return {QStringLiteral("Hz"), QStringLiteral("rad/s")};
-        case ColumnRole::Stiffness:
-            return {QStringLiteral("N/mm"), QStringLiteral("kN/mm"), QStringLiteral("N/m")};
-        case ColumnRole::LossAngle:
-            return {QStringLiteral("deg"), QStringLiteral("rad")};
-        case ColumnRole::Test:
-            return {};
-    }
-    return {};
-}
-
-const std::string& mappingField(const core::ColumnMapping& m, ColumnRole r) {
-    return mappingField(const_cast<core::ColumnMapping&>(m), r);
+    QStringList out;
+    for (std::string_view u : core::columnRoleUnits(r))
+        out << QString::fromUtf8(u.data(), static_cast<qsizetype>(u.size()));
+    return out;
 }
 
 bool MeasuredImportModel::load(const QString& path) {
@@ -145,12 +76,12 @@ void MeasuredImportModel::setMapping(const core::ColumnMapping& m) {
 }
 
 void MeasuredImportModel::setColumn(ColumnRole role, const std::string& header) {
-    mappingField(mapping_, role) = header;
+    mapping_[role] = header;
     run();
 }
 
 void MeasuredImportModel::setUnit(ColumnRole role, const std::string& unit) {
-    if (std::string* f = unitField(units_, role)) *f = unit;
+    if (std::string* f = units_[role]) *f = unit;
     run();
 }
 
@@ -172,16 +103,16 @@ void MeasuredImportModel::run() {
 std::string MeasuredImportModel::detectedColumn(ColumnRole role) const {
     if (!data_) return {};
     for (const core::DetectedColumn& c : data_->columns)
-        if (c.role == columnRoleKey(role)) return c.header;
+        if (c.role == core::columnRoleKey(role)) return c.header;
     return {};
 }
 
 QString MeasuredImportModel::detectedUnit(ColumnRole role) const {
     if (!data_) return {};
-    static const char* coreUnits[] = {"s", "mm", "N", "Hz", "mm", "N/mm", "deg", ""};
-    const QString coreUnit = QString::fromLatin1(coreUnits[static_cast<int>(role)]);
+    const QStringList units = roleUnits(role);  // the core unit first
+    const QString coreUnit = units.isEmpty() ? QString() : units.front();
     for (const core::DetectedColumn& c : data_->columns) {
-        if (c.role != columnRoleKey(role)) continue;
+        if (c.role != core::columnRoleKey(role)) continue;
         if (role == ColumnRole::Test) return QStringLiteral("text");
         const QString unit = c.unit.empty() ? coreUnit + QStringLiteral(" (default)")
                                             : QString::fromStdString(c.unit);
@@ -248,16 +179,16 @@ MeasuredImportDialog::MeasuredImportDialog(QWidget* parent)
     auto* mappingBox = new QGroupBox(QStringLiteral("Columns (automatic: found by name)"));
     auto* form = new QGridLayout(mappingBox);
     form->setColumnStretch(3, 1);
-    for (int i = 0; i < kColumnRoleCount; ++i) {
-        const auto role = static_cast<ColumnRole>(i);
+    for (int i = 0; i < static_cast<int>(kColumnRoleCount); ++i) {
+        const ColumnRole role = core::kColumnRoles[static_cast<std::size_t>(i)];
         auto* combo = new QComboBox;
-        combo->setObjectName(
-            QStringLiteral("role:%1").arg(QString::fromStdString(columnRoleKey(role))));
+        combo->setObjectName(QStringLiteral("role:%1").arg(
+            QString::fromStdString(std::string(core::columnRoleKey(role)))));
         combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
         combo->setMinimumContentsLength(16);
         auto* unitCombo = new QComboBox;
-        unitCombo->setObjectName(
-            QStringLiteral("unit:%1").arg(QString::fromStdString(columnRoleKey(role))));
+        unitCombo->setObjectName(QStringLiteral("unit:%1").arg(
+            QString::fromStdString(std::string(core::columnRoleKey(role)))));
         unitCombo->setToolTip(
             QStringLiteral("Read the column in this unit instead of the header's"));
         unitCombo->addItem(QStringLiteral("unit as in header"));
@@ -340,13 +271,14 @@ void MeasuredImportDialog::fillPreview() {
 
 void MeasuredImportDialog::fillCombos() {
     filling_ = true;
-    for (int i = 0; i < kColumnRoleCount; ++i) {
+    for (int i = 0; i < static_cast<int>(kColumnRoleCount); ++i) {
         QComboBox* combo = combos_[static_cast<std::size_t>(i)];
         combo->clear();
         combo->addItem(QStringLiteral("(automatic)"));
         for (const std::string& h : model_.preview().header)
             combo->addItem(QString::fromStdString(h));
-        const std::string& chosen = mappingField(model_.mapping(), static_cast<ColumnRole>(i));
+        const std::string& chosen =
+            model_.mapping()[core::kColumnRoles[static_cast<std::size_t>(i)]];
         combo->setCurrentIndex(
             chosen.empty() ? 0 : std::max(0, combo->findText(QString::fromStdString(chosen))));
     }
@@ -354,8 +286,8 @@ void MeasuredImportDialog::fillCombos() {
 }
 
 void MeasuredImportDialog::refresh() {
-    for (int i = 0; i < kColumnRoleCount; ++i) {
-        const auto role = static_cast<ColumnRole>(i);
+    for (int i = 0; i < static_cast<int>(kColumnRoleCount); ++i) {
+        const ColumnRole role = core::kColumnRoles[static_cast<std::size_t>(i)];
         const std::string used = model_.detectedColumn(role);
         QLabel* unit = units_[static_cast<std::size_t>(i)];
         const bool automatic = combos_[static_cast<std::size_t>(i)]->currentIndex() <= 0;

@@ -104,7 +104,7 @@ QString calibrationCheckHtml(const Evaluation& e) {
     QString html;
     if (e.loops.size() > kCalLoopIndex && e.design.type != core::BushingType::Rubber) {
         // Linear / hydro: the loops at the reference amplitude against the inputs.
-        const std::vector<CalibrationTarget> targets = calibrationTargets(e.design);
+        const std::vector<CalibrationTarget>& targets = e.targets;
         const CalibrationTarget t = targets.empty() ? CalibrationTarget{} : targets.front();
         const core::HarmonicResult& hq = e.loops[kQsLoopIndex].harmonic;
         const core::HarmonicResult& hc = e.loops[kCalLoopIndex].harmonic;
@@ -127,7 +127,7 @@ QString calibrationCheckHtml(const Evaluation& e) {
         return html;
     }
     if (e.loops.size() > kCalLoopIndex) {
-        const std::vector<CalibrationTarget> targets = calibrationTargets(e.design);
+        const std::vector<CalibrationTarget>& targets = e.targets;
         const double nan = std::numeric_limits<double>::quiet_NaN();
         CalibrationTarget qs{e.design.calibration.qsFrequencyHz, nan, nan};
         CalibrationTarget cal{e.design.calibration.frequencyHz, nan, nan};

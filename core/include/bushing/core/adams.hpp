@@ -103,8 +103,8 @@ struct BusExportOptions {
 };
 // Static curve (elastic element + friction backbone, i.e. the virgin friction curve
 // from (0, 0)) per modelled direction; equivalent linear damping c = Im K*(w_cal, x0) / w_cal.
-// Directions that are not modelled get a linear curve with the stiffness of the first
-// modelled direction's Ke and are marked so in comments.
+// Directions that are not modelled get a zero-stiffness curve and a "$ WARNING" comment
+// (validateDesign warns of them too).
 std::string exportBusFile(const Design& d, const BusExportOptions& o);
 
 }  // namespace bushing::core

@@ -95,7 +95,8 @@ struct AxisTitles {
     std::string amplitude = "Amplitude x\u2080 [mm]";
     std::string displacementUnit = "mm";
 };
-AxisTitles axisTitles(const DirectionUnits& units);
+// Of a translational or rotational direction, from its unit labels (direction.hpp).
+AxisTitles axisTitles(bool rotational);
 
 // The model curves of one routine that follow the plot options.
 struct ModelCurves {

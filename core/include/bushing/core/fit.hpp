@@ -50,9 +50,16 @@ struct FitResult {
     std::vector<FreeInput> free;  // with the bounds used
 };
 
-// Inputs a routine uses that a fit may free, with default bounds (x/2..2x for
-// stiffnesses and forces, phases 0.2..45 deg, elastic x1, x2 x/2..2x).
+// `key` with the default bounds around d's value: phases 0.2..45 deg, everything else
+// x/2..2x. Bounds 0, 0 when the key names no number of the design.
+FreeInput withDefaultBounds(const DirectionDesign& d, const std::string& key);
+// The inputs a routine uses that a fit frees by default: its calibration points (not the
+// test frequencies and amplitude, nor the elastic curve), bounds 0, 0 (= default).
 std::vector<FreeInput> defaultFreeInputs(const DirectionDesign& d);
+
+// Whether two test amplitudes count as the same amplitude (within 5 % of the first): one
+// rule for the Kelvin-Voigt fit, its amplitude choice in the designer and the CLI.
+bool sameAmplitude(double firstMm, double otherMm);
 // (designInput, the field a key names: inputs.hpp)
 
 // Throws InputError for unknown keys, bad bounds, no tests, or a start that fails

@@ -4,6 +4,7 @@
 // in, its label and its usual values. The design-file reader and writer, the range checks
 // of the validity module, the fit's freeable inputs and the designer's input panel all
 // read this table; adding an input means adding one row to inputs.cpp.
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -41,14 +42,19 @@ struct InputDef {
     std::string_view name;         // what it is, in messages: "quasi-static stiffness"
     std::string_view description;  // the designer's tooltip
     std::string_view group;        // the input panel's section
-    // Usual values (the designer's slider span; the validity warnings say the same) and
-    // what a spin box accepts, inside `range`, so anything the designer saves loads again.
+    // The designer's slider span, and what a spin box accepts (inside `range`, so anything
+    // the designer saves loads again).
     double typicalMin = 0.0, typicalMax = 1.0;
     bool logScale = false;
     double editMin = 0.0, editMax = 1.0;
     int decimals = 2;  // shown decimals; 0 for counts
     // Why the range is what it is, when that is not obvious (appended to range errors).
     std::string_view rangeReason = {};
+    // The usual values of bushings: outside them validate() warns (+-inf: no warning),
+    // with the note appended ("suspension work calibrates near 15 Hz").
+    double usualMin = -std::numeric_limits<double>::infinity();
+    double usualMax = std::numeric_limits<double>::infinity();
+    std::string_view usualNote = {};
 
     std::string_view block() const;     // "calibration"
     std::string_view fileName() const;  // "k_qs"

@@ -143,6 +143,8 @@ struct DeviationTable {
 // points: the equivalent-linear model at the point's frequency and amplitude (the design's x0 when
 // the table has no amplitude). Throws InputError if the design cannot be calibrated.
 DeviationTable compareWithMeasured(const DirectionDesign& d, const std::vector<MeasuredData>& data);
+// What a deviation table says of a design with errors.
+inline constexpr const char* kNotComparableMessage = "the design has errors and cannot be compared";
 // The same for a model already calibrated (the designer's current evaluation); table
 // points without an amplitude are taken at `defaultAmplitudeMm` (the design's x0).
 DeviationTable compareWithMeasured(const ModelParameters& calibrated, double defaultAmplitudeMm,

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bushing/core/measured.hpp"
+#include "bushing/core/measured_columns.hpp"
 
 class QComboBox;
 class QLabel;
@@ -20,27 +21,12 @@ class QDialogButtonBox;
 
 namespace bushing::ui {
 
-// The column roles of core::ColumnMapping, in dialog order.
-enum class ColumnRole {
-    Time,
-    Displacement,
-    Force,
-    Frequency,
-    Amplitude,
-    Stiffness,
-    LossAngle,
-    Test
-};
-inline constexpr int kColumnRoleCount = 8;
+// The column roles (core::ColumnRole, measured_columns.hpp), in dialog order.
+using core::ColumnRole;
+inline constexpr std::size_t kColumnRoleCount = core::kColumnRoles.size();
+// The role's name in the dialog ("Stiffness |K*|").
 QString columnRoleLabel(ColumnRole r);
-// The mapping's field of a role ("" = find by alias).
-std::string& mappingField(core::ColumnMapping& m, ColumnRole r);
-const std::string& mappingField(const core::ColumnMapping& m, ColumnRole r);
-// The importer's role name ("time", ..., "loss_angle", "test").
-std::string columnRoleKey(ColumnRole r);
-// The unit override field of a role (null for the test id, which has no unit).
-std::string* unitField(core::ColumnUnits& u, ColumnRole r);
-// Units the importer reads for a role, the core unit first.
+// Units the importer reads for a role, the core unit first (core::columnRoleUnits).
 QStringList roleUnits(ColumnRole r);
 
 class MeasuredImportModel {
