@@ -86,39 +86,42 @@ std::string exactRemedy(const CalibrationInputs& c, double ke) {
         const cplx tf = kq - ke - lawViscousAtQs(c, phaseDyn, kDyn);
         return tf.real() > 0.0 && tf.imag() > 0.0;
     };
+    // The boundary between an infeasible `bad` and a feasible `good` value of one input.
+    const auto boundary = [](double bad, double good, const auto& ok) {
+        for (int i = 0; i < 40; ++i) {
+            const double m = 0.5 * (bad + good);
+            (ok(m) ? good : bad) = m;
+        }
+        return good;
+    };
+    const auto okPhase = [&](double p) { return feasible(p, c.kDynNPerMm); };
+    const auto okStiffness = [&](double k) { return feasible(c.phaseDynDeg, k); };
     std::string s;
     // smallest phi_dyn (scan then bisect)
     double lo = c.phaseDynDeg, hi = -1.0;
     for (double p = c.phaseDynDeg; p < 89.9; p += 0.25) {
-        if (feasible(p, c.kDynNPerMm)) {
+        if (okPhase(p)) {
             hi = p;
             break;
         }
         lo = p;
     }
-    if (hi > 0.0) {
-        for (int i = 0; i < 40; ++i) {
-            const double m = 0.5 * (lo + hi);
-            (feasible(m, c.kDynNPerMm) ? hi : lo) = m;
-        }
-        s += "raise phi_dyn to at least " + num(hi * 1.01 + 0.05, 3) + " deg";
-    }
+    if (hi > 0.0)
+        s +=
+            "raise phi_dyn to at least " + num(boundary(lo, hi, okPhase) * 1.01 + 0.05, 3) + " deg";
     // largest K_dyn below the current one
     double khi = c.kDynNPerMm, klo = -1.0;
     for (int i = 1; i <= 400; ++i) {
         const double k = c.kDynNPerMm - (c.kDynNPerMm - c.kQsNPerMm) * i / 400.0;
         if (k <= c.kQsNPerMm) break;
-        if (feasible(c.phaseDynDeg, k)) {
+        if (okStiffness(k)) {
             klo = k;
             break;
         }
         khi = k;
     }
     if (klo > 0.0) {
-        for (int i = 0; i < 40; ++i) {
-            const double m = 0.5 * (klo + khi);
-            (feasible(c.phaseDynDeg, m) ? klo : khi) = m;
-        }
+        klo = boundary(khi, klo, okStiffness);
         if (!s.empty()) s += ", or ";
         s += "lower K_dyn to at most " + num(klo - 0.01 * (klo - c.kQsNPerMm), 4) + " N/mm";
     }
