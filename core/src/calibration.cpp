@@ -31,32 +31,6 @@ double solveLogMonotone(const std::function<double(double)>& g, double target, d
     return std::exp(0.5 * (a + b));
 }
 
-// Viscous law through a target at f_cal; error issues if not realisable with
-// non-negative k_i, c_i (0 < arg T <= 90 deg).
-bool checkViscousTarget(cplx tv, const std::string& source, std::vector<std::string> inputs,
-                        const std::string& remedyStiffness, const std::string& remedyDamping,
-                        std::vector<Issue>& out) {
-    bool ok = true;
-    if (!(tv.imag() > 0.0)) {
-        out.push_back(
-            error(inputs, "no damping is left for the viscous network at f_cal: " + source +
-                              " already gives " + num(-tv.imag() + 0.0) +
-                              " N/mm more out-of-phase stiffness than the dynamic point has. " +
-                              remedyDamping));
-        ok = false;
-    }
-    if (!(tv.real() >= 0.0)) {
-        out.push_back(error(
-            inputs,
-            "the viscous network would need negative in-phase stiffness at f_cal (" +
-                num(tv.real()) + " N/mm), which no spring-damper network has: " + source +
-                " already exceeds the dynamic point's in-phase stiffness K_dyn*cos(phi_dyn). " +
-                remedyStiffness));
-        ok = false;
-    }
-    return ok;
-}
-
 ModelParameters realise(const DirectionDesign& d, const FractionalLaw& law) {
     ModelParameters mp;
     mp.elastic = d.elastic;
@@ -181,10 +155,7 @@ void calibratePureLaw(const DirectionDesign& d, double ke, CalibrationResult& re
     const double wq = hzToRadPerS(c.qsFrequencyHz), wc = hzToRadPerS(c.frequencyHz);
     const cplx dk = std::polar(c.kDynNPerMm, degToRad(c.phaseDynDeg)) -
                     std::polar(c.kQsNPerMm, degToRad(c.phaseQsDeg));
-    if (!checkViscousTarget(dk, "the quasi-static point", {kKdyn, kPdyn, kPqs, kKqs},
-                            "Raise K_dyn or lower phi_dyn.",
-                            "Raise phi_dyn or K_dyn, or lower phi_qs.", res.issues))
-        return;
+    // validate() has checked that dK is realisable (0 < arg dK <= 90 deg)
     FractionalLaw law;
     law.alpha = 2.0 * std::arg(dk) / kPi;
     law.bNsAlphaPerMm = std::abs(dk) / (std::pow(wc, law.alpha) - std::pow(wq, law.alpha));
@@ -209,15 +180,7 @@ void calibrateExact(const DirectionDesign& d, double ke, CalibrationResult& res)
     const cplx kq = std::polar(c.kQsNPerMm, degToRad(c.phaseQsDeg));
     const cplx kd = std::polar(c.kDynNPerMm, degToRad(c.phaseDynDeg));
     const cplx dk = kd - kq;  // = K_v(cal) - K_v(qs): elastic and friction are rate independent
-    const double minKdyn = kq.real() / std::cos(degToRad(c.phaseDynDeg));
-    const double minKdynForLoss = kq.imag() / std::sin(degToRad(c.phaseDynDeg));
-    if (!checkViscousTarget(
-            dk, "the quasi-static point", {kKdyn, kPdyn, kPqs, kKqs},
-            "Raise K_dyn to above " + num(minKdyn) + " N/mm, or lower phi_dyn to below " +
-                num(radToDeg(std::acos(std::min(1.0, kq.real() / c.kDynNPerMm)))) + " deg.",
-            "Raise K_dyn to above " + num(minKdynForLoss) + " N/mm or phi_dyn, or lower phi_qs.",
-            res.issues))
-        return;
+    // validate() has checked that dK is realisable (0 < arg dK <= 90 deg)
     // Fixed point: T_v = dK + K_v,realised(qs); the realisation's stiffness at f_qs is
     // (f_qs/f_cal)^alpha of that at f_cal, so the passes converge fast.
     // Solve F(k) = G(k) - k = 0 (k = K_v at f_qs, G = the realisation's value for the law
@@ -378,22 +341,25 @@ CalibrationResult calibrate(const DirectionDesign& d) {
     return res;
 }
 
+std::vector<Issue> directionIssues(const std::string& name, const DirectionDesign* d) {
+    const std::string prefix = "directions." + name;
+    if (!d)
+        return {{Severity::Warning,
+                 {prefix},
+                 "direction " + name + " is not modelled: it is exported as zero stiffness"}};
+    std::vector<Issue> out = calibrate(*d).issues;
+    for (Issue& i : out)
+        for (auto& k : i.inputs) k = prefix + "." + k;
+    return out;
+}
+
 std::vector<Issue> validateDesign(const Design& d) {
     std::vector<Issue> out;
     for (const char* name : kDirectionNames) {
         const auto it = d.directions.find(name);
-        if (it == d.directions.end()) {
-            if (!d.sameAs.count(name))
-                out.push_back({Severity::Warning,
-                               {std::string("directions.") + name},
-                               std::string("direction ") + name +
-                                   " is not modelled: it is exported as zero stiffness"});
-            continue;
-        }
-        for (Issue i : calibrate(it->second).issues) {
-            for (auto& k : i.inputs) k = std::string("directions.") + name + "." + k;
+        if (it == d.directions.end() && d.sameAs.count(name)) continue;  // its target's
+        for (Issue& i : directionIssues(name, it == d.directions.end() ? nullptr : &it->second))
             out.push_back(std::move(i));
-        }
     }
     return out;
 }

@@ -121,17 +121,12 @@ void evaluateMeasured(Evaluation& e, const Model& model) {
 std::vector<Issue> otherDirectionIssues(const std::vector<OtherDirection>& others) {
     std::vector<Issue> out;
     for (const OtherDirection& o : others) {
-        if (!o.design) {
-            out.push_back(
-                {Severity::Warning,
-                 {},
-                 "direction " + o.name + " is not modelled: it is exported as zero stiffness"});
-            continue;
-        }
         // all its findings: validate()'s and the routine's
-        for (Issue i : calibrate(*o.design).issues) {
-            i.message = "direction " + o.name + ": " + i.message;
-            for (std::string& k : i.inputs) k = "directions." + o.name + "." + k;
+        for (Issue& i : directionIssues(o.name, o.design ? &*o.design : nullptr)) {
+            if (o.design)
+                i.message = "direction " + o.name + ": " + i.message;
+            else
+                i.inputs.clear();  // nothing to edit here: the panel names no input
             out.push_back(std::move(i));
         }
     }

@@ -1,6 +1,7 @@
 #pragma once
 // What the validity checks and the calibration routines share to word their findings
 // (internal): the key paths of the inputs they name and the number format.
+#include <complex>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -36,6 +37,32 @@ inline Issue error(std::vector<std::string> inputs, std::string msg) {
 }
 inline Issue warning(std::vector<std::string> inputs, std::string msg) {
     return {Severity::Warning, std::move(inputs), std::move(msg)};
+}
+
+// Viscous law through a target at f_cal; error issues if not realisable with
+// non-negative k_i, c_i (0 < arg T <= 90 deg).
+inline bool checkViscousTarget(std::complex<double> tv, const std::string& source,
+                               std::vector<std::string> inputs, const std::string& remedyStiffness,
+                               const std::string& remedyDamping, std::vector<Issue>& out) {
+    bool ok = true;
+    if (!(tv.imag() > 0.0)) {
+        out.push_back(
+            error(inputs, "no damping is left for the viscous network at f_cal: " + source +
+                              " already gives " + num(-tv.imag() + 0.0) +
+                              " N/mm more out-of-phase stiffness than the dynamic point has. " +
+                              remedyDamping));
+        ok = false;
+    }
+    if (!(tv.real() >= 0.0)) {
+        out.push_back(error(
+            inputs,
+            "the viscous network would need negative in-phase stiffness at f_cal (" +
+                num(tv.real()) + " N/mm), which no spring-damper network has: " + source +
+                " already exceeds the dynamic point's in-phase stiffness K_dyn*cos(phi_dyn). " +
+                remedyStiffness));
+        ok = false;
+    }
+    return ok;
 }
 
 }  // namespace bushing::core::detail

@@ -1,6 +1,8 @@
 #include "bushing/core/validity.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <string>
 
 #include "bushing/core/elastic.hpp"
@@ -127,8 +129,23 @@ void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
         }
         case Routine::Exact:
         case Routine::VariableFrequency:
-        case Routine::FractionalKelvinVoigt:
-            break;  // their bounds depend on the realised viscous law: calibrate() finds them
+        case Routine::FractionalKelvinVoigt: {
+            // elastic and friction are rate independent, so the rise dK from the quasi-static
+            // to the dynamic point is the viscous network's alone: it must be realisable.
+            // Whether the realised law leaves friction room at f_qs only calibrate() can tell.
+            const std::complex<double> kq = std::polar(c.kQsNPerMm, degToRad(c.phaseQsDeg));
+            const double minKdyn = kq.real() / std::cos(degToRad(c.phaseDynDeg));
+            const double minKdynForLoss = kq.imag() / std::sin(degToRad(c.phaseDynDeg));
+            checkViscousTarget(
+                std::polar(c.kDynNPerMm, degToRad(c.phaseDynDeg)) - kq, "the quasi-static point",
+                {kKdyn, kPdyn, kPqs, kKqs},
+                "Raise K_dyn to above " + num(minKdyn) + " N/mm, or lower phi_dyn to below " +
+                    num(radToDeg(std::acos(std::min(1.0, kq.real() / c.kDynNPerMm)))) + " deg.",
+                "Raise K_dyn to above " + num(minKdynForLoss) +
+                    " N/mm or phi_dyn, or lower phi_qs.",
+                out);
+            break;
+        }
     }
 }
 

@@ -33,5 +33,8 @@ CalibrationResult calibrate(const DirectionDesign& d);
 // direction (inputs prefixed "directions.<d>."), plus a warning for each direction that
 // is not modelled (exported as zero stiffness).
 std::vector<Issue> validateDesign(const Design& d);
+// One direction's part of that: calibrate()'s findings with the inputs prefixed
+// "directions.<name>.", or (null design) the warning that it is not modelled.
+std::vector<Issue> directionIssues(const std::string& name, const DirectionDesign* d);
 
 }  // namespace bushing::core
