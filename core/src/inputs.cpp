@@ -1,5 +1,6 @@
 #include "bushing/core/inputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -550,9 +551,15 @@ bool inputUsed(const DirectionDesign& d, std::string_view key) {
     switch (d.type) {
         case BushingType::Rubber: {
             if (def->block() == "viscous") return true;
-            for (const std::string& k : routineInputs(d.routine))
-                if (k == key) return true;
-            return false;
+            // built once: validate() asks for every input on every call
+            static const std::vector<std::vector<std::string>> byRoutine = [] {
+                std::vector<std::vector<std::string>> v(allRoutines().size());
+                for (Routine r : allRoutines())
+                    v.at(static_cast<std::size_t>(r)) = routineInputs(r);
+                return v;
+            }();
+            const auto& keys = byRoutine.at(static_cast<std::size_t>(d.routine));
+            return std::find(keys.begin(), keys.end(), key) != keys.end();
         }
         case BushingType::Linear:
             if (key == "linear.c") return !d.linear.byLossAngle;

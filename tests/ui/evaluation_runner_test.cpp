@@ -91,12 +91,16 @@ TEST(EvaluationRunner, NewestRequestWinsAndStaleResultsAreDropped) {
 }
 
 // During a long burst of requests against a slow evaluation, results still arrive (one
-// per live-update interval), in order, and the last request's result comes last.
+// per live-update interval), in order, and the last request's result comes last. The
+// burst is counted in evaluations, not in wall time: eight runs of at least 30 ms span at
+// least 240 ms, more than four 50 ms live-update intervals however loaded the machine is.
 TEST(EvaluationRunner, KeepsDeliveringDuringALongBurst) {
+    std::atomic<int> runs{0};
     EvaluationRunner runner(
         nullptr,
         [&](const core::DirectionDesign& d, std::uint64_t seq, const PlotOptions&) {
             QThread::msleep(30);
+            ++runs;
             return evaluate(d, seq);
         },
         /*coalesceMs=*/1, /*liveUpdateMs=*/50);
@@ -107,10 +111,12 @@ TEST(EvaluationRunner, KeepsDeliveringDuringALongBurst) {
     std::uint64_t last = 0;
     QElapsedTimer t;
     t.start();
-    while (t.elapsed() < 400) {  // a request every ~5 ms, faster than the evaluator
+    // a request every ~5 ms, faster than the evaluator (the time limit only guards a hang)
+    while (runs.load() < 8 && t.elapsed() < 60000) {
         last = runner.request(withKDyn(1100.0 + static_cast<double>(t.elapsed()) / 10.0));
         waitUntil([] { return false; }, 5);
     }
+    ASSERT_GE(runs.load(), 8);
     const std::size_t duringBurst = delivered.size();
     ASSERT_TRUE(waitUntil([&] { return !runner.busy(); }));
     EXPECT_GE(duringBurst, 2u);
