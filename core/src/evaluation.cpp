@@ -288,7 +288,9 @@ std::pair<double, double> sweepRangeHz(const DirectionDesign& d) {
 }
 
 std::vector<double> sweepFrequenciesHz(const DirectionDesign& d) {
-    const auto [fLo, fHi] = sweepRangeHz(d);
+    // (a pair, not a structured binding: C++20 lets lambdas capture those, clang 14 not yet)
+    const std::pair<double, double> range = sweepRangeHz(d);
+    const double fLo = range.first, fHi = range.second;
     std::vector<double> f = logSpace(fLo, fHi, kSweepPoints);
     const auto add = [&](double v) {
         if (std::isfinite(v) && v >= fLo && v <= fHi) f.push_back(v);

@@ -15,6 +15,13 @@
 namespace bushing::ui {
 namespace {
 
+// The preview is computed off the GUI thread: wait for the current options' text.
+::testing::AssertionResult settled(const AdamsExportDialog& d) {
+    if (test::waitUntil([&] { return d.previewReady(); }, 20000))
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "the preview did not arrive";
+}
+
 // The preview is a valid .adm fragment (core reader) carrying the options and the
 // par-list of the designed model; Save writes exactly the preview.
 TEST(AdamsExportDialog, FieldPreviewParsesBackWithTheOptionsAndTheParList) {
@@ -24,6 +31,7 @@ TEST(AdamsExportDialog, FieldPreviewParsesBackWithTheOptionsAndTheParList) {
     dialog.iMarkerSpin()->setValue(301);
     dialog.jMarkerSpin()->setValue(302);
     dialog.libraryEdit()->setText(QStringLiteral("mylib"));
+    ASSERT_TRUE(settled(dialog));
     const QString mm = dialog.previewText();
     ASSERT_FALSE(mm.isEmpty()) << dialog.errorText().toStdString();
     const std::vector<core::AdmStatement> st = core::parseAdm(mm.toStdString(), "preview");
@@ -45,6 +53,7 @@ TEST(AdamsExportDialog, FieldPreviewParsesBackWithTheOptionsAndTheParList) {
 
     // m-N-s: stiffness in N/m.
     dialog.unitsCombo()->setCurrentIndex(dialog.unitsCombo()->findText(QStringLiteral("m-N-s")));
+    ASSERT_TRUE(settled(dialog));
     const std::vector<core::AdmStatement> m =
         core::parseAdm(dialog.previewText().toStdString(), "preview");
     ASSERT_EQ(m.size(), st.size());
@@ -63,6 +72,7 @@ TEST(AdamsExportDialog, FieldPreviewParsesBackWithTheOptionsAndTheParList) {
 TEST(AdamsExportDialog, BusPreviewHasTheTeimOrbitBlocks) {
     DesignPresenter presenter;
     AdamsExportDialog dialog(&presenter, AdamsExportDialog::Format::Bus);
+    ASSERT_TRUE(settled(dialog));
     const QString text = dialog.previewText();
     ASSERT_FALSE(text.isEmpty()) << dialog.errorText().toStdString();
     for (const char* block : {"[MDI_HEADER]", "[UNITS]", "[DAMPING]", "[FX_CURVE]", "[TZ_CURVE]"})
@@ -75,6 +85,7 @@ TEST(AdamsExportDialog, AnInvalidDesignShowsTheValidityMessageAndSavesNothing) {
     DesignPresenter presenter;
     presenter.setValue("calibration.phase_dyn_deg", 3.0);  // below phi_qs = 4 deg
     AdamsExportDialog dialog(&presenter, AdamsExportDialog::Format::Field);
+    ASSERT_TRUE(settled(dialog));
     EXPECT_TRUE(dialog.previewText().isEmpty());
     EXPECT_TRUE(dialog.errorText().contains(QStringLiteral("phi_dyn")))
         << dialog.errorText().toStdString();
@@ -84,6 +95,24 @@ TEST(AdamsExportDialog, AnInvalidDesignShowsTheValidityMessageAndSavesNothing) {
     EXPECT_FALSE(dialog.saveTo(path, &error));
     EXPECT_FALSE(QFile::exists(path));
     presenter.newDesign();
+}
+
+// Options changed faster than the preview is computed: the preview that arrives is the
+// newest options' (what Save writes), and nothing is saved while it is being computed.
+TEST(AdamsExportDialog, ThePreviewFollowsTheNewestOptions) {
+    DesignPresenter presenter;
+    AdamsExportDialog dialog(&presenter, AdamsExportDialog::Format::Field);
+    for (int id = 10; id <= 30; ++id) dialog.fieldIdSpin()->setValue(id);
+    EXPECT_FALSE(dialog.previewReady());
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("early.adm"));
+    QString error;
+    EXPECT_FALSE(dialog.saveTo(path, &error));
+    EXPECT_FALSE(QFile::exists(path));
+    ASSERT_TRUE(settled(dialog));
+    const auto st = core::parseAdm(dialog.previewText().toStdString(), "preview");
+    ASSERT_FALSE(st.empty());
+    EXPECT_EQ(st[0].id, 30);
 }
 
 }  // namespace

@@ -49,7 +49,8 @@ TEST(UiStructure, QCustomPlotIsWrappedOnce) {
 // Every core entry point that runs the model, a calibration or a fit (or evaluates one of
 // the model's elements), and the only UI files allowed to call it. The designer's computation is
 // one off-thread evaluation (evaluation.cpp, started by evaluation_runner.cpp); the fit dialog runs
-// its fit in its own worker; the presenter runs the Adams exports, one-shot on the user's command.
+// its fit in its own worker; the presenter builds the Adams exports as jobs that the export
+// dialog runs off the GUI thread (and, for the directions test, once directly).
 struct EntryPoint {
     const char* name;
     std::set<std::string> allowed;

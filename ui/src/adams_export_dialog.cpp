@@ -16,6 +16,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "bushing/ui/design_presenter.hpp"
 
@@ -113,6 +114,8 @@ AdamsExportDialog::AdamsExportDialog(DesignPresenter* presenter, Format format, 
     layout->addWidget(buttons_);
     connect(buttons_, &QDialogButtonBox::accepted, this, &AdamsExportDialog::saveDialog);
     connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    connect(&watcher_, &QFutureWatcher<DesignPresenter::ExportText>::finished, this,
+            &AdamsExportDialog::showResult);
     refresh();
 }
 
@@ -139,15 +142,31 @@ core::BusExportOptions AdamsExportDialog::busOptions() const {
 }
 
 QString AdamsExportDialog::previewText() const {
-    return error_.isEmpty() ? preview_->toPlainText() : QString();
+    return error_.isEmpty() && previewReady() ? preview_->toPlainText() : QString();
 }
 
 void AdamsExportDialog::refresh() {
-    error_.clear();
-    const QString text = format_ == Format::Field
-                             ? presenter_->adamsFieldText(fieldOptions(), &error_)
-                             : presenter_->adamsBusText(busOptions(), &error_);
-    preview_->setPlainText(error_.isEmpty() ? text : QString());
+    buttons_->button(QDialogButtonBox::Save)->setEnabled(false);
+    if (running_) {
+        stale_ = true;
+        return;
+    }
+    stale_ = false;
+    running_ = true;
+    watcher_.setFuture(QtConcurrent::run(format_ == Format::Field
+                                             ? presenter_->adamsFieldJob(fieldOptions())
+                                             : presenter_->adamsBusJob(busOptions())));
+}
+
+void AdamsExportDialog::showResult() {
+    running_ = false;
+    if (stale_) {  // the options changed meanwhile: that result is not what Save would write
+        refresh();
+        return;
+    }
+    const DesignPresenter::ExportText r = watcher_.result();
+    error_ = r.error;
+    preview_->setPlainText(error_.isEmpty() ? r.text : QString());
     status_->setText(error_.isEmpty() ? QString()
                                       : QStringLiteral("Cannot export: %1").arg(error_));
     status_->setVisible(!error_.isEmpty());
@@ -155,6 +174,10 @@ void AdamsExportDialog::refresh() {
 }
 
 bool AdamsExportDialog::saveTo(const QString& path, QString* error) const {
+    if (!previewReady()) {
+        if (error) *error = QStringLiteral("the preview is still being computed");
+        return false;
+    }
     if (!error_.isEmpty()) {
         if (error) *error = error_;
         return false;

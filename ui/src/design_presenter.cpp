@@ -305,6 +305,24 @@ QString DesignPresenter::adamsBusText(const core::BusExportOptions& options, QSt
     return exportText([&] { return core::exportBusFile(design_, options); }, error);
 }
 
+std::function<DesignPresenter::ExportText()> DesignPresenter::adamsFieldJob(
+    const core::FieldExportOptions& options) const {
+    return [design = design_, options] {
+        ExportText r;
+        r.text = exportText([&] { return core::exportFieldStatements(design, options); }, &r.error);
+        return r;
+    };
+}
+
+std::function<DesignPresenter::ExportText()> DesignPresenter::adamsBusJob(
+    const core::BusExportOptions& options) const {
+    return [design = design_, options] {
+        ExportText r;
+        r.text = exportText([&] { return core::exportBusFile(design, options); }, &r.error);
+        return r;
+    };
+}
+
 bool DesignPresenter::writeTextFile(const QString& path, const QString& text, QString* error) {
     QSaveFile file(path);
     const QByteArray bytes = text.toUtf8();

@@ -1,12 +1,15 @@
 #pragma once
 // Export > Adams FIELD statements (.adm) / Adams/Car bushing file (.bus): the export
 // options, a read-only preview of the exact text that will be written (rebuilt by the
-// presenter on every option change), and Save (QSaveFile). The dialog computes nothing:
-// the texts come from DesignPresenter::adamsFieldText / adamsBusText.
+// presenter's export job off the GUI thread on every option change, newest options win),
+// and Save (QSaveFile). The dialog computes nothing: the texts come from
+// DesignPresenter::adamsFieldJob / adamsBusJob.
 #include <QDialog>
+#include <QFutureWatcher>
 #include <QString>
 
 #include "bushing/core/adams.hpp"
+#include "bushing/ui/design_presenter.hpp"
 
 class QComboBox;
 class QDialogButtonBox;
@@ -30,8 +33,11 @@ class AdamsExportDialog : public QDialog {
     Format format() const { return format_; }
     core::FieldExportOptions fieldOptions() const;
     core::BusExportOptions busOptions() const;
-    // The text shown in the preview (what Save writes); empty while the design has errors.
+    // The text shown in the preview (what Save writes); empty while the design has errors
+    // and while the preview of the current options is being computed.
     QString previewText() const;
+    // False while the preview of the current options is being computed.
+    bool previewReady() const { return !running_ && !stale_; }
     QString errorText() const { return error_; }
     // Writes the preview text to `path`; false with a message in *error.
     bool saveTo(const QString& path, QString* error) const;
@@ -45,13 +51,17 @@ class AdamsExportDialog : public QDialog {
     QComboBox* unitsCombo() const { return units_; }
 
   private:
-    void refresh();
+    void refresh();  // starts the preview job (or marks the running one stale)
+    void showResult();
     void saveDialog();
 
     DesignPresenter* presenter_;
     Format format_;
     QString timestamp_;  // fixed for the dialog's life, so preview and file agree
     QString error_;
+    QFutureWatcher<DesignPresenter::ExportText> watcher_;
+    bool running_ = false;  // a preview job runs
+    bool stale_ = false;    // the options changed while it ran: run again when it ends
     QSpinBox* fieldId_ = nullptr;
     QSpinBox* iMarker_ = nullptr;
     QSpinBox* jMarker_ = nullptr;

@@ -104,6 +104,14 @@ class DesignPresenter : public QObject {
     // (the validity errors) in *error when the design cannot be exported.
     QString adamsFieldText(const core::FieldExportOptions& options, QString* error) const;
     QString adamsBusText(const core::BusExportOptions& options, QString* error) const;
+    // The same as jobs that hold a copy of the design, to run off the GUI thread (the export
+    // calibrates every direction): text, or an error message.
+    struct ExportText {
+        QString text;
+        QString error;
+    };
+    std::function<ExportText()> adamsFieldJob(const core::FieldExportOptions& options) const;
+    std::function<ExportText()> adamsBusJob(const core::BusExportOptions& options) const;
     // Writes `text` (UTF-8) through QSaveFile: all or nothing.
     static bool writeTextFile(const QString& path, const QString& text, QString* error);
 
