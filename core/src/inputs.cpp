@@ -547,7 +547,13 @@ std::vector<std::string> routineInputs(Routine r) {
 
 bool inputUsed(const DirectionDesign& d, std::string_view key) {
     const InputDef* def = findInput(key);
-    if (!def || def->type != d.type) return false;
+    return def && inputUsed(d, *def);
+}
+
+bool inputUsed(const DirectionDesign& d, const InputDef& in) {
+    const InputDef* def = &in;
+    const std::string_view key = in.key;
+    if (def->type != d.type) return false;
     switch (d.type) {
         case BushingType::Rubber: {
             if (def->block() == "viscous") return true;

@@ -25,7 +25,7 @@ bool uses(const DirectionDesign& d, const char* key) {
 // labelled as in a translational direction: the numbers are the same either way.
 void checkRanges(const DirectionDesign& d, std::vector<Issue>& out) {
     for (const InputDef& in : designInputs()) {
-        if (!inputUsed(d, in.key)) continue;
+        if (!inputUsed(d, in)) continue;
         const double v = in.get(d);
         const std::string key(in.key);
         if (!std::isfinite(v)) {
@@ -194,7 +194,7 @@ void checkHydro(const DirectionDesign& d, std::vector<Issue>& out) {
 // Inputs in range but outside the usual values of bushings (inputs.hpp usual*).
 void usualRangeWarnings(const DirectionDesign& d, std::vector<Issue>& out) {
     for (const InputDef& in : designInputs()) {
-        if (!inputUsed(d, in.key)) continue;
+        if (!inputUsed(d, in)) continue;
         const double v = in.get(d);
         if (!in.range.contains(v) || (v >= in.usualMin && v <= in.usualMax)) continue;
         const std::string unit = unitLabel(in.unit, false), u = unit.empty() ? "" : " " + unit;

@@ -79,5 +79,6 @@ std::vector<std::string> routineInputs(Routine r);
 // routine reads and the branch count; for linear k and either c or the loss angle with its
 // frequency.
 bool inputUsed(const DirectionDesign& d, std::string_view key);
+bool inputUsed(const DirectionDesign& d, const InputDef& in);  // the same for a row
 
 }  // namespace bushing::core
