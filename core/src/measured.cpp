@@ -31,27 +31,60 @@ struct RoleRow {
     std::string_view key;
     Quantity quantity;
     std::vector<std::string_view> aliases;
+    std::string ColumnMapping::*mapping;  // the role's column name
+    std::string ColumnUnits::*units;      // its unit override; null: no unit (test ids)
 };
 
 const std::vector<RoleRow>& roleTable() {
     static const std::vector<RoleRow> rows = {
-        {ColumnRole::Time, "time", Quantity::Time, {"time", "t", "zeit"}},
+        {ColumnRole::Time,
+         "time",
+         Quantity::Time,
+         {"time", "t", "zeit"},
+         &ColumnMapping::time,
+         &ColumnUnits::time},
         {ColumnRole::Displacement,
          "displacement",
          Quantity::Length,
-         {"displacement", "disp", "x", "deflection", "travel", "position"}},
-        {ColumnRole::Force, "force", Quantity::Force, {"force", "f", "load"}},
-        {ColumnRole::Frequency, "frequency", Quantity::Frequency, {"frequency", "freq"}},
-        {ColumnRole::Amplitude, "amplitude", Quantity::Length, {"amplitude", "amp", "x0"}},
+         {"displacement", "disp", "x", "deflection", "travel", "position"},
+         &ColumnMapping::displacement,
+         &ColumnUnits::displacement},
+        {ColumnRole::Force,
+         "force",
+         Quantity::Force,
+         {"force", "f", "load"},
+         &ColumnMapping::force,
+         &ColumnUnits::force},
+        {ColumnRole::Frequency,
+         "frequency",
+         Quantity::Frequency,
+         {"frequency", "freq"},
+         &ColumnMapping::frequency,
+         &ColumnUnits::frequency},
+        {ColumnRole::Amplitude,
+         "amplitude",
+         Quantity::Length,
+         {"amplitude", "amp", "x0"},
+         &ColumnMapping::amplitude,
+         &ColumnUnits::amplitude},
         {ColumnRole::Stiffness,
          "stiffness",
          Quantity::Stiffness,
-         {"stiffness", "k_dyn", "kdyn", "dynamic_stiffness", "k", "k*"}},
+         {"stiffness", "k_dyn", "kdyn", "dynamic_stiffness", "k", "k*"},
+         &ColumnMapping::stiffness,
+         &ColumnUnits::stiffness},
         {ColumnRole::LossAngle,
          "loss_angle",
          Quantity::Angle,
-         {"loss_angle", "lossangle", "phase", "delta", "phase_angle", "loss"}},
-        {ColumnRole::Test, "test", Quantity::Text, {"test", "test_id", "id", "case", "run"}},
+         {"loss_angle", "lossangle", "phase", "delta", "phase_angle", "loss"},
+         &ColumnMapping::lossAngle,
+         &ColumnUnits::lossAngle},
+        {ColumnRole::Test,
+         "test",
+         Quantity::Text,
+         {"test", "test_id", "id", "case", "run"},
+         &ColumnMapping::test,
+         nullptr},
     };
     return rows;
 }
@@ -179,25 +212,7 @@ std::vector<std::string_view> columnRoleUnits(ColumnRole r) {
 }
 
 std::string& ColumnMapping::operator[](ColumnRole r) {
-    switch (r) {
-        case ColumnRole::Time:
-            return time;
-        case ColumnRole::Displacement:
-            return displacement;
-        case ColumnRole::Force:
-            return force;
-        case ColumnRole::Frequency:
-            return frequency;
-        case ColumnRole::Amplitude:
-            return amplitude;
-        case ColumnRole::Stiffness:
-            return stiffness;
-        case ColumnRole::LossAngle:
-            return lossAngle;
-        case ColumnRole::Test:
-            break;
-    }
-    return test;
+    return this->*roleRow(r).mapping;
 }
 
 const std::string& ColumnMapping::operator[](ColumnRole r) const {
@@ -205,25 +220,8 @@ const std::string& ColumnMapping::operator[](ColumnRole r) const {
 }
 
 std::string* ColumnUnits::operator[](ColumnRole r) {
-    switch (r) {
-        case ColumnRole::Time:
-            return &time;
-        case ColumnRole::Displacement:
-            return &displacement;
-        case ColumnRole::Force:
-            return &force;
-        case ColumnRole::Frequency:
-            return &frequency;
-        case ColumnRole::Amplitude:
-            return &amplitude;
-        case ColumnRole::Stiffness:
-            return &stiffness;
-        case ColumnRole::LossAngle:
-            return &lossAngle;
-        case ColumnRole::Test:
-            break;
-    }
-    return nullptr;
+    const auto field = roleRow(r).units;
+    return field ? &(this->*field) : nullptr;
 }
 
 const std::string* ColumnUnits::operator[](ColumnRole r) const {
