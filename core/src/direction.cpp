@@ -24,8 +24,6 @@ std::string unitLabel(UnitKind kind, bool rotational, UnitText text) {
             return rotational ? moment + "/deg" + cube : "N/mm" + cube;
         case UnitKind::Damping:
             return rotational ? moment + dot + "s/deg" : "N" + dot + "s/mm";
-        case UnitKind::Energy:
-            return rotational ? moment + dot + "deg" : moment;
     }
     return {};
 }
@@ -37,7 +35,6 @@ DirectionUnits directionUnitsFor(bool rotational, UnitText text) {
     u.force = unitLabel(UnitKind::Force, rotational, text);
     u.stiffness = unitLabel(UnitKind::Stiffness, rotational, text);
     u.damping = unitLabel(UnitKind::Damping, rotational, text);
-    u.cubic = unitLabel(UnitKind::Cubic, rotational, text);
     if (rotational) {
         u.displacementSymbol = text == UnitText::Unicode ? "\u03b8" : "theta";
         u.forceSymbol = "T";

@@ -242,7 +242,10 @@ std::vector<CalibrationTarget> calibrationTargets(const DirectionDesign& d) {
             return {};
         return {{d.hydro.peakFrequencyHz, nan, d.hydro.peakLossAngleDeg}};
     }
-    const auto uses = [&](const char* key) { return inputUsed(d, key); };
+    // a target where the routine takes the number as an input
+    const auto target = [&](const char* key) {
+        return inputUsed(d, key) ? findInput(key)->get(d) : nan;
+    };
     const CalibrationInputs& c = d.calibration;
     std::vector<CalibrationTarget> out;
     // Not a point to mark (the amplitude plot puts the targets at x0): an input is not a
@@ -250,8 +253,8 @@ std::vector<CalibrationTarget> calibrationTargets(const DirectionDesign& d) {
     if (!std::isfinite(c.amplitudeMm) || !std::isfinite(c.qsFrequencyHz) ||
         !std::isfinite(c.frequencyHz))
         return out;
-    const CalibrationTarget qs{c.qsFrequencyHz, uses("calibration.k_qs") ? c.kQsNPerMm : nan,
-                               uses("calibration.phase_qs_deg") ? c.phaseQsDeg : nan};
+    const CalibrationTarget qs{c.qsFrequencyHz, target("calibration.k_qs"),
+                               target("calibration.phase_qs_deg")};
     if (std::isfinite(qs.kDynNPerMm) || std::isfinite(qs.lossAngleDeg)) out.push_back(qs);
     out.push_back({c.frequencyHz, c.kDynNPerMm, c.phaseDynDeg});
     return out;

@@ -551,12 +551,11 @@ bool inputUsed(const DirectionDesign& d, std::string_view key) {
 }
 
 bool inputUsed(const DirectionDesign& d, const InputDef& in) {
-    const InputDef* def = &in;
+    if (in.type != d.type) return false;
     const std::string_view key = in.key;
-    if (def->type != d.type) return false;
     switch (d.type) {
         case BushingType::Rubber: {
-            if (def->block() == "viscous") return true;
+            if (in.block() == "viscous") return true;
             // built once: validate() asks for every input on every call
             static const std::vector<std::vector<std::string>> byRoutine = [] {
                 std::vector<std::vector<std::string>> v(allRoutines().size());

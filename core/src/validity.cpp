@@ -17,10 +17,6 @@ namespace {
 
 using namespace detail;
 
-bool uses(const DirectionDesign& d, const char* key) {
-    return inputUsed(d, key);
-}
-
 // Every input the direction reads is a finite number in its range (inputs.hpp). Units are
 // labelled as in a translational direction: the numbers are the same either way.
 void checkRanges(const DirectionDesign& d, std::vector<Issue>& out) {
@@ -65,13 +61,13 @@ void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
                                      " N/mm) must not be below the elastic stiffness K (" +
                                      num(e.kNPerMm) + " N/mm): raise Kmax to at least " +
                                      num(e.kNPerMm) + " N/mm."));
-    if (uses(d, kPqs) && !(c.phaseDynDeg > c.phaseQsDeg))
+    if (inputUsed(d, kPqs) && !(c.phaseDynDeg > c.phaseQsDeg))
         out.push_back(
             error({kPdyn, kPqs},
                   "dynamic phase phi_dyn (" + num(c.phaseDynDeg) +
                       " deg) must exceed the quasi-static phase phi_qs (" + num(c.phaseQsDeg) +
                       " deg): the dynamic point must add damping. Raise phi_dyn or lower phi_qs."));
-    if (uses(d, kKqs) && !(c.kDynNPerMm > c.kQsNPerMm))
+    if (inputUsed(d, kKqs) && !(c.kDynNPerMm > c.kQsNPerMm))
         out.push_back(
             error({kKdyn, kKqs},
                   "dynamic stiffness K_dyn (" + num(c.kDynNPerMm) +
@@ -82,7 +78,7 @@ void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
     // What the routines need of Ke, the elastic element's share at x0.
     const double ke = calibrationElasticStiffness(d);
     const double x0 = c.amplitudeMm;
-    if (uses(d, kPqs) && !(ke < c.kQsNPerMm * std::cos(degToRad(c.phaseQsDeg)))) {
+    if (inputUsed(d, kPqs) && !(ke < c.kQsNPerMm * std::cos(degToRad(c.phaseQsDeg)))) {
         out.push_back(error(
             {kEk, kKqs, kPqs},
             "Ke (" + num(ke) +

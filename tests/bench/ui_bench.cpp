@@ -32,16 +32,21 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
     return true;
 }
 
+// Shows the window at the benchmark size and waits for its first evaluation; false (the
+// benchmark skipped) if it does not arrive.
+bool showEvaluated(MainWindow& w, benchmark::State& state) {
+    w.resize(1400, 900);
+    w.show();
+    if (waitUntil([&] { return !w.presenter()->evaluationPending(); }, 10000)) return true;
+    state.SkipWithError("the first evaluation did not arrive");
+    return false;
+}
+
 }  // namespace
 
 static void BM_DesignerSliderToReplot(benchmark::State& state) {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    if (!waitUntil([&] { return !w.presenter()->evaluationPending(); }, 10000)) {
-        state.SkipWithError("the first evaluation did not arrive");
-        return;
-    }
+    if (!showEvaluated(w, state)) return;
     waitUntil([] { return false; }, 100);  // let the first paint settle
     int replotted = 0;
     for (PlotView* p : w.plotPanel()->plots())
@@ -85,12 +90,7 @@ BENCHMARK(BM_DesignerSliderToReplot)
 // of it). Was asserted below 3 ms in the UI tests.
 static void BM_InputSideOfOneEdit(benchmark::State& state) {
     MainWindow w;
-    w.resize(1400, 900);
-    w.show();
-    if (!waitUntil([&] { return !w.presenter()->evaluationPending(); }, 10000)) {
-        state.SkipWithError("the first evaluation did not arrive");
-        return;
-    }
+    if (!showEvaluated(w, state)) return;
     int i = 0;
     for (auto _ : state) w.presenter()->setValue("calibration.k_dyn", 1100.0 + (++i % 200));
     w.presenter()->finishEdit();

@@ -260,7 +260,6 @@ TEST(Directions, NamesRotationAndUnitLabels) {
         {UnitKind::Stiffness, "N/mm", "N*mm/deg", "N\u00b7mm/deg"},
         {UnitKind::Cubic, "N/mm^3", "N*mm/deg^3", "N\u00b7mm/deg\u00b3"},
         {UnitKind::Damping, "N*s/mm", "N*mm*s/deg", "N\u00b7mm\u00b7s/deg"},
-        {UnitKind::Energy, "N*mm", "N*mm*deg", "N\u00b7mm\u00b7deg"},
     };
     for (const Row& r : rows) {
         EXPECT_EQ(unitLabel(r.kind, false), r.translational);

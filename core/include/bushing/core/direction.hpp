@@ -54,7 +54,6 @@ enum class UnitKind {
     Stiffness,  // N/mm, rotational N*mm/deg
     Cubic,      // N/mm^3, rotational N*mm/deg^3
     Damping,    // N*s/mm, rotational N*mm*s/deg
-    Energy,     // N*mm (a loop's area), rotational N*mm*deg as the numbers are read
 };
 // Ascii for terminals and files ("N*mm/deg^3"), Unicode for the designer ("N·mm/deg³").
 enum class UnitText { Ascii, Unicode };
@@ -70,7 +69,6 @@ struct DirectionUnits {
     std::string force = "N";               // F, Ffmax
     std::string stiffness = "N/mm";        // K, K_qs, K_dyn, k
     std::string damping = "N*s/mm";        // c of a linear direction
-    std::string cubic = "N/mm^3";          // elastic c1, c2
     std::string displacementSymbol = "x";  // axis symbols
     std::string forceSymbol = "F";
     std::string displacementName = "Displacement";
