@@ -12,6 +12,7 @@
 
 #include "bushing/core/errors.hpp"
 #include "csv_tokenizer.hpp"
+#include "huge_pages.hpp"
 
 namespace bushing::core {
 
@@ -79,7 +80,14 @@ std::string readTextFile(const std::string& path, std::size_t maxBytes) {
     // One block of the size the file system gives (a 10^6-row file through a string stream
     // was copied twice more), then whatever a file that grew meanwhile, or one without a
     // size, still holds.
-    std::string s(ec ? 0 : static_cast<std::size_t>(size), '\0');
+    std::string s;
+    if (!ec) {
+        // the buffer on huge pages before its first touch (a 24 MB file: 6,000 page faults
+        // fewer; huge_pages.hpp)
+        s.reserve(static_cast<std::size_t>(size));
+        detail::adviseHugePages(s.data(), s.capacity());
+        s.resize(static_cast<std::size_t>(size));
+    }
     in.read(s.data(), static_cast<std::streamsize>(s.size()));
     s.resize(static_cast<std::size_t>(in.gcount()));
     char block[1 << 16];

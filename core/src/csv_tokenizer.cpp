@@ -187,7 +187,8 @@ struct RecordBuilder {
 }  // namespace
 
 void forEachCsvRecord(std::string_view text, std::size_t begin, int firstLine, char delimiter,
-                      const std::string& src, const std::function<bool(const CsvRecord&)>& f) {
+                      const std::string& src, const std::function<bool(const CsvRecord&)>& f,
+                      const PlainLineReader& plain) {
     // strict: a quote inside a quoted cell must be doubled, or the rest of the file would
     // read as one cell; STRICT_FINI: a quoted cell still open at the end is an error
     Parser parser(CSV_STRICT | CSV_STRICT_FINI, delimiter);
@@ -211,6 +212,7 @@ void forEachCsvRecord(std::string_view text, std::size_t begin, int firstLine, c
             if (nextQuote != std::string_view::npos && nextQuote < l.begin)
                 nextQuote = text.find('"', l.begin);
             if (nextQuote >= l.end) {
+                if (plain && plain(content, b.line)) continue;
                 b.record.cells.clear();
                 for (std::size_t at = 0;;) {
                     const std::size_t d = content.find(delimiter, at);

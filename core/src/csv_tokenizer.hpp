@@ -74,7 +74,13 @@ inline constexpr std::size_t kMaxCsvCells = 10000;
 // machine took twice the time of the split on the 10^6-row benchmark file). Stops when f returns
 // false. InputError naming `src` and the line for malformed quoting, a quoted cell never closed, or
 // a record wider than kMaxCsvCells; exceptions thrown by f pass through.
+// `plain`, when given, sees each line without a quote first (its text without line end and
+// surrounding blanks, and its line number): when it returns true it has taken the line,
+// which is then neither split nor given to f (the importer reads the bulk of a rig file's
+// rows straight from their text this way).
+using PlainLineReader = std::function<bool(std::string_view content, int line)>;
 void forEachCsvRecord(std::string_view text, std::size_t begin, int firstLine, char delimiter,
-                      const std::string& src, const std::function<bool(const CsvRecord&)>& f);
+                      const std::string& src, const std::function<bool(const CsvRecord&)>& f,
+                      const PlainLineReader& plain = {});
 
 }  // namespace bushing::core::detail

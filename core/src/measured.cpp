@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <string_view>
 
@@ -12,6 +13,8 @@
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
 #include "csv_tokenizer.hpp"
+#include "decimal_parse.hpp"
+#include "huge_pages.hpp"
 #include "text.hpp"
 
 namespace bushing::core {
@@ -194,7 +197,7 @@ bool parseCell(std::string_view cell, bool decimalComma, double& v) {
     if (cell.empty()) return false;
     const char* b = cell.data();
     const char* e = b + cell.size();
-    if (*b == '+') ++b;
+    if (*b == '+' && ++b != e && (*b == '-' || *b == '+')) return false;  // "+-1" is no number
     auto r = std::from_chars(b, e, v);
     return r.ec == std::errc() && r.ptr == e;
 }
@@ -342,6 +345,11 @@ struct ImportHeader {
     std::vector<std::string> keys;  // the cells as message keys (short excerpts)
     RoleColumns columnOf;
     std::vector<double> scales;  // by column: factor to the core unit
+    // What a data row is read for: the roles of the file's kind that it has columns for (a
+    // loop file's test id with them), in role order; and by column, the role read there
+    // (index in kColumnRoles), -1 for a column no row is read at.
+    std::vector<ColumnRole> readRoles;
+    std::vector<int> roleOfColumn;
 
     int column(ColumnRole r) const { return columnOf[static_cast<std::size_t>(r)]; }
     bool has(ColumnRole r) const { return column(r) >= 0; }
@@ -423,6 +431,18 @@ ImportHeader readHeader(const std::vector<std::string_view>& cells, int lineNo,
     d.kind = loops ? MeasuredData::Kind::Loops : MeasuredData::Kind::Table;
     // a semicolon or tab file may use decimal commas
     d.decimalComma = d.delimiter != ',';
+    const auto reads = [loops](ColumnRole r) {
+        using R = ColumnRole;
+        return loops ? r == R::Time || r == R::Displacement || r == R::Force || r == R::Test
+                     : r == R::Frequency || r == R::Amplitude || r == R::Stiffness ||
+                           r == R::LossAngle;
+    };
+    h.roleOfColumn.assign(h.cells.size(), -1);
+    for (ColumnRole role : kColumnRoles) {
+        if (!reads(role) || !h.has(role)) continue;
+        h.readRoles.push_back(role);
+        h.roleOfColumn[static_cast<std::size_t>(h.column(role))] = static_cast<int>(role);
+    }
     return h;
 }
 
@@ -473,6 +493,22 @@ bool readUnitsRow(const detail::CsvRecord& r, ImportHeader& h, const ImportOptio
     return true;
 }
 
+// A data row's values in the core units, by role (0 where the file has no such column), its
+// test id and its line.
+struct RowValues {
+    std::array<double, kColumnRoles.size()> byRole{};
+    std::string_view test;
+    int line = 0;
+    double operator[](ColumnRole r) const { return byRole[static_cast<std::size_t>(r)]; }
+};
+
+// InputError at the cell of `role` on `line`.
+[[noreturn]] void failAt(const ImportHeader& h, const std::string& src, int line, ColumnRole role,
+                         const std::string& message) {
+    const int c = h.column(role);
+    throw InputError(src, line, c + 1, h.keys[static_cast<std::size_t>(c)], message);
+}
+
 // One data row, split, with the header it is read by.
 struct ImportRow {
     const ImportHeader& header;
@@ -501,16 +537,71 @@ struct ImportRow {
                                  std::string(columnRoleUnits(role).front()) + " above 1e15)");
         return v;
     }
-    std::string_view text(ColumnRole role) const {
-        const int c = header.column(role);
-        return c < 0 ? std::string_view() : cells[static_cast<std::size_t>(c)];
-    }
-    // InputError at the role's cell.
-    [[noreturn]] void fail(ColumnRole role, const std::string& message) const {
-        const int c = header.column(role);
-        throw InputError(src, line, c + 1, header.keys[static_cast<std::size_t>(c)], message);
+    // The values of the header's read roles, in role order (the first bad cell in that
+    // order is the one named).
+    RowValues values() const {
+        RowValues v;
+        v.line = line;
+        for (ColumnRole role : header.readRoles) {
+            if (role == ColumnRole::Test)
+                v.test = cells[static_cast<std::size_t>(header.column(role))];
+            else
+                v.byRole[static_cast<std::size_t>(role)] = value(role);
+        }
+        return v;
     }
 };
+
+// Reads a data row without quotes straight from its text (`content`: no line end, no blanks
+// around), each cell where it lies: for every row it takes, the values ImportRow gives the
+// same row split (a number of the plain form read by parsePlainDecimal, any other through
+// parseCell). False, `out` then unspecified, for a row it does not take (a cell that is no
+// number or beyond range, a row of another width): the split path reads that one and says
+// what is wrong.
+bool readPlainRow(std::string_view content, const ImportHeader& h, char delimiter,
+                  bool decimalComma, RowValues& out) {
+    const char* p = content.data();
+    const char* const end = p + content.size();
+    // the blanks around a cell, as trimBlanks drops them (a tab is a delimiter in a tab file)
+    const auto blank = [delimiter](char c) { return c == ' ' || (c == '\t' && delimiter != '\t'); };
+    const auto cellEnd = [&](const char* from) {
+        const void* at = std::memchr(from, delimiter, static_cast<std::size_t>(end - from));
+        return at ? static_cast<const char*>(at) : end;
+    };
+    const auto span = [](const char* b, const char* e) {
+        return std::string_view(b, static_cast<std::size_t>(e - b));
+    };
+    const std::size_t columns = h.cells.size();
+    for (std::size_t c = 0; c < columns; ++c) {
+        const int role = h.roleOfColumn[c];
+        const char* stop = nullptr;
+        if (role < 0) {
+            stop = cellEnd(p);
+        } else if (role == static_cast<int>(ColumnRole::Test)) {
+            stop = cellEnd(p);
+            out.test = detail::trimBlanks(span(p, stop));
+        } else {
+            double v = 0.0;
+            const char* q = p;
+            while (q != end && blank(*q)) ++q;
+            stop = detail::parsePlainDecimal(q, end, decimalComma, v);
+            if (stop) {
+                while (stop != end && blank(*stop)) ++stop;
+                if (stop != end && *stop != delimiter) stop = nullptr;
+            }
+            if (!stop) {
+                stop = cellEnd(p);
+                if (!parseCell(detail::trimBlanks(span(p, stop)), decimalComma, v)) return false;
+            }
+            v *= h.scales[c];
+            if (!(std::abs(v) <= kMaxMagnitude)) return false;  // NaN and infinities too
+            out.byRole[static_cast<std::size_t>(role)] = v;
+        }
+        if ((stop == end) != (c + 1 == columns)) return false;  // fewer or more cells
+        if (stop != end) p = stop + 1;
+    }
+    return true;
+}
 
 // The data rows a file of this size would hold if every row were as long as the first
 // after the header: the columns' reservation, not a limit (at most one row per 16 bytes, so
@@ -539,13 +630,13 @@ class LoopGroups {
   public:
     explicit LoopGroups(const std::string& src) : src_(src) {}
     void reserve(std::size_t rows) {
-        timeS_.reserve(rows);
-        displacementMm_.reserve(rows);
-        forceN_.reserve(rows);
+        detail::reserveOnHugePages(timeS_, rows);
+        detail::reserveOnHugePages(displacementMm_, rows);
+        detail::reserveOnHugePages(forceN_, rows);
     }
 
-    void add(const ImportRow& row) {
-        const std::string_view id = row.text(ColumnRole::Test);
+    void add(const RowValues& row, const ImportHeader& header) {
+        const std::string_view id = row.test;
         if (groups_.empty() || id != groups_[current_].id) {
             auto [it, fresh] = indexOf_.try_emplace(std::string(id), groups_.size());
             if (fresh) {
@@ -555,11 +646,12 @@ class LoopGroups {
             current_ = it->second;
         }
         Group& g = groups_[current_];
-        const double t = row.value(ColumnRole::Time), x = row.value(ColumnRole::Displacement),
-                     f = row.value(ColumnRole::Force);
+        const double t = row[ColumnRole::Time], x = row[ColumnRole::Displacement],
+                     f = row[ColumnRole::Force];
         if (g.rows > 0 && !(t > g.lastTimeS))
-            row.fail(ColumnRole::Time, "time does not increase (" + formatNumber(t) + " after " +
-                                           formatNumber(g.lastTimeS) + ")");
+            failAt(header, src_, row.line, ColumnRole::Time,
+                   "time does not increase (" + formatNumber(t) + " after " +
+                       formatNumber(g.lastTimeS) + ")");
         g.lastTimeS = t;
         ++g.rows;
         timeS_.push_back(t);
@@ -585,9 +677,9 @@ class LoopGroups {
             trimFill(loops[0].forceN);
         } else {
             for (std::size_t k = 0; k < groups_.size(); ++k) {
-                loops[k].timeS.reserve(groups_[k].rows);
-                loops[k].displacementMm.reserve(groups_[k].rows);
-                loops[k].forceN.reserve(groups_[k].rows);
+                detail::reserveOnHugePages(loops[k].timeS, groups_[k].rows);
+                detail::reserveOnHugePages(loops[k].displacementMm, groups_[k].rows);
+                detail::reserveOnHugePages(loops[k].forceN, groups_[k].rows);
             }
             for (std::size_t i = 0; i < testOfRow_.size(); ++i) {
                 MeasuredLoop& l = loops[testOfRow_[i]];
@@ -623,16 +715,18 @@ class LoopGroups {
     std::vector<std::size_t> testOfRow_;  // by row: its group (once a second test appears)
 };
 
-StiffnessPoint readStiffnessPoint(const ImportRow& row) {
+StiffnessPoint readStiffnessPoint(const RowValues& row, const ImportHeader& h,
+                                  const std::string& src) {
     using R = ColumnRole;
-    const StiffnessPoint p{row.value(R::Frequency), row.value(R::Amplitude),
-                           row.value(R::Stiffness), row.value(R::LossAngle), row.line};
-    if (!(p.frequencyHz > 0.0)) row.fail(R::Frequency, "frequency must be positive");
-    if (!(p.kDynNPerMm > 0.0)) row.fail(R::Stiffness, "stiffness must be positive");
-    if (row.header.has(R::Amplitude) && !(p.amplitudeMm > 0.0))
-        row.fail(R::Amplitude, "amplitude must be positive");
+    const StiffnessPoint p{row[R::Frequency], row[R::Amplitude], row[R::Stiffness],
+                           row[R::LossAngle], row.line};
+    const auto fail = [&](R role, const char* message) { failAt(h, src, row.line, role, message); };
+    if (!(p.frequencyHz > 0.0)) fail(R::Frequency, "frequency must be positive");
+    if (!(p.kDynNPerMm > 0.0)) fail(R::Stiffness, "stiffness must be positive");
+    if (h.has(R::Amplitude) && !(p.amplitudeMm > 0.0))
+        fail(R::Amplitude, "amplitude must be positive");
     if (!(p.lossAngleDeg > -90.0 && p.lossAngleDeg < 90.0))
-        row.fail(R::LossAngle, "loss angle must lie between -90 and 90 degrees");
+        fail(R::LossAngle, "loss angle must lie between -90 and 90 degrees");
     return p;
 }
 
@@ -696,14 +790,31 @@ MeasuredData importMeasured(const std::string& text, const std::string& src,
     bool unitsRowChecked = false;
     const std::size_t rows = expectedRows(text, loc.offset);
     LoopGroups groups(src);
+    const auto take = [&](const RowValues& row) {
+        if (d.kind == MeasuredData::Kind::Loops)
+            groups.add(row, *header);
+        else
+            d.table.push_back(readStiffnessPoint(row, *header, src));
+    };
+    // the data rows without quotes, read straight from their text once the header and the
+    // row under it are known; any other row split into cells
+    const auto plainRow = [&](std::string_view content, int line) {
+        if (!unitsRowChecked) return false;
+        RowValues row;
+        row.line = line;
+        if (!readPlainRow(content, *header, d.delimiter, d.decimalComma, row)) return false;
+        take(row);
+        return true;
+    };
     detail::forEachCsvRecord(
-        text, loc.offset, loc.line, d.delimiter, src, [&](const detail::CsvRecord& r) {
+        text, loc.offset, loc.line, d.delimiter, src,
+        [&](const detail::CsvRecord& r) {
             if (!header) {
                 header = readHeader(r.cells, r.line, src, o, d);
                 if (d.kind == MeasuredData::Kind::Loops)
                     groups.reserve(rows);
                 else
-                    d.table.reserve(rows);
+                    detail::reserveOnHugePages(d.table, rows);
                 return true;
             }
             if (!unitsRowChecked) {
@@ -715,13 +826,10 @@ MeasuredData importMeasured(const std::string& text, const std::string& src,
                                  "ragged row: " + std::to_string(r.cells.size()) +
                                      " cells, the header has " +
                                      std::to_string(header->cells.size()));
-            const ImportRow row{*header, r.cells, r.line, d.decimalComma, src};
-            if (d.kind == MeasuredData::Kind::Loops)
-                groups.add(row);
-            else
-                d.table.push_back(readStiffnessPoint(row));
+            take(ImportRow{*header, r.cells, r.line, d.decimalComma, src}.values());
             return true;
-        });
+        },
+        plainRow);
     trimFill(d.table);
     const bool noRows = d.kind == MeasuredData::Kind::Table ? d.table.empty() : groups.empty();
     if (noRows) throw InputError(src, d.headerLine, 0, "", "no data rows after the header");
