@@ -19,6 +19,7 @@ add_executable(core_tests
   core/measured_designer_support_test.cpp
   core/measured_forms_test.cpp
   core/measured_fast_path_test.cpp
+  core/measured_rotational_test.cpp
   core/fit_test.cpp
   core/start_design_test.cpp
   core/family_test.cpp

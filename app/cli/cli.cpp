@@ -844,6 +844,15 @@ std::vector<MeasuredData> importAll(const std::vector<std::string>& paths) {
     return out;
 }
 
+// InputError at the header of a file whose tests move otherwise than direction `dir`
+// (core measuredMotionMismatch), `hint` added to its message.
+void checkMotion(const std::vector<MeasuredData>& data, Direction dir,
+                 const std::string& hint = "") {
+    for (const MeasuredData& d : data)
+        if (const std::string why = measuredMotionMismatch(d, dir); !why.empty())
+            throw InputError(d.source, d.headerLine, 0, "", why + hint);
+}
+
 void describeImports(const std::vector<MeasuredData>& data, std::ostream& out,
                      Direction dir = Direction::X) {
     for (const auto& d : data) {
@@ -869,6 +878,7 @@ int cmdCompare(const Args& a, std::ostream& out) {
     const Loaded l = loadFor(da);
     (void)calibrated(l, a.positional[0]);
     const auto data = importAll({a.positional.begin() + 1, a.positional.end()});
+    checkMotion(data, l.direction);
     const DeviationTable t = compareWithMeasured(l.rubber, data);
     std::ostringstream text;
     if (a.flag("json")) {
@@ -936,7 +946,7 @@ int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
     if (a.opt("free"))
         throw UsageError("--free does not apply to --objective kv (it fits K, K'', b and alpha)");
     const auto data = importAll(a.positional);
-    describeImports(data, out);
+    describeImports(data, out, direction);
     std::vector<StiffnessPoint> all = stiffnessPoints(data), points;
     if (auto am = a.opt("amplitude")) {
         const double x0 = a.number("amplitude", std::nullopt);
@@ -1019,7 +1029,9 @@ void printDetermination(const FitProblem& prob, const FitResult& r, std::ostream
 int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     if (a.positional.empty()) throw UsageError("expected at least one MEASURED.csv");
     const auto data = importAll(a.positional);
-    describeImports(data, out);
+    const std::optional<Direction> named =
+        a.opt("direction") ? directionFromName(*a.opt("direction")) : std::nullopt;
+    describeImports(data, out, named.value_or(Direction::X));
     Design design = defaultDesign();
     std::string designName = "built-in default design";
     std::vector<std::string> notInformed;
@@ -1062,6 +1074,10 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         direction = ownDirectionOption(a, design, "the start design");
         prob.start = design.directions.at(direction);
     }
+    checkMotion(data, direction,
+                fromData && !a.opt("direction") ? " (the fit reads the data into x unless "
+                                                  "--direction names another)"
+                                                : "");
     if (auto r = a.opt("routine")) {
         auto routine = routineFromName(*r);
         if (!routine) throw UsageError("--routine: unknown routine '" + *r + "'");
@@ -1196,12 +1212,15 @@ int cmdSynthesize(const Args& a, std::ostream& out) {
         SyntheticLoopSpec s;
         s.noise = noise;
         s.seed = seed;
+        s.rotational = isRotational(l.direction);
         text = synthesizeLoopCsv(l.rubber, s);
     } else if (*kind == "triangle") {
-        text = synthesizeTriangleCsv(l.rubber, 3.5, 10.0, 2, 5.0, noise, seed);
+        text = synthesizeTriangleCsv(l.rubber, 3.5, 10.0, 2, 5.0, noise, seed,
+                                     isRotational(l.direction));
     } else if (*kind == "table") {
         text = synthesizeStiffnessTableCsv(l.rubber, {0.2, 0.5, 1.0, 1.5, 2.0},
-                                           logSpace(0.1, 100.0, 13), noise, seed);
+                                           logSpace(0.1, 100.0, 13), noise, seed,
+                                           isRotational(l.direction));
     } else {
         throw UsageError("--kind: expected loops, triangle or table");
     }

@@ -98,10 +98,19 @@ void widen(std::pair<double, double>& range, double f) {
 void evaluateMeasured(Evaluation& e, const Model& model) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<MeasuredData> all;
+    std::string mismatch;  // the first file whose tests move otherwise than the direction
     for (const std::shared_ptr<const MeasuredData>& data : e.options.measured) {
         if (!data) continue;
         MeasuredModel m;
         m.data = data;
+        if (const std::string why = measuredMotionMismatch(*data, e.options.direction);
+            !why.empty()) {
+            // no model at its tests (its numbers are not this direction's), no table
+            m.loops.assign(data->loops.size(), ModelLoopResponse{});
+            e.measured.push_back(std::move(m));
+            if (mismatch.empty()) mismatch = data->source + ": " + why;
+            continue;
+        }
         for (const MeasuredLoop& l : data->loops)
             m.loops.push_back(l.periodDisplacementMm.empty() ? ModelLoopResponse{}
                                                              : modelResponse(model, l));
@@ -110,6 +119,10 @@ void evaluateMeasured(Evaluation& e, const Model& model) {
     }
     e.measuredComputeMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!mismatch.empty()) {
+        e.deviationError = mismatch;
+        return;
+    }
     try {
         e.deviation =
             compareWithMeasured(e.calibration.parameters, e.design.calibration.amplitudeMm, all);

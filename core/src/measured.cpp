@@ -30,7 +30,8 @@ enum class Quantity { Time, Length, Force, Frequency, Stiffness, Angle, Text };
 
 // One row per column role: its key, what it measures, and the header names (normalised:
 // lower case, '_' for blanks and dashes, unit removed) it is found by without a mapping,
-// English and the German a spreadsheet in that locale writes ("Zeit", "Weg", "Kraft").
+// English and the German a spreadsheet in that locale writes ("Zeit", "Weg", "Kraft"); the
+// names of a torsion rig's columns ("angle", "torque") say the test is rotational.
 struct RoleRow {
     ColumnRole role;
     std::string_view key;
@@ -38,6 +39,7 @@ struct RoleRow {
     std::vector<std::string_view> aliases;
     std::string ColumnMapping::*mapping;  // the role's column name
     std::string ColumnUnits::*units;      // its unit override; null: no unit (test ids)
+    std::vector<std::string_view> rotationalAliases = {};
 };
 
 const std::vector<RoleRow>& roleTable() {
@@ -53,13 +55,15 @@ const std::vector<RoleRow>& roleTable() {
          Quantity::Length,
          {"displacement", "disp", "x", "deflection", "travel", "position", "weg", "verschiebung"},
          &ColumnMapping::displacement,
-         &ColumnUnits::displacement},
+         &ColumnUnits::displacement,
+         {"angle", "rotation", "twist", "winkel", "drehwinkel", "verdrehwinkel", "verdrehung"}},
         {ColumnRole::Force,
          "force",
          Quantity::Force,
          {"force", "f", "load", "kraft"},
          &ColumnMapping::force,
-         &ColumnUnits::force},
+         &ColumnUnits::force,
+         {"torque", "moment", "drehmoment"}},
         {ColumnRole::Frequency,
          "frequency",
          Quantity::Frequency,
@@ -77,7 +81,8 @@ const std::vector<RoleRow>& roleTable() {
          Quantity::Stiffness,
          {"stiffness", "k_dyn", "kdyn", "dynamic_stiffness", "k", "k*", "steifigkeit"},
          &ColumnMapping::stiffness,
-         &ColumnUnits::stiffness},
+         &ColumnUnits::stiffness,
+         {"torsional_stiffness", "rotational_stiffness", "drehsteifigkeit"}},
         {ColumnRole::LossAngle,
          "loss_angle",
          Quantity::Angle,
@@ -100,12 +105,15 @@ const RoleRow& roleRow(ColumnRole r) {
 
 // The units a column may be written in, with the factor to the core unit. Spellings are
 // matched without case; `listed` ones are offered in the designer, the others are
-// accepted spellings of the same units.
+// accepted spellings of the same units. Lengths, forces and stiffnesses come in a
+// translational and a `rotational` kind: a rotational direction's core units are deg,
+// N*mm and N*mm/deg, which its numbers are read in (the same numbers as mm, N, N/mm).
 struct UnitRow {
     Quantity quantity;
     std::string_view spelling;
     double toCoreUnit;
     bool listed = true;
+    bool rotational = false;
 };
 
 const std::vector<UnitRow>& unitTable() {
@@ -120,15 +128,40 @@ const std::vector<UnitRow>& unitTable() {
         {Quantity::Length, "cm", 10.0},
         {Quantity::Length, "in", 25.4},
         {Quantity::Length, "um", 1e-3, false},  // the ASCII spelling of a header
+        {Quantity::Length, "deg", 1.0, true, true},
+        {Quantity::Length, "rad", radToDeg(1.0), true, true},
+        {Quantity::Length, "mrad", radToDeg(1e-3), true, true},
+        {Quantity::Length, "\u00B0", 1.0, false, true},
+        {Quantity::Length, "degree", 1.0, false, true},
+        {Quantity::Length, "degrees", 1.0, false, true},
         {Quantity::Force, "N", 1.0},
         {Quantity::Force, "kN", kNToN(1.0)},
         {Quantity::Force, "lbf", 4.4482216152605},
+        {Quantity::Force, "N\u00B7mm", 1.0, true, true},
+        {Quantity::Force, "N\u00B7m", mToMm(1.0), true, true},
+        {Quantity::Force, "Nmm", 1.0, false, true},
+        {Quantity::Force, "N*mm", 1.0, false, true},
+        {Quantity::Force, "N.mm", 1.0, false, true},
+        {Quantity::Force, "N-mm", 1.0, false, true},
+        {Quantity::Force, "Nm", mToMm(1.0), false, true},
+        {Quantity::Force, "N*m", mToMm(1.0), false, true},
+        {Quantity::Force, "N.m", mToMm(1.0), false, true},
+        {Quantity::Force, "N-m", mToMm(1.0), false, true},
         {Quantity::Frequency, "Hz", 1.0},
         {Quantity::Frequency, "rad/s", radPerSToHz(1.0)},
         {Quantity::Stiffness, "N/mm", 1.0},
         {Quantity::Stiffness, "kN/mm", kNToN(1.0)},
         {Quantity::Stiffness, "N/m", nPerMToNPerMm(1.0)},
         {Quantity::Stiffness, "kN/m", 1.0, false},
+        {Quantity::Stiffness, "N\u00B7mm/deg", 1.0, true, true},
+        {Quantity::Stiffness, "N\u00B7m/deg", mToMm(1.0), true, true},
+        {Quantity::Stiffness, "N\u00B7m/rad", mToMm(degToRad(1.0)), true, true},
+        {Quantity::Stiffness, "Nmm/deg", 1.0, false, true},
+        {Quantity::Stiffness, "N*mm/deg", 1.0, false, true},
+        {Quantity::Stiffness, "Nm/deg", mToMm(1.0), false, true},
+        {Quantity::Stiffness, "N*m/deg", mToMm(1.0), false, true},
+        {Quantity::Stiffness, "Nm/rad", mToMm(degToRad(1.0)), false, true},
+        {Quantity::Stiffness, "N*m/rad", mToMm(degToRad(1.0)), false, true},
         {Quantity::Angle, "deg", 1.0},
         {Quantity::Angle, "rad", radToDeg(1.0)},
         {Quantity::Angle, "\u00B0", 1.0, false},
@@ -138,20 +171,30 @@ const std::vector<UnitRow>& unitTable() {
     return rows;
 }
 
-// Scale of a unit to the core unit of a role; NaN if unknown. Blanks are ignored, '_'
-// reads as '/' and "per" between two units as '/' ("kn_per_mm" = "kN/mm").
-double unitScale(ColumnRole role, const std::string& unitIn) {
+// The row of a unit a role's column may be written in; null if unknown (or none given, or a
+// role without units). Blanks are ignored, '_' reads as '/' and "per" between two units as
+// '/' ("kn_per_mm" = "kN/mm").
+const UnitRow* findUnit(ColumnRole role, const std::string& unitIn) {
     const Quantity q = roleRow(role).quantity;
     std::string u = lower(unitIn);
     u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
-    if (u.empty() || q == Quantity::Text) return 1.0;
+    if (u.empty() || q == Quantity::Text) return nullptr;
     if (u == "_per_mm") u = "n/mm";
     std::replace(u.begin(), u.end(), '_', '/');
     for (auto at = u.find("/per/"); at != std::string::npos; at = u.find("/per/"))
         u.replace(at, 5, "/");
     for (const UnitRow& row : unitTable())
-        if (row.quantity == q && lower(std::string(row.spelling)) == u) return row.toCoreUnit;
-    return std::nan("");
+        if (row.quantity == q && lower(std::string(row.spelling)) == u) return &row;
+    return nullptr;
+}
+
+// Scale of a unit to the core unit of a role (1 for none); NaN if unknown.
+double unitScale(ColumnRole role, const std::string& unitIn) {
+    std::string u = unitIn;
+    u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
+    if (u.empty() || roleRow(role).quantity == Quantity::Text) return 1.0;
+    const UnitRow* row = findUnit(role, unitIn);
+    return row ? row->toCoreUnit : std::nan("");
 }
 
 // Header cell -> (normalised name, unit text).
@@ -170,9 +213,10 @@ std::pair<std::string, std::string> nameAndUnit(const std::string& cell) {
     for (char& c : n)
         if (c == ' ' || c == '-') c = '_';
     // unit suffixes written into the name: time_s, force_kn, displacement_mm, ...
-    static const char* suffixes[] = {"_n_per_mm", "_kn_per_mm", "_n_per_m", "_s", "_ms",
-                                     "_mm",       "_m",         "_um",      "_n", "_kn",
-                                     "_hz",       "_deg",       "_rad"};
+    static const char* suffixes[] = {
+        "_n_per_mm", "_kn_per_mm", "_n_per_m", "_nmm_per_deg", "_nm_per_deg", "_nm_per_rad",
+        "_s",        "_ms",        "_mm",      "_m",           "_um",         "_n",
+        "_kn",       "_nmm",       "_nm",      "_hz",          "_deg",        "_rad"};
     if (unit.empty()) {
         for (const char* suf : suffixes) {
             const std::string sfx(suf);
@@ -245,14 +289,17 @@ constexpr std::size_t kPreviewColumns = 256;
 
 using RoleColumns = std::array<int, kColumnRoles.size()>;  // by role: 0-based column, -1 if none
 
+bool namedBy(const std::vector<std::string_view>& aliases, const std::string& name) {
+    return std::find(aliases.begin(), aliases.end(), name) != aliases.end();
+}
+
 // Whether header cell `cell` (normalised name `name`) is the column of `role`: the
 // mapping's name when it gives one, else one of the role's aliases.
 bool namesRole(const std::string& cell, const std::string& name, ColumnRole role,
                const ColumnMapping& mapping) {
     const std::string& mapped = mapping[role];
     if (!mapped.empty()) return lower(trim(mapped)) == lower(trim(cell)) || lower(mapped) == name;
-    const auto& aliases = roleRow(role).aliases;
-    return std::find(aliases.begin(), aliases.end(), name) != aliases.end();
+    return namedBy(roleRow(role).aliases, name) || namedBy(roleRow(role).rotationalAliases, name);
 }
 
 // The column of each role in a header row (the first column naming a role takes it).
@@ -730,7 +777,52 @@ StiffnessPoint readStiffnessPoint(const RowValues& row, const ImportHeader& h,
     return p;
 }
 
+// What the file's test moves (MeasuredData::motion), read off the units and names of the
+// columns a row is read at: a length, force or stiffness unit is translational or
+// rotational, and so is a name like "angle" or "torque". InputError at the header for a file
+// whose columns say both.
+void readMotion(const ImportHeader& h, MeasuredData& d, const std::string& src) {
+    for (ColumnRole role : h.readRoles) {
+        const Quantity q = roleRow(role).quantity;
+        if (q != Quantity::Length && q != Quantity::Force && q != Quantity::Stiffness) continue;
+        const auto c = static_cast<std::size_t>(h.column(role));
+        MeasuredMotion m = MeasuredMotion::Unstated;
+        if (const UnitRow* u = findUnit(role, d.columns[c].unit))
+            m = u->rotational ? MeasuredMotion::Rotational : MeasuredMotion::Translational;
+        else if (namedBy(roleRow(role).rotationalAliases, nameAndUnit(h.cells[c]).first))
+            m = MeasuredMotion::Rotational;
+        if (m == MeasuredMotion::Unstated) continue;
+        const std::string column =
+            h.keys[c] +
+            (d.columns[c].unit.empty() || h.cells[c].find(d.columns[c].unit) != std::string::npos
+                 ? ""
+                 : " [" + d.columns[c].unit + "]");
+        if (d.motion == MeasuredMotion::Unstated) {
+            d.motion = m;
+            d.motionColumn = column;
+        } else if (m != d.motion) {
+            const bool rotational = m == MeasuredMotion::Rotational;
+            throw InputError(
+                src, h.line, static_cast<int>(c) + 1, h.keys[c],
+                "'" + column + "' is " + (rotational ? "rotational" : "translational") + " and '" +
+                    d.motionColumn + "' " + (rotational ? "translational" : "rotational") +
+                    ": a test moves along its axis (mm, N) or about it (deg, N\u00B7mm); "
+                    "give the columns the units of one kind");
+        }
+    }
+}
+
 }  // namespace
+
+std::string measuredMotionMismatch(const MeasuredData& data, Direction d) {
+    const bool rotational = data.motion == MeasuredMotion::Rotational;
+    if (data.motion == MeasuredMotion::Unstated || rotational == isRotational(d)) return "";
+    return "its column '" + data.motionColumn + "' makes it a " +
+           (rotational ? "rotational test (deg, N\u00B7mm)" : "translational test (mm, N)") +
+           ", and direction " + directionName(d) + " is " +
+           (rotational ? "translational" : "rotational") + ": use it with " +
+           (rotational ? "rx, ry or rz" : "x, y or z");
+}
 
 CsvPreview previewMeasured(const std::string& text, std::size_t maxRows, const ImportOptions& o) {
     CsvPreview p;
@@ -831,6 +923,7 @@ MeasuredData importMeasured(const std::string& text, const std::string& src,
         },
         plainRow);
     trimFill(d.table);
+    if (header) readMotion(*header, d, src);
     const bool noRows = d.kind == MeasuredData::Kind::Table ? d.table.empty() : groups.empty();
     if (noRows) throw InputError(src, d.headerLine, 0, "", "no data rows after the header");
     groups.analyseInto(d.loops);
@@ -849,7 +942,10 @@ HeaderColumn readHeaderCell(const std::string& cell) {
         const auto& aliases = roleRow(role).aliases;
         if (std::find(aliases.begin(), aliases.end(), name) == aliases.end()) continue;
         h.role = role;
-        h.scale = unitScale(role, unit);
+        const UnitRow* row = findUnit(role, unit);
+        // the displacement history's reader reads lengths (a rotational direction's angles
+        // written as its numbers, without a unit)
+        h.scale = unit.empty() ? 1.0 : row && !row->rotational ? row->toCoreUnit : std::nan("");
         break;
     }
     return h;

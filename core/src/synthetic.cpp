@@ -24,7 +24,8 @@ std::string synthesizeLoopCsv(const DirectionDesign& d, const SyntheticLoopSpec&
     std::normal_distribution<double> n01(0.0, 1.0);
     std::string out =
         "# SYNTHETIC test data: Bushing Designer model plus Gaussian noise, not a measurement\n";
-    out += "test,time_s,displacement_mm,force_n\n";
+    out += s.rotational ? "test,time_s,angle_deg,torque_nmm\n"
+                        : "test,time_s,displacement_mm,force_n\n";
     int id = 1;
     for (double f : s.frequenciesHz) {
         for (double a : s.amplitudesMm) {
@@ -39,7 +40,8 @@ std::string synthesizeLoopCsv(const DirectionDesign& d, const SyntheticLoopSpec&
             const std::vector<double> force = simulateHistory(m, t, x);
             double peak = 0.0;
             for (double v : force) peak = std::max(peak, std::abs(v));
-            const std::string test = "x0=" + formatNumber(a) + "mm_f=" + formatNumber(f) + "Hz";
+            const std::string test = "x0=" + formatNumber(a) + (s.rotational ? "deg" : "mm") +
+                                     "_f=" + formatNumber(f) + "Hz";
             for (std::size_t k = 0; k < t.size(); ++k)
                 out += test + "," + formatNumber(t[k]) + "," +
                        formatNumber(x[k] + s.noise * a * n01(g)) + "," +
@@ -52,7 +54,7 @@ std::string synthesizeLoopCsv(const DirectionDesign& d, const SyntheticLoopSpec&
 
 std::string synthesizeTriangleCsv(const DirectionDesign& d, double amplitudeMm,
                                   double speedMmPerMin, int cycles, double sampleHz, double noise,
-                                  unsigned seed) {
+                                  unsigned seed, bool rotational) {
     const Model m = calibratedModel(d);
     std::mt19937 g(seed);
     std::normal_distribution<double> n01(0.0, 1.0);
@@ -75,7 +77,9 @@ std::string synthesizeTriangleCsv(const DirectionDesign& d, double amplitudeMm,
     std::string out =
         "# SYNTHETIC constant-speed static test: Bushing Designer model plus noise, not a "
         "measurement\n";
-    out += "time [s];displacement [mm];force [kN]\n";
+    // kN from N, N*m from N*mm: the same factor
+    out += rotational ? "time [s];angle [deg];torque [N*m]\n"
+                      : "time [s];displacement [mm];force [kN]\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
         std::string row = formatNumber(t[k]) + ";" +
                           formatNumber(x[k] + noise * amplitudeMm * n01(g)) + ";" +
@@ -90,13 +94,14 @@ std::string synthesizeTriangleCsv(const DirectionDesign& d, double amplitudeMm,
 std::string synthesizeStiffnessTableCsv(const DirectionDesign& d,
                                         const std::vector<double>& amplitudesMm,
                                         const std::vector<double>& frequenciesHz, double noise,
-                                        unsigned seed) {
+                                        unsigned seed, bool rotational) {
     const Model m = calibratedModel(d);
     std::mt19937 g(seed);
     std::normal_distribution<double> n01(0.0, 1.0);
     std::string out =
         "# SYNTHETIC stiffness table: Bushing Designer model plus noise, not a measurement\n";
-    out += "frequency_hz,amplitude_mm,k_dyn_n_per_mm,loss_angle_deg\n";
+    out += rotational ? "frequency_hz,amplitude_deg,k_dyn_nmm_per_deg,loss_angle_deg\n"
+                      : "frequency_hz,amplitude_mm,k_dyn_n_per_mm,loss_angle_deg\n";
     for (double a : amplitudesMm)
         for (double f : frequenciesHz) {
             const auto k = m.equivalentStiffnessNPerMm(hzToRadPerS(f), a);

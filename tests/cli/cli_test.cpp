@@ -764,3 +764,30 @@ TEST(Cli, RunInPrintsTheCyclesFromRestAndTheCountOfTheCore) {
     EXPECT_EQ(r.code, 0);
     EXPECT_TRUE(has(r.out, "  runin ")) << r.out;
 }
+
+// A rotational direction's data: synthesize writes angle and torque columns, compare and
+// fit take them for rx and refuse them for x with the file, the column and what to do.
+TEST(Cli, RotationalMeasuredDataGoesWithARotationalDirection) {
+    const fs::path csv = dir() / "rx_loops.csv";
+    CliRun r = cli("synthesize " + defaultDesign() +
+                   " --direction rx --kind loops --noise 0 --out " + csv.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(slurp(csv).find("test,time_s,angle_deg,torque_nmm\n"), std::string::npos);
+    r = cli("compare " + defaultDesign() + " " + csv.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("rx_loops.csv:2: its column 'angle_deg'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("use it with rx, ry or rz"), std::string::npos) << r.err;
+    r = cli("compare " + defaultDesign() + " " + csv.string() + " --direction rx --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    // the design's own rx direction made the data: it reproduces them
+    for (const auto& row : nlohmann::json::parse(r.out)["rows"])
+        EXPECT_LT(std::abs(row["k_dyn_deviation_pct"].get<double>()), 1.0) << row.dump();
+    r = cli("fit " + csv.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("unless --direction names another"), std::string::npos) << r.err;
+    // translational data for a rotational direction: refused the other way round
+    const std::string ex = std::string(BUSHING_SOURCE_DIR) + "/resources/examples/";
+    r = cli("compare " + defaultDesign() + " " + ex + "synthetic_loops.csv --direction ry");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("use it with x, y or z"), std::string::npos) << r.err;
+}

@@ -349,7 +349,14 @@ TEST(MeasuredColumns, EveryListedUnitIsReadWithItsFactor) {
                                                   {"kN/mm", 1e3},
                                                   {"N/m", 1e-3},
                                                   {"deg", 1.0},
-                                                  {"rad", 180.0 / kPi}};
+                                                  {"rad", 180.0 / kPi},
+                                                  // a rotational direction's: deg, N*mm
+                                                  {"mrad", 0.18 / kPi},
+                                                  {"N\u00B7mm", 1.0},
+                                                  {"N\u00B7m", 1000.0},
+                                                  {"N\u00B7mm/deg", 1.0},
+                                                  {"N\u00B7m/deg", 1000.0},
+                                                  {"N\u00B7m/rad", 1000.0 * kPi / 180.0}};
     const std::map<ColumnRole, std::string> header = {
         {ColumnRole::Time, "time,displacement,force\n"},
         {ColumnRole::Displacement, "time,displacement,force\n"},

@@ -11,11 +11,13 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <algorithm>
@@ -94,6 +96,96 @@ TEST(MeasuredImport, ModelDetectsTheExampleLoopsAndReRunsOnMappingEdits) {
         << m.error().toStdString();
     m.setColumn(ColumnRole::Time, "");
     EXPECT_TRUE(m.ok());
+}
+
+// A torsion rig's file: the detection reads its amplitudes in deg whatever the direction,
+// and says it is not compared with a translational one.
+TEST(MeasuredImport, DetectionOfATorsionTestReadsDegreesAndNamesTheDirectionsItFits) {
+    QTemporaryDir tmp;
+    const QString path = tmp.filePath(QStringLiteral("torsion.csv"));
+    std::string csv = "time [s],angle [deg],torque [N*m]\n";
+    for (int k = 0; k <= 600; ++k) {
+        const double t = k / 200.0, a = 1.5 * std::sin(2 * 3.141592653589793 * t);
+        csv += std::to_string(t) + "," + std::to_string(a) + "," + std::to_string(2.0 * a) + "\n";
+    }
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(csv.data(), static_cast<qint64>(csv.size()));
+    f.close();
+    MeasuredImportModel m;
+    ASSERT_TRUE(m.load(path));
+    ASSERT_TRUE(m.ok()) << m.error().toStdString();
+    for (core::Direction d : {core::Direction::X, core::Direction::Rx}) {
+        const QString text = m.detectionText(d);
+        EXPECT_TRUE(text.contains(QStringLiteral("\u03b8\u2080 = 1.5 deg"))) << text.toStdString();
+        EXPECT_TRUE(text.contains(QStringLiteral("Rotational test"))) << text.toStdString();
+        EXPECT_EQ(text.contains(QStringLiteral("Not compared with direction x")),
+                  d == core::Direction::X)
+            << text.toStdString();
+    }
+}
+
+// File > Import through its modal dialog, accepted by a timer that answers whatever modal
+// window is up (the import dialog: Import; a message box: recorded and closed).
+struct ModalAnswers {
+    QStringList messageBoxes;
+    int importDialogs = 0;
+    QTimer timer;
+    ModalAnswers() {
+        timer.setInterval(20);
+        QObject::connect(&timer, &QTimer::timeout, [this] {
+            QWidget* w = QApplication::activeModalWidget();
+            if (auto* box = qobject_cast<QMessageBox*>(w)) {
+                messageBoxes << box->text();
+                box->done(QMessageBox::Ok);
+            } else if (auto* dialog = qobject_cast<MeasuredImportDialog*>(w)) {
+                ++importDialogs;
+                dialog->accept();
+            }
+        });
+        timer.start();
+    }
+};
+
+TEST(MeasuredImport, ATorsionFileIsRefusedForXAndTurnsANewDesignToRx) {
+    QTemporaryDir tmp;
+    const QString path = tmp.filePath(QStringLiteral("torsion.csv"));
+    std::string csv = "time_s,angle_deg,torque_nmm\n";
+    for (int k = 0; k <= 600; ++k) {
+        const double t = k / 200.0, a = 1.5 * std::sin(2 * 3.141592653589793 * t);
+        csv +=
+            std::to_string(t) + "," + std::to_string(a) + "," + std::to_string(2000.0 * a) + "\n";
+    }
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(csv.data(), static_cast<qint64>(csv.size()));
+    f.close();
+    {
+        // into a shown x: refused, saying which directions it belongs to
+        ShownWindow s;
+        ModalAnswers answers;
+        s.w.importMeasuredDialog(path);
+        EXPECT_EQ(answers.importDialogs, 1);
+        ASSERT_EQ(answers.messageBoxes.size(), 1);
+        EXPECT_TRUE(answers.messageBoxes[0].contains(QStringLiteral("use it with rx, ry or rz")))
+            << answers.messageBoxes[0].toStdString();
+        EXPECT_TRUE(
+            answers.messageBoxes[0].contains(QStringLiteral("Not imported into direction")));
+        EXPECT_TRUE(s.w.presenter()->design().measured.empty());
+    }
+    {
+        // the first file of a new design from measured data: the design is made in rx
+        ShownWindow s;
+        ModalAnswers answers;
+        s.w.importMeasuredDialog(path, true);
+        EXPECT_TRUE(answers.messageBoxes.isEmpty()) << answers.messageBoxes.join(' ').toStdString();
+        EXPECT_EQ(s.w.presenter()->direction(), core::Direction::Rx);
+        // (the built-in rx is linear: the fit that follows makes it a rubber direction)
+        ASSERT_EQ(s.w.measuredController()->activeData().size(), 1u);
+        EXPECT_EQ(core::measuredMotionMismatch(s.w.measuredController()->activeData()[0],
+                                               s.w.presenter()->direction()),
+                  "");
+    }
 }
 
 TEST(MeasuredImport, DialogShowsUnitsAndDisablesImportOnError) {

@@ -614,19 +614,35 @@ void MainWindow::showMeasuredOnPlots() {
         plots_->showEvaluation(*latest, presenter_->lastValid().get());
 }
 
-void MainWindow::importMeasuredDialog(const QString& given) {
+void MainWindow::importMeasuredDialog(const QString& given, bool newDesign) {
     QString path = given;
     if (path.isEmpty())
         path = QFileDialog::getOpenFileName(
             this, QStringLiteral("Import measured data"), QFileInfo(presenter_->filePath()).path(),
             QStringLiteral("CSV files (*.csv *.txt *.tsv);;All files (*)"));
     if (path.isEmpty()) return;
-    MeasuredImportDialog dialog(this);
+    MeasuredImportDialog dialog(this, presenter_->direction());
     if (!dialog.load(path)) {
         QMessageBox::critical(this, QStringLiteral("Cannot import"), dialog.model().error());
         return;
     }
     if (dialog.exec() != QDialog::Accepted || !dialog.model().ok()) return;
+    const core::MeasuredData& imported = *dialog.model().data();
+    const bool rotational = imported.motion == core::MeasuredMotion::Rotational;
+    if (newDesign && imported.motion != core::MeasuredMotion::Unstated &&
+        rotational != core::isRotational(presenter_->direction()))
+        presenter_->setCurrentDirection(rotational ? core::Direction::Rx : core::Direction::X);
+    // a file belongs to the direction it is imported in: one of the other kind is not taken
+    if (const std::string why = core::measuredMotionMismatch(imported, presenter_->direction());
+        !why.empty()) {
+        QMessageBox::warning(
+            this, QStringLiteral("Measured data of another kind of direction"),
+            QStringLiteral("%1: %2.\n\nNot imported into direction %3: turn to one of those "
+                           "directions and import it there.")
+                .arg(QDir::toNativeSeparators(path), QString::fromStdString(why),
+                     directionTitle(presenter_->direction())));
+        return;
+    }
     measured_->addFile(path, dialog.model().mapping(), dialog.model().units(),
                        dialog.model().data());
     statusBar()->showMessage(QStringLiteral("Imported %1").arg(QDir::toNativeSeparators(path)),
@@ -652,6 +668,15 @@ void MainWindow::fitDialog() {
                      QString::fromUtf8(core::bushingTypeName(presenter_->rubber().type).data())));
         return;
     }
+    for (const core::MeasuredData& d : measured_->activeData())
+        if (const std::string why = core::measuredMotionMismatch(d, presenter_->direction());
+            !why.empty()) {
+            QMessageBox::information(this, QStringLiteral("Fit to measured data"),
+                                     QStringLiteral("%1: %2.").arg(
+                                         QDir::toNativeSeparators(QString::fromStdString(d.source)),
+                                         QString::fromStdString(why)));
+            return;
+        }
     FitDialog dialog(measured_, this);
     dialog.exec();
 }
@@ -665,7 +690,7 @@ void MainWindow::newDesignFromMeasured() {
     if (paths.isEmpty()) return;
     presenter_->newDesign();
     plots_->resetViews();
-    for (const QString& path : paths) importMeasuredDialog(path);
+    for (const QString& path : paths) importMeasuredDialog(path, path == paths.front());
     if (measured_->activeData().empty()) return;
     // the same data start and fit as `bushing-cli fit MEASURED...`; the fitted direction
     // becomes the new (modified, unsaved) design, the dialog shows the report

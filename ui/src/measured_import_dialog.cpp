@@ -17,6 +17,7 @@
 #include <QVBoxLayout>
 
 #include "bushing/core/atomic_file.hpp"
+#include "bushing/core/evaluation.hpp"
 
 namespace bushing::ui {
 
@@ -130,14 +131,27 @@ QString MeasuredImportModel::detectedUnit(ColumnRole role) const {
     return QStringLiteral("\u2014");
 }
 
-QString MeasuredImportModel::detectionText() const {
+QString MeasuredImportModel::detectionText(core::Direction direction) const {
     if (!data_) return error_;
     QStringList lines;
+    const bool rotational = data_->motion == core::MeasuredMotion::Unstated
+                                ? core::isRotational(direction)
+                                : data_->motion == core::MeasuredMotion::Rotational;
+    const core::AxisTitles titles = core::axisTitles(rotational);
     const QString delim = data_->delimiter == '\t'
                               ? QStringLiteral("tab")
                               : QStringLiteral("'%1'").arg(QLatin1Char(data_->delimiter));
     lines << QStringLiteral("Delimiter %1%2")
                  .arg(delim, data_->decimalComma ? QStringLiteral(", decimal comma") : QString());
+    if (data_->motion != core::MeasuredMotion::Unstated)
+        lines << QStringLiteral("%1 (column '%2')")
+                     .arg(rotational ? QStringLiteral("Rotational test: deg, N\u00b7mm")
+                                     : QStringLiteral("Translational test: mm, N"),
+                          QString::fromStdString(data_->motionColumn));
+    if (const std::string why = core::measuredMotionMismatch(*data_, direction); !why.empty())
+        lines << QStringLiteral("Not compared with direction %1: %2")
+                     .arg(QString::fromUtf8(core::directionName(direction)),
+                          QString::fromStdString(why));
     if (data_->kind == core::MeasuredData::Kind::Table) {
         lines << QStringLiteral("Stiffness table: %1 points").arg(data_->table.size());
         return lines.join(QLatin1Char('\n'));
@@ -152,24 +166,26 @@ QString MeasuredImportModel::detectionText() const {
             name = name.mid(open);
         else
             name = QFileInfo(name).fileName();
-        lines
-            << QStringLiteral(
-                   "%1: %2, f = %3 Hz, x\u2080 = %4 mm, %5 steady cycle%6 used, %7 run-in skipped")
-                   .arg(name,
-                        l.shape == core::LoopShape::Sine
-                            ? QStringLiteral("sine")
-                            : QStringLiteral("constant speed (triangle)"),
-                        QString::number(l.frequencyHz, 'g', 4),
-                        QString::number(l.amplitudeMm, 'g', 4))
-                   .arg(l.totalCycles - l.skippedCycles)
-                   .arg(l.totalCycles - l.skippedCycles == 1 ? "" : "s")
-                   .arg(l.skippedCycles);
+        lines << QStringLiteral(
+                     "%1: %2, f = %3 Hz, %4 = %5 %6, %7 steady cycle%8 used, %9 run-in skipped")
+                     .arg(name,
+                          l.shape == core::LoopShape::Sine
+                              ? QStringLiteral("sine")
+                              : QStringLiteral("constant speed (triangle)"),
+                          QString::number(l.frequencyHz, 'g', 4),
+                          QString::fromStdString(titles.amplitudeSymbol),
+                          QString::number(l.amplitudeMm, 'g', 4),
+                          QString::fromStdString(titles.displacementUnit))
+                     .arg(l.totalCycles - l.skippedCycles)
+                     .arg(l.totalCycles - l.skippedCycles == 1 ? "" : "s")
+                     .arg(l.skippedCycles);
     }
     return lines.join(QLatin1Char('\n'));
 }
 
-MeasuredImportDialog::MeasuredImportDialog(QWidget* parent)
+MeasuredImportDialog::MeasuredImportDialog(QWidget* parent, core::Direction direction)
     : QDialog(parent),
+      direction_(direction),
       preview_(new QTableWidget),
       headerLine_(new QSpinBox),
       headerNote_(new QLabel),
@@ -385,7 +401,7 @@ void MeasuredImportDialog::refresh() {
                 : QStringLiteral("(extra)");
         header->setText(role.isEmpty() ? text : QStringLiteral("%1\n\u2192 %2").arg(text, role));
     }
-    detection_->setPlainText(model_.detectionText());
+    detection_->setPlainText(model_.detectionText(direction_));
     detection_->setStyleSheet(model_.ok() ? QString() : QStringLiteral("color: #b00020"));
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(model_.ok());
 }

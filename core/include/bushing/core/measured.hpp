@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bushing/core/calibration.hpp"
+#include "bushing/core/direction.hpp"
 #include "bushing/core/errors.hpp"
 #include "bushing/core/harmonic.hpp"
 #include "bushing/core/measured_columns.hpp"
@@ -90,6 +91,13 @@ struct StiffnessPoint {
     int line = 0;
 };
 
+// What a file's tests move, as its columns say: lengths and forces (mm, m, N, kN, N/mm, ...)
+// make a translational test; angles and torques (deg, rad, N*mm, N*m, N*m/deg, ..., or
+// columns named "angle", "rotation", "twist", "torque", "moment") a rotational one. A file
+// whose columns say neither (no units, names like "disp" and "force") is read in the units
+// of the direction it is used with: mm and N, or deg and N*mm.
+enum class MeasuredMotion { Unstated, Translational, Rotational };
+
 struct MeasuredData {
     std::string source;
     enum class Kind { Loops, Table } kind = Kind::Loops;
@@ -101,7 +109,15 @@ struct MeasuredData {
     std::vector<std::string> preamble;  // non-blank lines before the header (rig metadata)
     std::vector<MeasuredLoop> loops;
     std::vector<StiffnessPoint> table;
+    MeasuredMotion motion = MeasuredMotion::Unstated;
+    std::string motionColumn;  // the header cell that says so (its unit added), or ""
 };
+
+// "" when `data` may be used with direction `d`; else why not (for a message about the
+// file, at its header line): the column that makes it a rotational or translational test,
+// and the directions it belongs to (a torsion test compared with x would read its degrees
+// as mm).
+std::string measuredMotionMismatch(const MeasuredData& data, Direction d);
 
 // Reads CSV text, tokenised by RFC 4180 (quoted cells may hold delimiters, quotes and line
 // breaks; LF, CRLF or CR line ends). The header is the first row naming the roles (lines of

@@ -43,7 +43,9 @@ class MainWindow : public QMainWindow {
     MeasuredPanel* measuredPanel() const { return measuredPanel_; }
     DeviationTableWindow* deviationTableWindow();
     // Imports a measured-data file through the import dialog (shown with exec()).
-    void importMeasuredDialog(const QString& path = {});
+    // `newDesign`: the first file of "New Design from Measured Data", whose tests choose the
+    // kind of direction (a torsion test's design is made in rx).
+    void importMeasuredDialog(const QString& path = {}, bool newDesign = false);
 
     // Opens a design; on failure shows the error (file, line, column, key) and keeps the
     // current design.

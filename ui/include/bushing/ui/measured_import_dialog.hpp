@@ -59,8 +59,10 @@ class MeasuredImportModel {
     std::string detectedColumn(ColumnRole role) const;
     // The detected column's unit and conversion, "force [kN] -> x 1000 N" style text.
     QString detectedUnit(ColumnRole role) const;
-    // One line per test: shape, f, x0, cycles used / run-in skipped; or the table size.
-    QString detectionText() const;
+    // One line per test: shape, f, x0, cycles used / run-in skipped; or the table size. The
+    // amplitude in the units of the file's kind of test, or of `direction` when its columns
+    // do not say; a file of the other kind than `direction` says it will not be compared.
+    QString detectionText(core::Direction direction = core::Direction::X) const;
 
   private:
     void run();
@@ -78,7 +80,10 @@ class MeasuredImportModel {
 class MeasuredImportDialog : public QDialog {
     Q_OBJECT
   public:
-    explicit MeasuredImportDialog(QWidget* parent = nullptr);
+    // `direction`: the one the data is for (units of a file that does not state its own,
+    // and whether it will be compared).
+    explicit MeasuredImportDialog(QWidget* parent = nullptr,
+                                  core::Direction direction = core::Direction::X);
     // Loads the file into the model and the widgets; false (and the message shown) when
     // the file cannot be read at all.
     bool load(const QString& path);
@@ -95,6 +100,7 @@ class MeasuredImportDialog : public QDialog {
     void refresh();
 
     MeasuredImportModel model_;
+    core::Direction direction_;
     QTableWidget* preview_;
     QSpinBox* headerLine_;
     QLabel* headerNote_;
