@@ -976,8 +976,9 @@ int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
         return m;
     }()};
     out << "\nbefore (" << routineName(start.routine) << "):\n"
-        << formatDeviationTable(compareWithMeasured(start, used));
-    out << "\nafter (fractional-kv):\n" << formatDeviationTable(compareWithMeasured(fitted, used));
+        << deviationTableIn(compareWithMeasured(start, used), direction);
+    out << "\nafter (fractional-kv):\n"
+        << deviationTableIn(compareWithMeasured(fitted, used), direction);
     const CalibrationInputs& c = fitted.calibration;
     out << "\ncalibration points of the fitted law: x0 " << formatNumber(c.amplitudeMm)
         << " mm, K_qs " << formatNumber(c.kQsNPerMm) << " N/mm, phi_qs "
@@ -1109,8 +1110,8 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     const FitResult r = fitDesign(prob, data, &progress);
     out << "\nstart design: " << designName << ", direction " << directionName(direction)
         << ", routine " << routineName(prob.start.routine) << "\n";
-    out << "\nbefore:\n" << formatDeviationTable(r.before);
-    out << "\nafter:\n" << formatDeviationTable(r.after);
+    out << "\nbefore:\n" << deviationTableIn(r.before, direction);
+    out << "\nafter:\n" << deviationTableIn(r.after, direction);
     out << "\nfit " << r.status << " after " << r.evaluations << " evaluations; objective "
         << sig(r.objectiveStart) << " -> " << sig(r.objectiveEnd) << "\n";
     printDetermination(prob, r, out);

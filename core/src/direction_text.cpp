@@ -41,13 +41,7 @@ Direction issueDirection(const Issue& issue) {
 }
 
 std::string deviationTableIn(const DeviationTable& t, Direction direction) {
-    std::string s = formatDeviationTable(t);
-    if (!isRotational(direction)) return s;
-    for (const auto& [from, to] :
-         {std::pair<std::string, std::string>{" x0[mm]", "x0[deg]"}, {" x0 [mm]", "x0 [deg]"}})
-        for (auto p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
-            s.replace(p, from.size(), to);
-    return s;
+    return formatDeviationTable(t, isRotational(direction));
 }
 
 }  // namespace bushing::core

@@ -628,12 +628,14 @@ std::string tableNumber(const char* format, int width, double v) {
 
 }  // namespace
 
-std::string formatDeviationTable(const DeviationTable& t) {
+std::string formatDeviationTable(const DeviationTable& t, bool rotational) {
+    const DirectionUnits u = directionUnitsFor(rotational);
+    const std::string x0 = "x0[" + u.displacement + "]";
     std::string s;
     char buf[400];
     std::snprintf(buf, sizeof buf, "%-34s %6s %8s %8s | %9s %9s %7s | %6s %6s %6s | %7s %7s\n",
-                  "test", "shape", "x0[mm]", "f[Hz]", "Kmeas", "Kmodel", "dK[%]", "dmeas", "dmodel",
-                  "dd[deg]", "dW[%]", "rms[%]");
+                  "test", "shape", x0.c_str(), "f[Hz]", "Kmeas", "Kmodel", "dK[%]", "dmeas",
+                  "dmodel", "dd[deg]", "dW[%]", "rms[%]");
     s += buf;
     for (const auto& r : t.rows) {
         // a long name is cut in the middle: its start (the directory) and its end (the file
@@ -659,9 +661,14 @@ std::string formatDeviationTable(const DeviationTable& t) {
         else
             s += "      -       -\n";
     }
+    s += "Kmeas, Kmodel: |K*| [" + u.stiffness +
+         "], measured and model; dK: Kmodel/Kmeas - 1; dW: energy per cycle, model/measured - 1\n"
+         "dmeas, dmodel: loss angle [deg]; dd: their difference; rms: RMS force error of the "
+         "model's steady loop [% of the measured peak]\n";
     s += "\naverage per amplitude (thesis Table 6.1 style):\n";
-    std::snprintf(buf, sizeof buf, "%10s %6s %14s %16s\n", "x0 [mm]", "tests", "mean |dK| [%]",
-                  "mean |dd| [deg]");
+    const std::string x0Spaced = "x0 [" + u.displacement + "]";
+    std::snprintf(buf, sizeof buf, "%10s %6s %14s %16s\n", x0Spaced.c_str(), "tests",
+                  "mean |dK| [%]", "mean |dd| [deg]");
     s += buf;
     for (const auto& a : t.byAmplitude) {
         std::snprintf(buf, sizeof buf, " %6d ", a.count);

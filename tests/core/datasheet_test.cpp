@@ -271,7 +271,10 @@ TEST(DirectionText, DeviationTableHeadsAmplitudesInTheDirectionsUnit) {
     EXPECT_NE(x.find("x0[mm]"), std::string::npos);
     EXPECT_NE(rz.find("x0[deg]"), std::string::npos);
     EXPECT_NE(rz.find("x0 [deg]"), std::string::npos);
-    EXPECT_EQ(rz.find("mm"), std::string::npos);
+    EXPECT_NE(rz.find("|K*| [N*mm/deg]"), std::string::npos);
+    EXPECT_NE(x.find("|K*| [N/mm]"), std::string::npos);
+    for (const char* translational : {"[mm]", "[N/mm]", " mm"})
+        EXPECT_EQ(rz.find(translational), std::string::npos) << translational;
     // same width: the columns stay aligned
     EXPECT_EQ(x.find('\n'), rz.find('\n'));
 }

@@ -21,8 +21,8 @@ std::string formatIssueIn(const Issue& issue, Direction direction);
 // The direction an issue of validateDesign names by its first input
 // ("directions.rz.calibration.k_qs" -> rz); x when it names none.
 Direction issueDirection(const Issue& issue);
-// formatDeviationTable with its amplitude columns headed in `direction`'s unit (the core's
-// table heads them [mm]; a rotational direction's amplitudes are degrees, same width).
+// formatDeviationTable in `direction`'s units (a rotational direction's amplitudes are
+// degrees, its stiffnesses N*mm/deg; the columns as wide).
 std::string deviationTableIn(const DeviationTable& t, Direction direction);
 
 }  // namespace bushing::core

@@ -204,6 +204,8 @@ inline constexpr const char* kNotComparableMessage = "the design has errors and 
 // points without an amplitude are taken at `defaultAmplitudeMm` (the design's x0).
 DeviationTable compareWithMeasured(const ModelParameters& calibrated, double defaultAmplitudeMm,
                                    const std::vector<MeasuredData>& data);
-std::string formatDeviationTable(const DeviationTable& t);
+// The table as text: one row per test, a line naming the columns' quantities and units
+// (a rotational direction's: deg, N*mm/deg), the averages per amplitude.
+std::string formatDeviationTable(const DeviationTable& t, bool rotational = false);
 
 }  // namespace bushing::core
