@@ -780,7 +780,9 @@ TEST(Cli, RotationalMeasuredDataGoesWithARotationalDirection) {
     r = cli("compare " + defaultDesign() + " " + csv.string() + " --direction rx --json");
     ASSERT_EQ(r.code, 0) << r.err;
     // the design's own rx direction made the data: it reproduces them
-    for (const auto& row : nlohmann::json::parse(r.out)["rows"])
+    const auto compared = nlohmann::json::parse(r.out);
+    ASSERT_EQ(compared["rows"].size(), 6u);
+    for (const auto& row : compared["rows"])
         EXPECT_LT(std::abs(row["k_dyn_deviation_pct"].get<double>()), 1.0) << row.dump();
     r = cli("fit " + csv.string());
     EXPECT_EQ(r.code, 2);

@@ -787,6 +787,15 @@ bool FitDialog::apply() {
     return true;
 }
 
+namespace {
+QString noStiffnessPoints() {
+    return QStringLiteral(
+        "No stiffness points: the fit reads |K*| and the loss angle of stiffness tables and of "
+        "sine tests (a constant-speed triangle test has no single frequency). Import a table or "
+        "sine tests.");
+}
+}  // namespace
+
 void FitDialog::fillKvAmplitudes() {
     kvPoints_ = core::stiffnessPoints(data_);
     std::vector<double> amplitudes;
@@ -803,10 +812,14 @@ void FitDialog::fillKvAmplitudes() {
             kvPoints_.begin(), kvPoints_.end(),
             [&](const core::StiffnessPoint& p) { return core::sameAmplitude(a, p.amplitudeMm); });
         kvAmplitude_->addItem(
-            a > 0.0 ? QStringLiteral("%1 mm (%2 points)").arg(QString::number(a, 'g', 4)).arg(n)
+            a > 0.0 ? QStringLiteral("%1 %2 (%3 points)")
+                          .arg(QString::number(a, 'g', 4),
+                               unitText(core::UnitKind::Length, core::isRotational(direction_)))
+                          .arg(n)
                     : QStringLiteral("no amplitude (%1 points)").arg(n),
             a);
     }
+    if (kvAmplitude_->count() == 0) kvResult_->setText(noStiffnessPoints());
     // start at the design's x0 when the data has it
     for (int i = 0; i < kvAmplitude_->count(); ++i)
         if (core::sameAmplitude(current_.calibration.amplitudeMm,
@@ -820,7 +833,7 @@ bool FitDialog::fitKelvinVoigt() {
     kvOutcome_.reset();
     kvApply_->setEnabled(false);
     if (kvAmplitude_->currentIndex() < 0) {
-        kvResult_->setText(QStringLiteral("No stiffness points: import a table or loop tests."));
+        kvResult_->setText(noStiffnessPoints());
         return false;
     }
     const double a = kvAmplitude_->currentData().toDouble();
