@@ -86,6 +86,21 @@ TEST(RunInWindow, ShowsTheCoresCountOfCyclesToSteadyForTheDefaultDesign) {
     EXPECT_EQ(w->table()->item(0, 5)->text(),
               (turning.cycles[0].meanForceN >= 0 ? QStringLiteral("+") : QString()) +
                   QString::number(turning.cycles[0].meanForceN, 'f', 1));
+    // a cycle with the steady K_dyn whose loop still drifts: green in the K_dyn columns,
+    // not in the loop's (mean force, max |dF|)
+    const QColor green(0, 110, 60);
+    int drifting = 0;
+    for (const core::RunInCycle& c : turning.cycles) {
+        const int row = c.number - 1;
+        const bool kSteady = c.number >= *turning.cyclesToSteady;
+        const bool loopSteady =
+            turning.loopCyclesToSteady && c.number >= *turning.loopCyclesToSteady;
+        EXPECT_EQ(w->table()->item(row, 1)->foreground().color() == green, kSteady) << row;
+        EXPECT_EQ(w->table()->item(row, 5)->foreground().color() == green, loopSteady) << row;
+        EXPECT_NE(w->table()->item(row, 3)->foreground().color(), green) << row;  // no count
+        drifting += kSteady && !loopSteady;
+    }
+    EXPECT_GT(drifting, 0) << "the default design's loop from a turning point drifts";
     EXPECT_EQ(w->plot()->drawnCurveCount(), RunInWindow::kDefaultShownCycles + 1);
     w->resize(1300, 760);
     waitUntil([] { return false; }, 100);

@@ -376,9 +376,17 @@ void RunInWindow::display(const core::RunIn& r) {
         table_->setItem(row, 4, cell(signedNum(c.lossAngleDifferenceDeg, 2)));
         table_->setItem(row, 5, cell(signedNum(c.meanForceN, 1)));
         table_->setItem(row, 6, cell(QString::number(c.forceDifferenceN, 'f', 1)));
-        if (r.cyclesToSteady && c.number >= *r.cyclesToSteady)
-            for (int col = 0; col < 7; ++col)
-                table_->item(row, col)->setForeground(QColor(0, 110, 60));
+        // green where the cycle is steady by that column's count: K_dyn by cyclesToSteady,
+        // the loop's offset and shape (mean force, max |dF|) by loopCyclesToSteady (from a
+        // turning point the loop drifts with the steady K_dyn); the loss angle has no count
+        const QColor steady(0, 110, 60);
+        const bool kSteady = r.cyclesToSteady && c.number >= *r.cyclesToSteady;
+        const bool loopSteady = r.loopCyclesToSteady && c.number >= *r.loopCyclesToSteady;
+        for (int col : {1, 2})
+            if (kSteady) table_->item(row, col)->setForeground(steady);
+        for (int col : {5, 6})
+            if (loopSteady) table_->item(row, col)->setForeground(steady);
+        if (kSteady && loopSteady) table_->item(row, 0)->setForeground(steady);
     }
     const int last = static_cast<int>(r.cycles.size());
     table_->setItem(last, 0, cell(QStringLiteral("steady")));
