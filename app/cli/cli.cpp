@@ -804,7 +804,11 @@ int cmdExport(const Args& a, std::ostream& out) {
     return 0;
 }
 
-ojson deviationJson(const DeviationTable& t) {
+// The deviation table as JSON, in the direction's units (its `units` object; energies
+// N*mm in both kinds of direction); a number that is not one (a deviation from a zero
+// measurement) is null.
+ojson deviationJson(const DeviationTable& t, Direction direction) {
+    const Units u = unitsOf(direction);
     ojson rows = ojson::array();
     for (const auto& r : t.rows) {
         ojson j = {{"test", r.test},
@@ -820,8 +824,8 @@ ojson deviationJson(const DeviationTable& t) {
                    {"loss_angle_model_deg", r.modelLossDeg},
                    {"loss_angle_difference_deg", r.lossDifferenceDeg}};
         if (r.timeSeries) {
-            j["energy_measured"] = r.measuredEnergyNmm;
-            j["energy_model"] = r.modelEnergyNmm;
+            j["energy_measured"] = r.measuredEnergyNmm * u.energyFactor;
+            j["energy_model"] = r.modelEnergyNmm * u.energyFactor;
             j["energy_deviation_pct"] = r.energyDeviationPct;
             j["rms_force_error_pct_of_peak"] = r.rmsForceErrorPct;
             j["secant_stiffness_measured"] = r.measuredSecantNPerMm;
@@ -835,7 +839,10 @@ ojson deviationJson(const DeviationTable& t) {
                        {"tests", a.count},
                        {"mean_abs_k_dyn_deviation_pct", a.meanAbsKDynDeviationPct},
                        {"mean_abs_loss_angle_difference_deg", a.meanAbsLossDifferenceDeg}});
-    return {{"rows", rows}, {"by_amplitude", avg}};
+    return {{"direction", directionName(direction)},
+            {"units", unitsJson(u)},
+            {"rows", rows},
+            {"by_amplitude", avg}};
 }
 
 std::vector<MeasuredData> importAll(const std::vector<std::string>& paths) {
@@ -882,7 +889,7 @@ int cmdCompare(const Args& a, std::ostream& out) {
     const DeviationTable t = compareWithMeasured(l.rubber, data);
     std::ostringstream text;
     if (a.flag("json")) {
-        text << deviationJson(t).dump(2) << "\n";
+        text << deviationJson(t, l.direction).dump(2) << "\n";
     } else {
         describeImports(data, text, l.direction);
         text << deviationTableIn(t, l.direction);

@@ -793,3 +793,34 @@ TEST(Cli, RotationalMeasuredDataGoesWithARotationalDirection) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("use it with x, y or z"), std::string::npos) << r.err;
 }
+
+// compare --json: the direction and its units with the rows; a rotational direction's
+// energies in N*mm (the loop area in N*mm*deg converted by pi/180), as `loop` gives them.
+TEST(Cli, CompareJsonCarriesTheDirectionsUnits) {
+    const fs::path csv = dir() / "rz_loops.csv";
+    ASSERT_EQ(cli("synthesize " + defaultDesign() +
+                  " --direction rz --kind loops --noise 0 --out " + csv.string())
+                  .code,
+              0);
+    const CliRun r =
+        cli("compare " + defaultDesign() + " " + csv.string() + " --direction rz --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["direction"], "rz");
+    EXPECT_EQ(j["units"]["stiffness"], "N*mm/deg");
+    EXPECT_EQ(j["units"]["energy"], "N*mm");
+    // the measured 0.5 deg, 15 Hz test's energy against the model's own loop there
+    bool found = false;
+    for (const auto& row : j["rows"]) {
+        if (std::abs(row["amplitude"].get<double>() - 0.5) > 0.01 ||
+            std::abs(row["frequency_hz"].get<double>() - 15.0) > 0.1)
+            continue;
+        found = true;
+        const CliRun loop = cli("loop " + defaultDesign() +
+                                " --direction rz --amplitude 0.5 --frequency 15 --json");
+        ASSERT_EQ(loop.code, 0) << loop.err;
+        const double energy = nlohmann::json::parse(loop.out)["energy"].get<double>();
+        EXPECT_NEAR(row["energy_model"].get<double>(), energy, 0.02 * energy) << row.dump();
+    }
+    EXPECT_TRUE(found);
+}
