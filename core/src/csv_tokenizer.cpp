@@ -207,12 +207,12 @@ void forEachCsvRecord(std::string_view text, std::size_t begin, int firstLine, c
             pos = l.next;
             if (content.empty() || content.front() == '#') continue;
             b.record.line = b.line;
+            if (plain && plain(content, b.line)) continue;
             // A line without a quote is one record whose cells lie between its delimiters:
             // split here, as libcsv would, at half its cost per byte (the bulk of a rig file).
             if (nextQuote != std::string_view::npos && nextQuote < l.begin)
                 nextQuote = text.find('"', l.begin);
             if (nextQuote >= l.end) {
-                if (plain && plain(content, b.line)) continue;
                 b.record.cells.clear();
                 for (std::size_t at = 0;;) {
                     const std::size_t d = content.find(delimiter, at);

@@ -74,10 +74,12 @@ inline constexpr std::size_t kMaxCsvCells = 10000;
 // machine took twice the time of the split on the 10^6-row benchmark file). Stops when f returns
 // false. InputError naming `src` and the line for malformed quoting, a quoted cell never closed, or
 // a record wider than kMaxCsvCells; exceptions thrown by f pass through.
-// `plain`, when given, sees each line without a quote first (its text without line end and
-// surrounding blanks, and its line number): when it returns true it has taken the line,
-// which is then neither split nor given to f (the importer reads the bulk of a rig file's
-// rows straight from their text this way).
+// `plain`, when given, sees each line that starts a record first (its text without line end
+// and surrounding blanks, and its line number): when it returns true it has taken the line
+// as one whole record, which is then neither split nor given to f (the importer reads the
+// bulk of a rig file's rows straight from their text this way). It must not take a line
+// whose quoting it does not read exactly as RFC 4180 does (a doubled quote, a quoted cell
+// going on to the next line): refused, the line is read here.
 using PlainLineReader = std::function<bool(std::string_view content, int line)>;
 void forEachCsvRecord(std::string_view text, std::size_t begin, int firstLine, char delimiter,
                       const std::string& src, const std::function<bool(const CsvRecord&)>& f,

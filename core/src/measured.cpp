@@ -599,12 +599,13 @@ struct ImportRow {
     }
 };
 
-// Reads a data row without quotes straight from its text (`content`: no line end, no blanks
-// around), each cell where it lies: for every row it takes, the values ImportRow gives the
-// same row split (a number of the plain form read by parsePlainDecimal, any other through
-// parseCell). False, `out` then unspecified, for a row it does not take (a cell that is no
-// number or beyond range, a row of another width): the split path reads that one and says
-// what is wrong.
+// Reads a data row straight from its text (`content`: no line end, no blanks around), each
+// cell where it lies: for every row it takes, the values ImportRow gives the same row split
+// (a number of the plain form read by parsePlainDecimal, any other through parseCell). A
+// cell may be quoted ("1.5", blanks around the quotes) when the quotes hold no quote: the
+// cell is what lies between them, as RFC 4180 reads it. False, `out` then unspecified, for a
+// row it does not take (a cell that is no number or beyond range, a row of another width,
+// quoting of any other kind): the split path reads that one and says what is wrong.
 bool readPlainRow(std::string_view content, const ImportHeader& h, char delimiter,
                   bool decimalComma, RowValues& out) {
     const char* p = content.data();
@@ -618,19 +619,48 @@ bool readPlainRow(std::string_view content, const ImportHeader& h, char delimite
     const auto span = [](const char* b, const char* e) {
         return std::string_view(b, static_cast<std::size_t>(e - b));
     };
+    // a quote inside an unquoted cell is malformed (the split path says so)
+    const bool quotes = std::memchr(p, '"', content.size()) != nullptr;
+    const auto quoteIn = [&](const char* b, const char* e) {
+        return quotes && std::memchr(b, '"', static_cast<std::size_t>(e - b)) != nullptr;
+    };
     const std::size_t columns = h.cells.size();
     for (std::size_t c = 0; c < columns; ++c) {
         const int role = h.roleOfColumn[c];
         const char* stop = nullptr;
-        if (role < 0) {
+        const char* q = p;
+        while (q != end && blank(*q)) ++q;
+        if (q != end && *q == '"') {
+            // a quoted cell: its text up to the next quote, then blanks and a delimiter (a
+            // doubled quote, a line break inside: not ours)
+            const void* close = std::memchr(q + 1, '"', static_cast<std::size_t>(end - q - 1));
+            if (!close) return false;
+            const char* inner = q + 1;
+            stop = static_cast<const char*>(close) + 1;
+            const std::string_view cell = detail::trimBlanks(span(inner, stop - 1));
+            while (stop != end && blank(*stop)) ++stop;
+            if (stop != end && *stop != delimiter) return false;
+            if (role == static_cast<int>(ColumnRole::Test)) {
+                out.test = cell;
+            } else if (role >= 0) {
+                double v = 0.0;
+                const char* e = cell.data() + cell.size();
+                if (detail::parsePlainDecimal(cell.data(), e, decimalComma, v) != e &&
+                    !parseCell(cell, decimalComma, v))
+                    return false;
+                v *= h.scales[c];
+                if (!(std::abs(v) <= kMaxMagnitude)) return false;
+                out.byRole[static_cast<std::size_t>(role)] = v;
+            }
+        } else if (role < 0) {
             stop = cellEnd(p);
+            if (quoteIn(p, stop)) return false;
         } else if (role == static_cast<int>(ColumnRole::Test)) {
             stop = cellEnd(p);
+            if (quoteIn(p, stop)) return false;
             out.test = detail::trimBlanks(span(p, stop));
         } else {
             double v = 0.0;
-            const char* q = p;
-            while (q != end && blank(*q)) ++q;
             stop = detail::parsePlainDecimal(q, end, decimalComma, v);
             if (stop) {
                 while (stop != end && blank(*stop)) ++stop;

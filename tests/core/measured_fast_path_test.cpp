@@ -243,5 +243,10 @@ INSTANTIATE_TEST_SUITE_P(
         RefusedRow{"beyond_any_measurement", "0.002,1e16,3", "beyond any measured value"},
         RefusedRow{"time_not_increasing", "0.001,1,3", "time does not increase"},
         RefusedRow{"two_points", "0.002,1.2.3,3", "not a number: '1.2.3'"},
-        RefusedRow{"two_signs", "0.002,+-1,3", "not a number: '+-1'"}),
+        RefusedRow{"two_signs", "0.002,+-1,3", "not a number: '+-1'"},
+        RefusedRow{"quoted_text", "0.002,\"abc\",3", "not a number: 'abc'"},
+        RefusedRow{"quoted_empty", "0.002,\"\",3", "rig.csv:4:2"},
+        RefusedRow{"quoted_then_text", "0.002,\"1\"x,3", "malformed quoting"},
+        RefusedRow{"stray_quote", "0.002,1\"5,3", "malformed quoting"},
+        RefusedRow{"quoted_cell_never_closed", "0.002,\"1,3", "never closed"}),
     [](const auto& p) { return std::string(p.param.name); });
