@@ -662,6 +662,11 @@ bool readPlainRow(std::string_view content, const ImportHeader& h, char delimite
         } else {
             double v = 0.0;
             stop = detail::parsePlainDecimal(q, end, decimalComma, v);
+            if (!stop && !decimalComma && q != end && *q != '+') {
+                // more digits than the fast path takes: std::from_chars where the cell starts
+                const auto r = std::from_chars(q, end, v);
+                if (r.ec == std::errc()) stop = r.ptr;
+            }
             if (stop) {
                 while (stop != end && blank(*stop)) ++stop;
                 if (stop != end && *stop != delimiter) stop = nullptr;

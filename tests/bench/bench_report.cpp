@@ -41,6 +41,7 @@ const std::map<std::string, std::string>& descriptions() {
          "designer: slider move to all 5 plots replotted, measured data loaded ({})"},
         {"BM_DesignerSliderStepAtRest", "designer: one slider step from rest, replotted ({})"},
         {"BM_ImportMillionRowsFile", "measured-CSV import, 10^6 rows, from a file"},
+        {"BM_ImportMillionRowsForm", "measured-CSV import, 10^6 rows, {}"},
         {"BM_AnalyseMillionRowLoop", "analysis alone of a 10^6-row loop record (no parsing)"},
         {"BM_ImportMillionRowTable", "measured-CSV import, 10^6-row stiffness table"},
         {"BM_InputSideOfOneEdit", "designer: widget side of one edit ({})"},

@@ -70,6 +70,41 @@ static void BM_AnalyseMillionRowLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_AnalyseMillionRowLoop)->Unit(benchmark::kMillisecond)->Iterations(5);
 
+// The same 10^6-row test in other forms rigs and spreadsheets write (argument): 0 German
+// Excel (';', decimal comma, kN), 1 every cell quoted, 2 numbers with 17 significant digits
+// and CRLF line ends (beyond the plain decimals' fast path: std::from_chars).
+static void BM_ImportMillionRowsForm(benchmark::State& state) {
+    const int form = static_cast<int>(state.range(0));
+    const std::string csv = [form] {
+        std::string s = form == 0   ? "Zeit [s];Weg [mm];Kraft [kN]\n"
+                        : form == 1 ? "\"time_s\",\"displacement_mm\",\"force_n\"\n"
+                                    : "time_s,displacement_mm,force_n\r\n";
+        s.reserve(64u << 20);
+        char buf[128];
+        for (int k = 0; k < 1000000; ++k) {
+            const double t = k * 1e-3, x = 0.5 * std::sin(2 * 3.141592653589793 * 5.0 * t);
+            const double f = 1100.0 * x + 30.0 * std::cos(31.41592653589793 * t);
+            if (form == 0) {
+                std::snprintf(buf, sizeof buf, "%.6f;%.6f;%.6f\n", t, x, f / 1000.0);
+                for (char* c = buf; *c; ++c)
+                    if (*c == '.') *c = ',';
+            } else if (form == 1) {
+                std::snprintf(buf, sizeof buf, "\"%.6f\",\"%.6f\",\"%.4f\"\n", t, x, f);
+            } else {
+                std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g\r\n", t, x, f);
+            }
+            s += buf;
+        }
+        return s;
+    }();
+    for (auto _ : state) benchmark::DoNotOptimize(importMeasured(csv, "form.csv"));
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * csv.size()));
+    state.SetLabel(form == 0   ? "German Excel: ';', decimal comma, kN"
+                   : form == 1 ? "every cell quoted"
+                               : "17 significant digits, CRLF");
+}
+BENCHMARK(BM_ImportMillionRowsForm)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(5);
+
 // The parse alone on a file of the same size and number format: 10^6 rows of a stiffness
 // table (3 numbers a row, no loop analysis).
 static void BM_ImportMillionRowTable(benchmark::State& state) {
