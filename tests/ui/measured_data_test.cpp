@@ -98,20 +98,29 @@ TEST(MeasuredImport, ModelDetectsTheExampleLoopsAndReRunsOnMappingEdits) {
     EXPECT_TRUE(m.ok());
 }
 
+// A torsion test written to `dir`: 3 cycles of a 1 Hz, 1.5 deg sine, torque `kNmmPerDeg`
+// times the angle, under `header` (angle then torque, in the units the header gives:
+// `torqueFactor` per N*mm).
+QString writeTorsionFile(const QTemporaryDir& dir, const std::string& header, double torqueFactor) {
+    const QString path = dir.filePath(QStringLiteral("torsion.csv"));
+    std::string csv = header + "\n";
+    for (int k = 0; k <= 600; ++k) {
+        const double t = k / 200.0, a = 1.5 * std::sin(2 * 3.141592653589793 * t);
+        csv += std::to_string(t) + "," + std::to_string(a) + "," +
+               std::to_string(2000.0 * a * torqueFactor) + "\n";
+    }
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) return {};
+    f.write(csv.data(), static_cast<qint64>(csv.size()));
+    return path;
+}
+
 // A torsion rig's file: the detection reads its amplitudes in deg whatever the direction,
 // and says it is not compared with a translational one.
 TEST(MeasuredImport, DetectionOfATorsionTestReadsDegreesAndNamesTheDirectionsItFits) {
     QTemporaryDir tmp;
-    const QString path = tmp.filePath(QStringLiteral("torsion.csv"));
-    std::string csv = "time [s],angle [deg],torque [N*m]\n";
-    for (int k = 0; k <= 600; ++k) {
-        const double t = k / 200.0, a = 1.5 * std::sin(2 * 3.141592653589793 * t);
-        csv += std::to_string(t) + "," + std::to_string(a) + "," + std::to_string(2.0 * a) + "\n";
-    }
-    QFile f(path);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(csv.data(), static_cast<qint64>(csv.size()));
-    f.close();
+    const QString path = writeTorsionFile(tmp, "time [s],angle [deg],torque [N*m]", 1e-3);
+    ASSERT_FALSE(path.isEmpty());
     MeasuredImportModel m;
     ASSERT_TRUE(m.load(path));
     ASSERT_TRUE(m.ok()) << m.error().toStdString();
@@ -149,17 +158,8 @@ struct ModalAnswers {
 
 TEST(MeasuredImport, ATorsionFileIsRefusedForXAndTurnsANewDesignToRx) {
     QTemporaryDir tmp;
-    const QString path = tmp.filePath(QStringLiteral("torsion.csv"));
-    std::string csv = "time_s,angle_deg,torque_nmm\n";
-    for (int k = 0; k <= 600; ++k) {
-        const double t = k / 200.0, a = 1.5 * std::sin(2 * 3.141592653589793 * t);
-        csv +=
-            std::to_string(t) + "," + std::to_string(a) + "," + std::to_string(2000.0 * a) + "\n";
-    }
-    QFile f(path);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(csv.data(), static_cast<qint64>(csv.size()));
-    f.close();
+    const QString path = writeTorsionFile(tmp, "time_s,angle_deg,torque_nmm", 1.0);
+    ASSERT_FALSE(path.isEmpty());
     {
         // into a shown x: refused, saying which directions it belongs to
         ShownWindow s;
