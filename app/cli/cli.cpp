@@ -669,6 +669,8 @@ int cmdSimulate(const Args& a, std::ostream& out) {
     const auto input = a.opt("input");
     if (!input) throw UsageError("missing --input DISP.csv");
     const DisplacementHistory h = readDisplacementCsv(*input);
+    if (const std::string why = motionMismatch(h.motion, h.motionColumn, l.direction); !why.empty())
+        throw InputError(*input, h.headerLine, h.displacementColumn, "", why);
     const Model m(calibrated(l, a.positional[0]));
     const auto f = simulateHistory(m, h.timeS, h.displacementMm);
     std::string csv = springPotHeaderLine(springPotMethodFor(m, h.timeS)) +

@@ -65,6 +65,12 @@ DisplacementHistory parseDisplacementCsv(const std::string& text, const std::str
                                          unitList(*hc.role) + ")");
                 (isTime ? timeCol : dispCol) = static_cast<int>(i);
                 (isTime ? timeScale : dispScale) = hc.scale;
+                if (isDisp) {
+                    h.motion = hc.motion;
+                    h.motionColumn = detail::excerpt(cell);
+                    h.displacementColumn = static_cast<int>(i) + 1;
+                    h.headerLine = lineNo;
+                }
             }
             if (timeCol < 0)
                 throw InputError(src, lineNo, 0, "time_s",

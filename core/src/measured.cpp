@@ -850,9 +850,13 @@ void readMotion(const ImportHeader& h, MeasuredData& d, const std::string& src) 
 }  // namespace
 
 std::string measuredMotionMismatch(const MeasuredData& data, Direction d) {
-    const bool rotational = data.motion == MeasuredMotion::Rotational;
-    if (data.motion == MeasuredMotion::Unstated || rotational == isRotational(d)) return "";
-    return "its column '" + data.motionColumn + "' makes it a " +
+    return motionMismatch(data.motion, data.motionColumn, d);
+}
+
+std::string motionMismatch(MeasuredMotion motion, const std::string& column, Direction d) {
+    const bool rotational = motion == MeasuredMotion::Rotational;
+    if (motion == MeasuredMotion::Unstated || rotational == isRotational(d)) return "";
+    return "its column '" + column + "' makes it a " +
            (rotational ? "rotational test (deg, N\u00B7mm)" : "translational test (mm, N)") +
            ", and direction " + directionName(d) + " is " +
            (rotational ? "translational" : "rotational") + ": use it with " +
@@ -974,13 +978,14 @@ HeaderColumn readHeaderCell(const std::string& cell) {
     const auto [name, unit] = nameAndUnit(cell);
     h.unit = unit;
     for (ColumnRole role : kColumnRoles) {
-        const auto& aliases = roleRow(role).aliases;
-        if (std::find(aliases.begin(), aliases.end(), name) == aliases.end()) continue;
+        const bool rotationalName = namedBy(roleRow(role).rotationalAliases, name);
+        if (!rotationalName && !namedBy(roleRow(role).aliases, name)) continue;
         h.role = role;
-        const UnitRow* row = findUnit(role, unit);
-        // the displacement history's reader reads lengths (a rotational direction's angles
-        // written as its numbers, without a unit)
-        h.scale = unit.empty() ? 1.0 : row && !row->rotational ? row->toCoreUnit : std::nan("");
+        h.scale = unitScale(role, unit);
+        if (const UnitRow* row = findUnit(role, unit))
+            h.motion = row->rotational ? MeasuredMotion::Rotational : MeasuredMotion::Translational;
+        else if (rotationalName)
+            h.motion = MeasuredMotion::Rotational;
         break;
     }
     return h;

@@ -824,3 +824,17 @@ TEST(Cli, CompareJsonCarriesTheDirectionsUnits) {
     }
     EXPECT_TRUE(found);
 }
+
+// simulate --input: an angle history goes with a rotational direction only.
+TEST(Cli, SimulateTakesAnAngleHistoryForARotationalDirectionOnly) {
+    std::string csv = "time_s,angle_deg\n";
+    for (int k = 0; k <= 100; ++k)
+        csv += std::to_string(k * 0.01) + "," + std::to_string(0.5 * std::sin(k * 0.3)) + "\n";
+    const std::string path = write("angles.csv", csv);
+    CliRun r = cli("simulate " + defaultDesign() + " --input " + path);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("angles.csv:1:2: its column 'angle_deg'"), std::string::npos) << r.err;
+    r = cli("simulate " + defaultDesign() + " --direction rx --input " + path + " --out -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("displacement in deg"), std::string::npos) << r.out.substr(0, 300);
+}

@@ -4,6 +4,8 @@
 #include "bushing/core/curves.hpp"
 
 #include "bushing/core/errors.hpp"
+#include "bushing/core/measured.hpp"
+#include "bushing/core/units.hpp"
 #include "test_support.hpp"
 
 using namespace bushing::core;
@@ -98,4 +100,30 @@ TEST(Csv, CurveNamesWithCommasAndQuotesStayInTheirColumn) {
     EXPECT_EQ(rows[1][0], "loop x0=0.5mm, f=15Hz");
     EXPECT_EQ(rows[3][0], "rig \"A\", run 2");
     EXPECT_EQ(rows[3][4], "900.5");
+}
+
+// A rotational direction's displacement history: an angle column read in deg (rad
+// converted), said to be rotational; a length column translational; a bare one unstated.
+TEST(Csv, AngleHistoriesAreReadInDegreesAndSaySo) {
+    struct Case {
+        const char* header;
+        double factor;  // file value -> deg or mm
+        MeasuredMotion motion;
+    };
+    for (const Case& c : {Case{"time_s,angle_deg", 1.0, MeasuredMotion::Rotational},
+                          Case{"time [s],angle [rad]", 180.0 / kPi, MeasuredMotion::Rotational},
+                          Case{"time,twist", 1.0, MeasuredMotion::Rotational},
+                          Case{"time,displacement [deg]", 1.0, MeasuredMotion::Rotational},
+                          Case{"time,displacement [m]", 1000.0, MeasuredMotion::Translational},
+                          Case{"time,disp", 1.0, MeasuredMotion::Unstated}}) {
+        const DisplacementHistory h =
+            parseDisplacementCsv(std::string(c.header) + "\n0,0\n0.01,0.02\n", "h.csv");
+        EXPECT_EQ(h.motion, c.motion) << c.header;
+        ASSERT_EQ(h.displacementMm.size(), 2u);
+        EXPECT_DOUBLE_EQ(h.displacementMm[1], 0.02 * c.factor) << c.header;
+        EXPECT_EQ(h.displacementColumn, 2);
+        EXPECT_EQ(motionMismatch(h.motion, h.motionColumn, Direction::X).empty(),
+                  c.motion != MeasuredMotion::Rotational)
+            << c.header;
+    }
 }

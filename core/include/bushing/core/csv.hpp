@@ -3,11 +3,19 @@
 #include <string>
 #include <vector>
 
+#include "bushing/core/measured_columns.hpp"
+
 namespace bushing::core {
 
 struct DisplacementHistory {
     std::vector<double> timeS;
-    std::vector<double> displacementMm;
+    std::vector<double> displacementMm;  // [mm; a rotational history's deg]
+    // what the displacement column's unit or name says it is (motionMismatch tells whether
+    // a direction may take it), that column's header cell and its 1-based column, the header's line
+    MeasuredMotion motion = MeasuredMotion::Unstated;
+    std::string motionColumn;
+    int displacementColumn = 0;
+    int headerLine = 0;
 };
 
 // Reads a CSV with header "time_s,displacement" (',', ';' or tab, detected as the measured

@@ -91,13 +91,6 @@ struct StiffnessPoint {
     int line = 0;
 };
 
-// What a file's tests move, as its columns say: lengths and forces (mm, m, N, kN, N/mm, ...)
-// make a translational test; angles and torques (deg, rad, N*mm, N*m, N*m/deg, ..., or
-// columns named "angle", "rotation", "twist", "torque", "moment") a rotational one. A file
-// whose columns say neither (no units, names like "disp" and "force") is read in the units
-// of the direction it is used with: mm and N, or deg and N*mm.
-enum class MeasuredMotion { Unstated, Translational, Rotational };
-
 struct MeasuredData {
     std::string source;
     enum class Kind { Loops, Table } kind = Kind::Loops;
@@ -118,6 +111,8 @@ struct MeasuredData {
 // and the directions it belongs to (a torsion test compared with x would read its degrees
 // as mm).
 std::string measuredMotionMismatch(const MeasuredData& data, Direction d);
+// The same for any file whose `column` says it moves by `motion` ("" when Unstated).
+std::string motionMismatch(MeasuredMotion motion, const std::string& column, Direction d);
 
 // Reads CSV text, tokenised by RFC 4180 (quoted cells may hold delimiters, quotes and line
 // breaks; LF, CRLF or CR line ends). The header is the first row naming the roles (lines of
@@ -158,6 +153,8 @@ struct HeaderColumn {
     std::optional<ColumnRole> role;
     std::string unit;
     double scale = 1.0;
+    // what the unit or the name says the column moves by ("angle [deg]": Rotational)
+    MeasuredMotion motion = MeasuredMotion::Unstated;
 };
 HeaderColumn readHeaderCell(const std::string& cell);
 

@@ -26,6 +26,13 @@ inline constexpr std::array<ColumnRole, 8> kColumnRoles = {
     ColumnRole::Time,      ColumnRole::Displacement, ColumnRole::Force,     ColumnRole::Frequency,
     ColumnRole::Amplitude, ColumnRole::Stiffness,    ColumnRole::LossAngle, ColumnRole::Test};
 
+// What a file's tests move, as its columns say: lengths and forces (mm, m, N, kN, N/mm, ...)
+// make a translational test; angles and torques (deg, rad, N*mm, N*m, N*m/deg, ..., or
+// columns named "angle", "rotation", "twist", "torque", "moment") a rotational one. A file
+// whose columns say neither (no units, names like "disp" and "force") is read in the units
+// of the direction it is used with: mm and N, or deg and N*mm.
+enum class MeasuredMotion { Unstated, Translational, Rotational };
+
 // The role's name in the importer's messages and in DetectedColumn::role: "time",
 // "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle", "test".
 std::string_view columnRoleKey(ColumnRole r);
