@@ -124,6 +124,15 @@ TEST(MeasuredImport, DetectionOfATorsionTestReadsDegreesAndNamesTheDirectionsItF
     MeasuredImportModel m;
     ASSERT_TRUE(m.load(path));
     ASSERT_TRUE(m.ok()) << m.error().toStdString();
+    // the dialog: its torque read into N*mm; Import only for a rotational direction
+    for (core::Direction d : {core::Direction::X, core::Direction::Rx}) {
+        MeasuredImportDialog dialog(nullptr, d);
+        ASSERT_TRUE(dialog.load(path));
+        EXPECT_EQ(dialog.model().detectedUnit(ColumnRole::Force, d),
+                  QStringLiteral("N*m \u2192 \u00d71000 N\u00b7mm"));
+        EXPECT_EQ(dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->isEnabled(),
+                  core::isRotational(d));
+    }
     for (core::Direction d : {core::Direction::X, core::Direction::Rx}) {
         const QString text = m.detectionText(d);
         EXPECT_TRUE(text.contains(QStringLiteral("\u03b8\u2080 = 1.5 deg"))) << text.toStdString();
@@ -134,11 +143,13 @@ TEST(MeasuredImport, DetectionOfATorsionTestReadsDegreesAndNamesTheDirectionsItF
     }
 }
 
-// File > Import through its modal dialog, accepted by a timer that answers whatever modal
-// window is up (the import dialog: Import; a message box: recorded and closed).
+// File > Import through its modal dialog, answered by a timer as a user would: the import
+// dialog's Import button clicked when it is enabled (else Cancel, counted), a message box
+// recorded and closed.
 struct ModalAnswers {
     QStringList messageBoxes;
     int importDialogs = 0;
+    int importRefused = 0;  // import dialogs whose Import button was disabled
     QTimer timer;
     ModalAnswers() {
         timer.setInterval(20);
@@ -149,7 +160,14 @@ struct ModalAnswers {
                 box->done(QMessageBox::Ok);
             } else if (auto* dialog = qobject_cast<MeasuredImportDialog*>(w)) {
                 ++importDialogs;
-                dialog->accept();
+                QPushButton* ok =
+                    dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+                if (ok->isEnabled()) {
+                    ok->click();
+                } else {
+                    ++importRefused;
+                    dialog->reject();
+                }
             }
         });
         timer.start();
@@ -161,16 +179,13 @@ TEST(MeasuredImport, ATorsionFileIsRefusedForXAndTurnsANewDesignToRx) {
     const QString path = writeTorsionFile(tmp, "time_s,angle_deg,torque_nmm", 1.0);
     ASSERT_FALSE(path.isEmpty());
     {
-        // into a shown x: refused, saying which directions it belongs to
+        // into a shown x: Import is not offered (the detection says why); nothing imported
         ShownWindow s;
         ModalAnswers answers;
         s.w.importMeasuredDialog(path);
         EXPECT_EQ(answers.importDialogs, 1);
-        ASSERT_EQ(answers.messageBoxes.size(), 1);
-        EXPECT_TRUE(answers.messageBoxes[0].contains(QStringLiteral("use it with rx, ry or rz")))
-            << answers.messageBoxes[0].toStdString();
-        EXPECT_TRUE(
-            answers.messageBoxes[0].contains(QStringLiteral("Not imported into direction")));
+        EXPECT_EQ(answers.importRefused, 1);
+        EXPECT_TRUE(answers.messageBoxes.isEmpty());
         EXPECT_TRUE(s.w.presenter()->design().measured.empty());
     }
     {
@@ -178,6 +193,8 @@ TEST(MeasuredImport, ATorsionFileIsRefusedForXAndTurnsANewDesignToRx) {
         ShownWindow s;
         ModalAnswers answers;
         s.w.importMeasuredDialog(path, true);
+        EXPECT_EQ(answers.importDialogs, 1);
+        EXPECT_EQ(answers.importRefused, 0);
         EXPECT_TRUE(answers.messageBoxes.isEmpty()) << answers.messageBoxes.join(' ').toStdString();
         EXPECT_EQ(s.w.presenter()->direction(), core::Direction::Rx);
         // (the built-in rx is linear: the fit that follows makes it a rubber direction)

@@ -626,12 +626,20 @@ void MainWindow::importMeasuredDialog(const QString& given, bool newDesign) {
         QMessageBox::critical(this, QStringLiteral("Cannot import"), dialog.model().error());
         return;
     }
+    // the first file of a new design chooses its kind of direction (as read when it loads)
+    const auto kindOf = [](const core::MeasuredData& d) {
+        return d.motion == core::MeasuredMotion::Rotational ? core::Direction::Rx
+                                                            : core::Direction::X;
+    };
+    const auto choosesKind = [&](const core::MeasuredData& d) {
+        return newDesign && d.motion != core::MeasuredMotion::Unstated &&
+               core::isRotational(kindOf(d)) != core::isRotational(presenter_->direction());
+    };
+    if (dialog.model().ok() && choosesKind(*dialog.model().data()))
+        dialog.setDirection(kindOf(*dialog.model().data()));
     if (dialog.exec() != QDialog::Accepted || !dialog.model().ok()) return;
     const core::MeasuredData& imported = *dialog.model().data();
-    const bool rotational = imported.motion == core::MeasuredMotion::Rotational;
-    if (newDesign && imported.motion != core::MeasuredMotion::Unstated &&
-        rotational != core::isRotational(presenter_->direction()))
-        presenter_->setCurrentDirection(rotational ? core::Direction::Rx : core::Direction::X);
+    if (choosesKind(imported)) presenter_->setCurrentDirection(kindOf(imported));
     // a file belongs to the direction it is imported in: one of the other kind is not taken
     if (const std::string why = core::measuredMotionMismatch(imported, presenter_->direction());
         !why.empty()) {

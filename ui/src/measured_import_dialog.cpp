@@ -115,10 +115,20 @@ std::string MeasuredImportModel::detectedColumn(ColumnRole role) const {
     return {};
 }
 
-QString MeasuredImportModel::detectedUnit(ColumnRole role) const {
+QString MeasuredImportModel::detectedUnit(ColumnRole role, core::Direction direction) const {
     if (!data_) return {};
     const QStringList units = roleUnits(role);  // the core unit first
-    const QString coreUnit = units.isEmpty() ? QString() : units.front();
+    const bool rotational = data_->motion == core::MeasuredMotion::Unstated
+                                ? core::isRotational(direction)
+                                : data_->motion == core::MeasuredMotion::Rotational;
+    const core::DirectionUnits u = core::directionUnitsFor(rotational, core::UnitText::Unicode);
+    QString coreUnit = units.isEmpty() ? QString() : units.front();
+    if (role == ColumnRole::Displacement || role == ColumnRole::Amplitude)
+        coreUnit = QString::fromStdString(u.displacement);
+    else if (role == ColumnRole::Force)
+        coreUnit = QString::fromStdString(u.force);
+    else if (role == ColumnRole::Stiffness)
+        coreUnit = QString::fromStdString(u.stiffness);
     for (const core::DetectedColumn& c : data_->columns) {
         if (c.role != core::columnRoleKey(role)) continue;
         if (role == ColumnRole::Test) return QStringLiteral("text");
@@ -181,6 +191,12 @@ QString MeasuredImportModel::detectionText(core::Direction direction) const {
                      .arg(l.skippedCycles);
     }
     return lines.join(QLatin1Char('\n'));
+}
+
+void MeasuredImportDialog::setDirection(core::Direction direction) {
+    if (direction == direction_) return;
+    direction_ = direction;
+    refresh();
 }
 
 MeasuredImportDialog::MeasuredImportDialog(QWidget* parent, core::Direction direction)
@@ -385,7 +401,7 @@ void MeasuredImportDialog::refresh() {
             unit->setText(
                 (automatic ? QStringLiteral("\u201c%1\u201d, ").arg(QString::fromStdString(used))
                            : QString()) +
-                model_.detectedUnit(role));
+                model_.detectedUnit(role, direction_));
         unit->setStyleSheet(used.empty() ? QStringLiteral("color: gray") : QString());
     }
     // the roles' columns highlighted in the preview
@@ -403,7 +419,11 @@ void MeasuredImportDialog::refresh() {
     }
     detection_->setPlainText(model_.detectionText(direction_));
     detection_->setStyleSheet(model_.ok() ? QString() : QStringLiteral("color: #b00020"));
-    buttons_->button(QDialogButtonBox::Ok)->setEnabled(model_.ok());
+    // a file of the other kind of test than the direction is not imported into it (the
+    // detection says why)
+    buttons_->button(QDialogButtonBox::Ok)
+        ->setEnabled(model_.ok() &&
+                     core::measuredMotionMismatch(*model_.data(), direction_).empty());
 }
 
 }  // namespace bushing::ui

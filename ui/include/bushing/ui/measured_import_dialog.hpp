@@ -57,8 +57,10 @@ class MeasuredImportModel {
     QString error() const { return error_; }
     // The column the import used for `role` (header as in the file), or "".
     std::string detectedColumn(ColumnRole role) const;
-    // The detected column's unit and conversion, "force [kN] -> x 1000 N" style text.
-    QString detectedUnit(ColumnRole role) const;
+    // The detected column's unit and conversion, "force [kN] -> x 1000 N" style text, to the
+    // units of the file's kind of test (a torque in N*m: "x 1000 N*mm"), or of `direction`'s
+    // kind when the file does not say.
+    QString detectedUnit(ColumnRole role, core::Direction direction = core::Direction::X) const;
     // One line per test: shape, f, x0, cycles used / run-in skipped; or the table size. The
     // amplitude in the units of the file's kind of test, or of `direction` when its columns
     // do not say; a file of the other kind than `direction` says it will not be compared.
@@ -87,6 +89,9 @@ class MeasuredImportDialog : public QDialog {
     // Loads the file into the model and the widgets; false (and the message shown) when
     // the file cannot be read at all.
     bool load(const QString& path);
+    // The direction the data is for (the units of a file that does not state its own, and
+    // whether Import is offered).
+    void setDirection(core::Direction direction);
     MeasuredImportModel& model() { return model_; }
     QComboBox* roleCombo(ColumnRole r) const { return combos_[static_cast<std::size_t>(r)]; }
     QComboBox* unitCombo(ColumnRole r) const { return unitCombos_[static_cast<std::size_t>(r)]; }
