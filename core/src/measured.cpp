@@ -246,6 +246,13 @@ bool parseCell(std::string_view cell, bool decimalComma, double& v) {
     return r.ec == std::errc() && r.ptr == e;
 }
 
+// parseCell, the plain decimals' fast path first (the same value: decimal_parse.hpp).
+bool parseNumber(std::string_view cell, bool decimalComma, double& v) {
+    const char* e = cell.data() + cell.size();
+    return detail::parsePlainDecimal(cell.data(), e, decimalComma, v) == e ||
+           parseCell(cell, decimalComma, v);
+}
+
 }  // namespace
 
 std::string_view columnRoleKey(ColumnRole r) {
@@ -624,6 +631,13 @@ bool readPlainRow(std::string_view content, const ImportHeader& h, char delimite
     const auto quoteIn = [&](const char* b, const char* e) {
         return quotes && std::memchr(b, '"', static_cast<std::size_t>(e - b)) != nullptr;
     };
+    // a number read at column c for `role`, in the core unit; false beyond any measurement
+    // (NaN and infinities too)
+    const auto store = [&](int role, std::size_t c, double v) {
+        v *= h.scales[c];
+        out.byRole[static_cast<std::size_t>(role)] = v;
+        return std::abs(v) <= kMaxMagnitude;
+    };
     const std::size_t columns = h.cells.size();
     for (std::size_t c = 0; c < columns; ++c) {
         const int role = h.roleOfColumn[c];
@@ -644,13 +658,7 @@ bool readPlainRow(std::string_view content, const ImportHeader& h, char delimite
                 out.test = cell;
             } else if (role >= 0) {
                 double v = 0.0;
-                const char* e = cell.data() + cell.size();
-                if (detail::parsePlainDecimal(cell.data(), e, decimalComma, v) != e &&
-                    !parseCell(cell, decimalComma, v))
-                    return false;
-                v *= h.scales[c];
-                if (!(std::abs(v) <= kMaxMagnitude)) return false;
-                out.byRole[static_cast<std::size_t>(role)] = v;
+                if (!parseNumber(cell, decimalComma, v) || !store(role, c, v)) return false;
             }
         } else if (role < 0) {
             stop = cellEnd(p);
@@ -675,9 +683,7 @@ bool readPlainRow(std::string_view content, const ImportHeader& h, char delimite
                 stop = cellEnd(p);
                 if (!parseCell(detail::trimBlanks(span(p, stop)), decimalComma, v)) return false;
             }
-            v *= h.scales[c];
-            if (!(std::abs(v) <= kMaxMagnitude)) return false;  // NaN and infinities too
-            out.byRole[static_cast<std::size_t>(role)] = v;
+            if (!store(role, c, v)) return false;
         }
         if ((stop == end) != (c + 1 == columns)) return false;  // fewer or more cells
         if (stop != end) p = stop + 1;

@@ -1,7 +1,8 @@
 // The importer's fast path (rows without quotes read straight from their text, plain
 // decimals read by Clinger's fast path): every value it gives is the one glibc's strtod gives
-// for the cell's text (an independent, correctly rounded reader), and every row it does not
-// take is refused with the split path's message.
+// for the cell's text (an independent, correctly rounded reader). The rows it does not take
+// are refused with the split path's message: BadMeasuredFiles (measured_test.cpp) holds
+// them, each in an otherwise importable file.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/errors.hpp"
 #include "bushing/core/measured.hpp"
 #include "decimal_parse.hpp"
 
@@ -203,50 +203,3 @@ TEST(MeasuredImportFastPath, TestIdsOfPlainRowsGroupTheRows) {
     EXPECT_NEAR(d.loops[0].amplitudeMm, 0.5, 1e-3);
     EXPECT_NEAR(d.loops[1].amplitudeMm, 1.0, 1e-3);
 }
-
-namespace {
-
-struct RefusedRow {
-    const char* name;
-    const char* row;      // the 3rd data row of a 1 Hz sine file (line 4)
-    const char* message;  // what the error says, with file, line and column
-};
-
-}  // namespace
-
-class MeasuredImportRefusedRows : public ::testing::TestWithParam<RefusedRow> {};
-
-TEST_P(MeasuredImportRefusedRows, NameLineColumnAndWhatIsWrong) {
-    std::string csv = "time [s],displacement [mm],force [N]\n0,0,0\n0.001,0.003,3.1\n";
-    csv += std::string(GetParam().row) + "\n";
-    for (int k = 3; k < 3000; ++k)
-        csv += std::to_string(k * 1e-3) + "," +
-               std::to_string(std::sin(2 * std::numbers::pi * k * 1e-3)) + ",1\n";
-    try {
-        importMeasured(csv, "rig.csv");
-        FAIL() << "accepted";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
-    }
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Cases, MeasuredImportRefusedRows,
-    ::testing::Values(
-        RefusedRow{"text", "0.002,abc,3", "rig.csv:4:2"},
-        RefusedRow{"text_after_number", "0.002,1.5x,3", "not a number: '1.5x'"},
-        RefusedRow{"empty_cell", "0.002,,3", "rig.csv:4:2"},
-        RefusedRow{"too_few_cells", "0.002,1", "ragged row: 2 cells, the header has 3"},
-        RefusedRow{"too_many_cells", "0.002,1,2,3", "ragged row: 4 cells, the header has 3"},
-        RefusedRow{"infinite", "0.002,1,inf", "NaN or infinite value"},
-        RefusedRow{"out_of_double_range", "0.002,1,1e400", "not a number: '1e400'"},
-        RefusedRow{"beyond_any_measurement", "0.002,1e16,3", "beyond any measured value"},
-        RefusedRow{"time_not_increasing", "0.001,1,3", "time does not increase"},
-        RefusedRow{"two_points", "0.002,1.2.3,3", "not a number: '1.2.3'"},
-        RefusedRow{"two_signs", "0.002,+-1,3", "not a number: '+-1'"},
-        RefusedRow{"quoted_text", "0.002,\"abc\",3", "not a number: 'abc'"},
-        RefusedRow{"quoted_empty", "0.002,\"\",3", "rig.csv:4:2"},
-        RefusedRow{"quoted_then_text", "0.002,\"1\"x,3", "malformed quoting"},
-        RefusedRow{"stray_quote", "0.002,1\"5,3", "malformed quoting"},
-        RefusedRow{"quoted_cell_never_closed", "0.002,\"1,3", "never closed"}),
-    [](const auto& p) { return std::string(p.param.name); });

@@ -213,6 +213,17 @@ void PrintTo(const BadMeasured& b, std::ostream* os) {
 }
 class BadMeasuredFiles : public ::testing::TestWithParam<BadMeasured> {};
 
+// A 3 s, 1 Hz sine test in which `row` is the third data row (line 4): a file refused for
+// that row alone (the bulk of its rows are read by the importer's fast path).
+std::string rigFileWithRow(const char* row) {
+    std::string csv = "time [s],displacement [mm],force [N]\n0,0,0\n0.001,0.003,3.1\n";
+    csv += std::string(row) + "\n";
+    for (int k = 3; k < 3000; ++k)
+        csv +=
+            std::to_string(k * 1e-3) + "," + std::to_string(std::sin(2 * kPi * k * 1e-3)) + ",1\n";
+    return csv;
+}
+
 TEST_P(BadMeasuredFiles, ErrorNamesFileLineAndColumn) {
     ImportOptions o;
     if (std::string(GetParam().name) == "mapping_missing") o.mapping.force = "kraft";
@@ -246,7 +257,30 @@ INSTANTIATE_TEST_SUITE_P(
         BadMeasured{"binary", std::string("time,disp,force\n0,0,\0\n", 22), "binary"},
         BadMeasured{"unknown_unit", "time [fortnight],disp,force\n0,0,0\n", "unknown unit"},
         BadMeasured{"no_roles", "a,b\n1,2\n", "neither a time series"},
-        BadMeasured{"mapping_missing", "time,disp,force\n0,0,0\n", "kraft"}),
+        BadMeasured{"mapping_missing", "time,disp,force\n0,0,0\n", "kraft"},
+        // rows the fast path leaves to the split path, in a file otherwise read by it
+        BadMeasured{"row_text", rigFileWithRow("0.002,abc,3"), "rig.csv:4:2"},
+        BadMeasured{"row_text_after_number", rigFileWithRow("0.002,1.5x,3"),
+                    "not a number: '1.5x'"},
+        BadMeasured{"row_empty_cell", rigFileWithRow("0.002,,3"), "rig.csv:4:2"},
+        BadMeasured{"row_too_few_cells", rigFileWithRow("0.002,1"),
+                    "ragged row: 2 cells, the header has 3"},
+        BadMeasured{"row_too_many_cells", rigFileWithRow("0.002,1,2,3"),
+                    "ragged row: 4 cells, the header has 3"},
+        BadMeasured{"row_infinite", rigFileWithRow("0.002,1,inf"), "NaN or infinite value"},
+        BadMeasured{"row_out_of_double_range", rigFileWithRow("0.002,1,1e400"),
+                    "not a number: '1e400'"},
+        BadMeasured{"row_beyond_any_measurement", rigFileWithRow("0.002,1e16,3"),
+                    "beyond any measured value"},
+        BadMeasured{"row_time_not_increasing", rigFileWithRow("0.001,1,3"),
+                    "time does not increase"},
+        BadMeasured{"row_two_points", rigFileWithRow("0.002,1.2.3,3"), "not a number: '1.2.3'"},
+        BadMeasured{"row_two_signs", rigFileWithRow("0.002,+-1,3"), "not a number: '+-1'"},
+        BadMeasured{"row_quoted_text", rigFileWithRow("0.002,\"abc\",3"), "not a number: 'abc'"},
+        BadMeasured{"row_quoted_empty", rigFileWithRow("0.002,\"\",3"), "rig.csv:4:2"},
+        BadMeasured{"row_quoted_then_text", rigFileWithRow("0.002,\"1\"x,3"), "malformed quoting"},
+        BadMeasured{"row_stray_quote", rigFileWithRow("0.002,1\"5,3"), "malformed quoting"},
+        BadMeasured{"row_quoted_cell_never_closed", rigFileWithRow("0.002,\"1,3"), "never closed"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(Deviation, ModelAgainstItsOwnSteadyLoopsIsNearZero) {

@@ -626,31 +626,15 @@ void MainWindow::importMeasuredDialog(const QString& given, bool newDesign) {
         QMessageBox::critical(this, QStringLiteral("Cannot import"), dialog.model().error());
         return;
     }
-    // the first file of a new design chooses its kind of direction (as read when it loads)
-    const auto kindOf = [](const core::MeasuredData& d) {
-        return d.motion == core::MeasuredMotion::Rotational ? core::Direction::Rx
-                                                            : core::Direction::X;
-    };
-    const auto choosesKind = [&](const core::MeasuredData& d) {
-        return newDesign && d.motion != core::MeasuredMotion::Unstated &&
-               core::isRotational(kindOf(d)) != core::isRotational(presenter_->direction());
-    };
-    if (dialog.model().ok() && choosesKind(*dialog.model().data()))
-        dialog.setDirection(kindOf(*dialog.model().data()));
+    // the first file of a new design chooses its kind of direction (a torsion test: rx); the
+    // dialog offers Import only for data of its direction's kind
+    if (const auto loaded = dialog.model().data();
+        newDesign && loaded && !core::measuredMotionMismatch(*loaded, dialog.direction()).empty())
+        dialog.setDirection(loaded->motion == core::MeasuredMotion::Rotational
+                                ? core::Direction::Rx
+                                : core::Direction::X);
     if (dialog.exec() != QDialog::Accepted || !dialog.model().ok()) return;
-    const core::MeasuredData& imported = *dialog.model().data();
-    if (choosesKind(imported)) presenter_->setCurrentDirection(kindOf(imported));
-    // a file belongs to the direction it is imported in: one of the other kind is not taken
-    if (const std::string why = core::measuredMotionMismatch(imported, presenter_->direction());
-        !why.empty()) {
-        QMessageBox::warning(
-            this, QStringLiteral("Measured data of another kind of direction"),
-            QStringLiteral("%1: %2.\n\nNot imported into direction %3: turn to one of those "
-                           "directions and import it there.")
-                .arg(QDir::toNativeSeparators(path), QString::fromStdString(why),
-                     directionTitle(presenter_->direction())));
-        return;
-    }
+    presenter_->setCurrentDirection(dialog.direction());  // a file belongs to its direction
     measured_->addFile(path, dialog.model().mapping(), dialog.model().units(),
                        dialog.model().data());
     statusBar()->showMessage(QStringLiteral("Imported %1").arg(QDir::toNativeSeparators(path)),
@@ -676,13 +660,14 @@ void MainWindow::fitDialog() {
                      QString::fromUtf8(core::bushingTypeName(presenter_->rubber().type).data())));
         return;
     }
-    for (const core::MeasuredData& d : measured_->activeData())
-        if (const std::string why = core::measuredMotionMismatch(d, presenter_->direction());
+    for (const MeasuredFile& f : measured_->activeFiles())
+        if (const std::string why = core::measuredMotionMismatch(*f.data, presenter_->direction());
             !why.empty()) {
-            QMessageBox::information(this, QStringLiteral("Fit to measured data"),
-                                     QStringLiteral("%1: %2.").arg(
-                                         QDir::toNativeSeparators(QString::fromStdString(d.source)),
-                                         QString::fromStdString(why)));
+            QMessageBox::information(
+                this, QStringLiteral("Fit to measured data"),
+                QStringLiteral("%1: %2.").arg(
+                    QDir::toNativeSeparators(QString::fromStdString(f.data->source)),
+                    QString::fromStdString(why)));
             return;
         }
     FitDialog dialog(measured_, this);

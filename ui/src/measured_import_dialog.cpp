@@ -115,13 +115,21 @@ std::string MeasuredImportModel::detectedColumn(ColumnRole role) const {
     return {};
 }
 
+namespace {
+// Whether the data reads in a rotational direction's units: the file's own kind of test, or
+// the direction's when its columns do not say.
+bool readsRotational(const core::MeasuredData& d, core::Direction direction) {
+    return d.motion == core::MeasuredMotion::Unstated
+               ? core::isRotational(direction)
+               : d.motion == core::MeasuredMotion::Rotational;
+}
+}  // namespace
+
 QString MeasuredImportModel::detectedUnit(ColumnRole role, core::Direction direction) const {
     if (!data_) return {};
     const QStringList units = roleUnits(role);  // the core unit first
-    const bool rotational = data_->motion == core::MeasuredMotion::Unstated
-                                ? core::isRotational(direction)
-                                : data_->motion == core::MeasuredMotion::Rotational;
-    const core::DirectionUnits u = core::directionUnitsFor(rotational, core::UnitText::Unicode);
+    const core::DirectionUnits u =
+        core::directionUnitsFor(readsRotational(*data_, direction), core::UnitText::Unicode);
     QString coreUnit = units.isEmpty() ? QString() : units.front();
     if (role == ColumnRole::Displacement || role == ColumnRole::Amplitude)
         coreUnit = QString::fromStdString(u.displacement);
@@ -144,9 +152,7 @@ QString MeasuredImportModel::detectedUnit(ColumnRole role, core::Direction direc
 QString MeasuredImportModel::detectionText(core::Direction direction) const {
     if (!data_) return error_;
     QStringList lines;
-    const bool rotational = data_->motion == core::MeasuredMotion::Unstated
-                                ? core::isRotational(direction)
-                                : data_->motion == core::MeasuredMotion::Rotational;
+    const bool rotational = readsRotational(*data_, direction);
     const core::AxisTitles titles = core::axisTitles(rotational);
     const QString delim = data_->delimiter == '\t'
                               ? QStringLiteral("tab")

@@ -92,6 +92,7 @@ class MeasuredImportDialog : public QDialog {
     // The direction the data is for (the units of a file that does not state its own, and
     // whether Import is offered).
     void setDirection(core::Direction direction);
+    core::Direction direction() const { return direction_; }
     MeasuredImportModel& model() { return model_; }
     QComboBox* roleCombo(ColumnRole r) const { return combos_[static_cast<std::size_t>(r)]; }
     QComboBox* unitCombo(ColumnRole r) const { return unitCombos_[static_cast<std::size_t>(r)]; }
