@@ -31,6 +31,8 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
+# Ceres Solver (Debian libceres-dev): the fit's bounded Levenberg-Marquardt
+find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)

@@ -46,7 +46,7 @@ if(NOT LIBCSV_INCLUDE_DIR OR NOT LIBCSV_LIBRARY)
 endif()
 target_include_directories(bushing_core SYSTEM PRIVATE ${LIBCSV_INCLUDE_DIR})
 target_link_libraries(bushing_core
-  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt ${LIBCSV_LIBRARY} bushing_warnings)
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Ceres::ceres ${LIBCSV_LIBRARY} bushing_warnings)
 target_compile_definitions(bushing_core PUBLIC BUSHING_VERSION="${PROJECT_VERSION}")
 set_target_properties(bushing_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -33,7 +33,7 @@ jobs="$(nproc)"
 packages=(
   build-essential cmake ninja-build pkg-config
   qt6-base-dev qt6-svg-dev libqcustomplot-dev
-  libeigen3-dev libnlopt-cxx-dev nlohmann-json3-dev libcsv-dev
+  libeigen3-dev libnlopt-cxx-dev libceres-dev nlohmann-json3-dev libcsv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev
   xvfb xauth

@@ -21,6 +21,7 @@ add_executable(core_tests
   core/measured_fast_path_test.cpp
   core/measured_rotational_test.cpp
   core/fit_test.cpp
+  core/fit_recovery_test.cpp
   core/start_design_test.cpp
   core/family_test.cpp
   core/variable_frequency_test.cpp

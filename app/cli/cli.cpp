@@ -1121,27 +1121,50 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         << ", routine " << routineName(prob.start.routine) << "\n";
     out << "\nbefore:\n" << deviationTableIn(r.before, direction);
     out << "\nafter:\n" << deviationTableIn(r.after, direction);
-    out << "\nfit " << r.status << " after " << r.evaluations << " evaluations; objective "
-        << sig(r.objectiveStart) << " -> " << sig(r.objectiveEnd) << "\n";
+    if (!r.loopsBefore.empty() || !r.loopsAfter.empty()) {
+        // the two figures of each loop test: the steady loop (weighed by the objective) and
+        // the run from rest over the record (reported, not weighed)
+        out << "\nloop tests, RMS force error [% of peak]:  steady loop (weighed)   from rest "
+               "(reported)\n";
+        out << "  test                                    before   after         before   after\n";
+        for (std::size_t i = 0; i < std::max(r.loopsBefore.size(), r.loopsAfter.size()); ++i) {
+            const LoopFitFigures* b = i < r.loopsBefore.size() ? &r.loopsBefore[i] : nullptr;
+            const LoopFitFigures* f = i < r.loopsAfter.size() ? &r.loopsAfter[i] : nullptr;
+            const std::string name = (b ? b->test : f->test);
+            auto cell = [](const LoopFitFigures* l, double LoopFitFigures::*m) {
+                char buf[32];
+                std::snprintf(buf, sizeof buf, "%8s", l ? sig(l->*m, 3).c_str() : "n/a");
+                return std::string(buf);
+            };
+            char line[256];
+            std::snprintf(line, sizeof line, "  %-38s %s %s       %s %s\n",
+                          (name.size() > 38 ? name.substr(0, 35) + "..." : name).c_str(),
+                          cell(b, &LoopFitFigures::steadyRmsPct).c_str(),
+                          cell(f, &LoopFitFigures::steadyRmsPct).c_str(),
+                          cell(b, &LoopFitFigures::fromRestRmsPct).c_str(),
+                          cell(f, &LoopFitFigures::fromRestRmsPct).c_str());
+            out << line;
+        }
+    }
+    for (const std::string& n : r.startNotes) out << "\nstart: " << n;
+    if (!r.startNotes.empty()) out << "\n";
+    out << "\nfit " << r.status << "; " << r.evaluations << " evaluations; objective "
+        << (std::isfinite(r.objectiveStart) ? sig(r.objectiveStart)
+                                            : std::string("n/a (start not admitted)"))
+        << " -> " << sig(r.objectiveEnd) << "\n";
     printDetermination(prob, r, out);
     if (!notInformed.empty()) {
         out << "  not informed by the data, kept at the start value:";
         for (const std::string& k : notInformed) out << " " << k;
         out << "\n";
     }
-    out << "  physical limits: friction x2 <= " << sig(r.limits.maxFrictionX2Mm)
+    out << "  physical limits: friction " << sig(r.limits.minFrictionX2Mm)
+        << " mm <= x2 <= " << sig(r.limits.maxFrictionX2Mm)
         << " mm, Ffmax <= " << sig(r.limits.maxFfmaxN)
         << " N, friction loop from rest steady within " << kMaxFrictionRunInCycles << " cycles\n";
     for (const std::string& l : r.familyLimits)
         out << "  the model cannot follow the data here: " << l << "\n";
     if (!r.ok) throw InputError("", 0, 0, "", "the fit found no valid design");
-    const CalibrationResult cal = calibrate(r.design);
-    const Model model(cal.parameters);
-    out << "\nsimulated from rest on each measured record (as a solver runs it):\n";
-    for (const MeasuredData& md : data)
-        for (const MeasuredLoop& l : md.loops)
-            out << "  " << l.name << ": RMS force error "
-                << sig(fromRestRmsForceErrorPct(model, l), 3) << " % of peak\n";
     if (auto o = a.opt("out")) {
         design.directions[direction] = r.design;
         if (!fromData) design.name = design.name + " (fitted)";

@@ -111,6 +111,73 @@ void addSpringPotPeriodic(const SpringPotParameters& sp, const std::vector<doubl
     f[m] += out[0];
 }
 
+// Maxwell branches at the periodic solution of the exact update: each branch's force y
+// follows y_k = d y_{k-1} + c (1 - d) v_k (d = e^{-h/tau}, v_k the step's mean velocity), and
+// the periodic start is y_0 = S / (1 - e^{-T/tau}) with S the end of a pass from y = 0; the
+// periodic pass is then the pass from 0 plus y_0 d^k. On steps of one length (to 1e-13, as
+// a reconstructed period's are) every branch advances in the same loop over the samples,
+// branches in the inner loop (independent recurrences the compiler vectorises); otherwise
+// branch by branch with each step's own decay.
+void addMaxwellPeriodic(const std::vector<MaxwellBranch>& branches, const std::vector<double>& t,
+                        const std::vector<double>& x, std::vector<double>& f) {
+    const std::size_t n = t.size();
+    const double period = t[n - 1] - t[0];
+    const double h = period / static_cast<double>(n - 1);
+    bool uniform = true;
+    for (std::size_t k = 1; k < n && uniform; ++k)
+        uniform = std::abs((t[k] - t[k - 1]) - h) <= 1e-13 * h;
+    if (!uniform) {
+        for (const auto& b : branches) {
+            const double tau = b.tauS();
+            double y = 0.0;
+            for (int pass = 0; pass < 2; ++pass) {
+                for (std::size_t k = 1; k < n; ++k) {
+                    const double hk = t[k] - t[k - 1];
+                    y = maxwellUpdate(y, std::exp(-hk / tau), b.cNsPerMm, (x[k] - x[k - 1]) / hk);
+                    if (pass == 1) f[k] += y;
+                }
+                if (pass == 0) {
+                    y = y / -std::expm1(-period / tau);  // F_0 = S / (1 - e^{-T/tau})
+                    f[0] += y;
+                }
+            }
+        }
+        return;
+    }
+    const std::size_t nb = branches.size();
+    std::vector<double> decay(nb), gain(nb), y(nb, 0.0), power(nb, 1.0), start(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+        const double tau = branches[b].tauS();
+        decay[b] = std::exp(-h / tau);
+        gain[b] = branches[b].cNsPerMm * (1.0 - decay[b]) / h;  // times the step's dx
+    }
+    // the pass from y = 0 (its sum over branches into f)
+    for (std::size_t k = 1; k < n; ++k) {
+        const double dx = x[k] - x[k - 1];
+        double sum = 0.0;
+        for (std::size_t b = 0; b < nb; ++b) {
+            y[b] = y[b] * decay[b] + gain[b] * dx;
+            sum += y[b];
+        }
+        f[k] += sum;
+    }
+    double sum0 = 0.0;
+    for (std::size_t b = 0; b < nb; ++b) {
+        start[b] = y[b] / -std::expm1(-period / branches[b].tauS());
+        sum0 += start[b];
+    }
+    f[0] += sum0;
+    // plus each branch's periodic start decaying along the period
+    for (std::size_t k = 1; k < n; ++k) {
+        double sum = 0.0;
+        for (std::size_t b = 0; b < nb; ++b) {
+            power[b] *= decay[b];
+            sum += start[b] * power[b];
+        }
+        f[k] += sum;
+    }
+}
+
 }  // namespace
 
 LoopResult simulateSteadyLoop(const Model& model, double amplitudeMm, double frequencyHz,
@@ -288,23 +355,7 @@ std::vector<double> simulatePeriodic(const Model& model, const std::vector<doubl
         f[k] += model.elastic().forceN(x[k]) + cv * v;
     }
     addHydroPeriodic(model, t, x, f);
-    // Maxwell branches at the periodic solution of the exact update
-    for (const auto& b : branches) {
-        const double tau = b.tauS();
-        double y = 0.0;
-        for (int pass = 0; pass < 2; ++pass) {
-            for (std::size_t k = 1; k < n; ++k) {
-                const double h = t[k] - t[k - 1];
-                const double decay = std::exp(-h / tau);
-                y = maxwellUpdate(y, decay, b.cNsPerMm, (x[k] - x[k - 1]) / h);
-                if (pass == 1) f[k] += y;
-            }
-            if (pass == 0) {
-                y = y / -std::expm1(-period / tau);  // F_0 = S / (1 - e^{-T/tau})
-                f[0] += y;
-            }
-        }
-    }
+    addMaxwellPeriodic(branches, t, x, f);
     addSpringPotPeriodic(p.springPot, t, x, f);
     return f;
 }

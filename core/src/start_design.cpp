@@ -32,7 +32,9 @@ constexpr int kBins = 24;
 constexpr double kKmaxMargin = 1.25;
 // The elastic curve is freed when its hardening carries more than this share of the force
 // at the largest measured displacement (the test goes beyond the linear part).
-constexpr double kHardeningShare = 0.02;
+constexpr double kHardeningShare = 0.01;
+// A loop faster than the reference is read for hardening when it reaches this factor farther.
+constexpr double kFartherReach = 1.2;
 // Default bounds: stiffnesses from a tenth to ten times the reference loop's secant,
 // lengths from 1 % to 3 times its amplitude, cubic coefficients from 1e-4 to 100 times
 // secant / amplitude^2; each widened to hold a third to three times the start value.
@@ -41,22 +43,34 @@ constexpr double kLengthLow = 0.01, kLengthHigh = 3.0;
 constexpr double kCubicLow = 1e-4, kCubicHigh = 100.0;
 constexpr double kStartSpan = 3.0;
 
+// The quasi-static reference: of the loop tests at the lowest frequencies (within a factor
+// kSameRateSpan of the lowest), the largest-amplitude one. Its viscous forces are the
+// smallest of the data's, so its centre line is the elastic curve's best view.
+constexpr double kSameRateSpan = 3.0;
 const MeasuredLoop* referenceLoop(const std::vector<MeasuredData>& data, std::string& why) {
-    const MeasuredLoop* best = nullptr;
-    bool bestQs = false;
+    double lowest = HUGE_VAL;
     for (const MeasuredData& d : data)
-        for (const MeasuredLoop& l : d.loops) {
-            const bool qs = l.frequencyHz < kQuasiStaticMaxHz;
-            if (!best || (qs && !bestQs) ||
-                (qs == bestQs &&
-                 (qs ? l.amplitudeMm > best->amplitudeMm : l.frequencyHz < best->frequencyHz))) {
+        for (const MeasuredLoop& l : d.loops) lowest = std::min(lowest, l.frequencyHz);
+    const MeasuredLoop* best = nullptr;
+    for (const MeasuredData& d : data)
+        for (const MeasuredLoop& l : d.loops)
+            if (l.frequencyHz <= kSameRateSpan * lowest &&
+                (!best || l.amplitudeMm > best->amplitudeMm))
                 best = &l;
-                bestQs = qs;
-            }
-        }
-    why = bestQs ? "the largest-amplitude loop test below " + num(kQuasiStaticMaxHz) + " Hz"
-                 : "the lowest-frequency loop test (no test below " + num(kQuasiStaticMaxHz) +
-                       " Hz: its viscous forces are read as friction and elastic)";
+    const bool qs = best && best->frequencyHz < kQuasiStaticMaxHz;
+    why = qs ? "the largest-amplitude loop test at the lowest frequencies"
+             : "the lowest-frequency loop test (no test below " + num(kQuasiStaticMaxHz) +
+                   " Hz: its viscous forces are read as friction and elastic)";
+    return best;
+}
+
+// The largest-amplitude loop test of all (it may be faster than the reference): where the
+// data reach farthest into the elastic curve's hardening.
+const MeasuredLoop* largestLoop(const std::vector<MeasuredData>& data) {
+    const MeasuredLoop* best = nullptr;
+    for (const MeasuredData& d : data)
+        for (const MeasuredLoop& l : d.loops)
+            if (!best || l.amplitudeMm > best->amplitudeMm) best = &l;
     return best;
 }
 
@@ -247,6 +261,33 @@ SpringPotFit fitSpringPot(const std::vector<double>& omega,
     return out;
 }
 
+// The elastic curve and friction read off one loop's branches, and the share of the
+// curve's force at its reach (the largest displacement) that is hardening.
+struct ElasticReading {
+    ElasticParameters elastic;
+    FrictionParameters friction;
+    double reachMm = 0.0, hardening = 0.0;
+};
+ElasticReading readElastic(const Branches& br) {
+    ElasticReading out;
+    out.friction = fitFriction(br);
+    std::vector<double> ex, ef;
+    for (std::size_t i = 0; i < br.xMm.size(); ++i) {
+        ex.push_back(br.xMm[i]);
+        ef.push_back(
+            br.centreN[i] -
+            out.friction.ffmaxN *
+                bergShares(out.friction.x2Mm, br.amplitudeMm, br.xMm[i] - br.loopCentreMm).odd);
+    }
+    for (double v : ex) out.reachMm = std::max(out.reachMm, std::abs(v));
+    out.elastic = fitElastic(ex, ef, out.reachMm);
+    const ElasticCurve curve(out.elastic);
+    out.hardening = out.reachMm > 0.0 ? 1.0 - out.elastic.kNPerMm * out.reachMm /
+                                                  std::max(curve.forceN(out.reachMm), 1e-300)
+                                      : 0.0;
+    return out;
+}
+
 FreeInput spanning(const std::string& key, double lo, double hi, double start) {
     if (start > 0.0) {
         lo = std::min(lo, start / kStartSpan);
@@ -298,28 +339,23 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
                              std::to_string(br.xMm.size()) + " of " + std::to_string(kBins) +
                              " displacement bins hold both branches)");
     out.referenceTest = ref->name;
-    out.referenceAmplitudeMm = br.amplitudeMm;
+    // the importer's amplitude of the test (the same figure the import dialog, the tables and
+    // the dock show), not the binned branches' extent
+    out.referenceAmplitudeMm = ref->amplitudeMm;
     out.referenceSecantNPerMm =
         ref->secantStiffnessNPerMm > 0.0 ? ref->secantStiffnessNPerMm : ref->harmonic.kDynNPerMm;
-    out.notes.push_back("reference loop: " + ref->name + " (" + why +
-                        "), x0 = " + num(br.amplitudeMm) + " mm, " + num(ref->frequencyHz) + " Hz");
+    out.notes.push_back("reference loop: " + ref->name + " (" + why + "), x0 = " +
+                        num(ref->amplitudeMm) + " mm, " + num(ref->frequencyHz) + " Hz");
 
     // friction from the half-width, then the elastic curve from the centre line less the
     // friction element's share of it
-    const FrictionParameters fr = fitFriction(br);
-    std::vector<double> ex, ef;
-    for (std::size_t i = 0; i < br.xMm.size(); ++i) {
-        ex.push_back(br.xMm[i]);
-        ef.push_back(br.centreN[i] -
-                     fr.ffmaxN *
-                         bergShares(fr.x2Mm, br.amplitudeMm, br.xMm[i] - br.loopCentreMm).odd);
-    }
-    double umax = 0.0;
-    for (double v : ex) umax = std::max(umax, std::abs(v));
+    const ElasticReading ref0 = readElastic(br);
+    const FrictionParameters fr = ref0.friction;
     DirectionDesign& d = out.design;
     d.type = BushingType::Rubber;
     d.routine = Routine::Exact;
-    d.elastic = fitElastic(ex, ef, umax);
+    d.elastic = ref0.elastic;
+    double umax = ref0.reachMm, hardening = ref0.hardening;
     out.notes.push_back("elastic curve from the loop's centre line: K = " + num(d.elastic.kNPerMm) +
                         " N/mm, hardening from x1 = " + num(d.elastic.x1Mm) + " mm (c1 = " +
                         num(d.elastic.c1NPerMm3) + " N/mm^3) and x2 = " + num(d.elastic.x2Mm) +
@@ -327,9 +363,32 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
                         " N/mm^3), Kmax = " + num(d.elastic.kmaxNPerMm) + " N/mm");
     out.notes.push_back("friction from the loop's half-width: Ffmax = " + num(fr.ffmaxN) +
                         " N, x2 = " + num(fr.x2Mm) + " mm (Berg's law)");
+    // a faster test that reaches farther: its centre line's bending (relative, so its viscous
+    // stiffening cancels) gives the hardening beyond the reference's reach
+    if (const MeasuredLoop* big = largestLoop(data);
+        big && big != ref && big->amplitudeMm > kFartherReach * br.amplitudeMm) {
+        const Branches bb = loopBranches(*big);
+        if (bb.xMm.size() >= 6) {
+            const ElasticReading far = readElastic(bb);
+            if (far.hardening > std::max(hardening, kHardeningShare) && far.elastic.kNPerMm > 0.0) {
+                const double scale = d.elastic.kNPerMm / far.elastic.kNPerMm;
+                d.elastic.x1Mm = far.elastic.x1Mm;
+                d.elastic.x2Mm = far.elastic.x2Mm;
+                d.elastic.c1NPerMm3 = far.elastic.c1NPerMm3 * scale;
+                d.elastic.c2NPerMm3 = far.elastic.c2NPerMm3 * scale;
+                d.elastic.kmaxNPerMm =
+                    std::max(far.elastic.kmaxNPerMm * scale, kKmaxMargin * d.elastic.kNPerMm);
+                umax = far.reachMm;
+                hardening = far.hardening;
+                out.notes.push_back("hardening from the largest loop, " + big->name + " (x0 = " +
+                                    num(big->amplitudeMm) + " mm): x1 = " + num(d.elastic.x1Mm) +
+                                    " mm (c1 = " + num(d.elastic.c1NPerMm3) + " N/mm^3), x2 = " +
+                                    num(d.elastic.x2Mm) + " mm (c2 = " + num(d.elastic.c2NPerMm3) +
+                                    " N/mm^3), scaled to the reference's K");
+            }
+        }
+    }
     const ElasticCurve curve(d.elastic);
-    const double hardening =
-        umax > 0.0 ? 1.0 - d.elastic.kNPerMm * umax / std::max(curve.forceN(umax), 1e-300) : 0.0;
     const bool beyondLinear = hardening > kHardeningShare;
 
     // the viscous law from what sine tests and table rows have beyond elastic + friction
@@ -354,15 +413,22 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
     c.qsFrequencyHz =
         ref->frequencyHz < kQuasiStaticMaxHz ? ref->frequencyHz : defaults.qsFrequencyHz;
     if (dynamic) {
-        // x0: the amplitude most dynamic tests share
+        // x0: of the amplitudes most dynamic tests share, the one nearest (on a log scale)
+        // to the usual calibration amplitude (the default 0.5 mm)
         std::size_t bestCount = 0;
+        double bestDistance = HUGE_VAL;
         for (double a : amps) {
             std::size_t count = 0;
             double sum = 0.0;
             for (double b : amps)
                 if (sameAmplitude(a, b)) ++count, sum += b;
-            if (count > bestCount)
-                bestCount = count, c.amplitudeMm = sum / static_cast<double>(count);
+            const double mean = sum / static_cast<double>(count);
+            const double distance = std::abs(std::log(mean / defaults.amplitudeMm));
+            if (count > bestCount || (count == bestCount && distance < bestDistance)) {
+                bestCount = count;
+                bestDistance = distance;
+                c.amplitudeMm = mean;
+            }
         }
         const SpringPotFit sp = fitSpringPot(om, dk, wt);
         auto law = [&](double hz) {
@@ -379,17 +445,31 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
                             " dynamic test(s): b = " + num(sp.b) +
                             " N*s^alpha/mm, alpha = " + num(sp.alpha));
     } else {
-        const std::complex<double> kq = rateIndependent(c.amplitudeMm);
+        // x0 at the reference loop's amplitude: the quasi-static points are then read where
+        // the data are, not extrapolated to the default 0.5 mm
+        c.amplitudeMm = ref->amplitudeMm;
+        // The viscous law is assumed: the built-in design's, scaled by the stiffness. Both
+        // calibration points are read off elastic + friction + that law, so the routine
+        // gives the friction back as read off the loop (the law's share at f_qs included).
+        const std::complex<double> ri = rateIndependent(c.amplitudeMm);
+        const CalibrationResult builtIn = calibrate(DirectionDesign{});
+        const double scale = std::abs(ri) / defaults.kQsNPerMm;
+        std::complex<double> kq = ri, kd = ri * defaults.kDynNPerMm / defaults.kQsNPerMm;
+        if (builtIn.ok()) {
+            const Model law(builtIn.parameters);
+            kq = ri + scale * law.viscousStiffnessNPerMm(hzToRadPerS(c.qsFrequencyHz));
+            kd = ri + scale * law.viscousStiffnessNPerMm(hzToRadPerS(c.frequencyHz));
+        }
         c.kQsNPerMm = std::abs(kq);
         c.phaseQsDeg = radToDeg(std::arg(kq));
-        c.kDynNPerMm = c.kQsNPerMm * defaults.kDynNPerMm / defaults.kQsNPerMm;
-        c.phaseDynDeg = c.phaseQsDeg + (defaults.phaseDynDeg - defaults.phaseQsDeg);
+        c.kDynNPerMm = std::abs(kd);
+        c.phaseDynDeg = radToDeg(std::arg(kd));
         out.notes.push_back(
             "no sine test above " + num(kDynamicMinHz) +
-            " Hz and no stiffness table: K_dyn and phi_dyn are not informed by the data and "
-            "take the built-in design's ratio (K_dyn = " +
-            num(defaults.kDynNPerMm / defaults.kQsNPerMm) + " K_qs, phi_dyn = phi_qs + " +
-            num(defaults.phaseDynDeg - defaults.phaseQsDeg) + " deg): review them");
+            " Hz and no stiffness table: K_dyn and phi_dyn are not informed by the data; they "
+            "are ASSUMED from the built-in design's viscous law scaled to this bushing's "
+            "stiffness (x " +
+            num(scale) + "): review them");
     }
     c.phaseQsDeg = std::max(c.phaseQsDeg, 0.2);  // the fit's lower phase bound
     out.notes.push_back(

@@ -1,5 +1,7 @@
-// Fitting with NLopt: recovery of known inputs from noisy simulated loops, cancel, and
-// the fractional Kelvin-Voigt fit of eq 4.9.
+// Fitting by least squares (Ceres): recovery of known inputs from noisy simulated loops,
+// honest outcomes (converged by a tolerance, the budget, cancel, failure), and the
+// fractional Kelvin-Voigt fit of eq 4.9. The recovery over whole test matrices is in
+// fit_recovery_test.cpp.
 #include "bushing/core/fit.hpp"
 
 #include <chrono>
@@ -86,39 +88,79 @@ TEST(Fit, CancelStopsEarlyAndKeepsAValidDesign) {
     FitProblem p;
     p.start = test::defaultRubber();
     p.start.calibration.kDynNPerMm = 1200.0;
-    CancelAfter sink(15);
+    const FitResult full = fitDesign(p, {data});
+    CancelAfter sink(4);
     const FitResult r = fitDesign(p, {data}, &sink);
     EXPECT_TRUE(r.cancelled);
+    EXPECT_EQ(r.outcome, FitOutcome::Cancelled);
     EXPECT_FALSE(r.converged);
     EXPECT_EQ(r.optimiserError, "") << "a cancel is not a failure";
-    EXPECT_LT(r.evaluations, 40);
+    EXPECT_NE(r.status.find("cancelled"), std::string::npos) << r.status;
+    EXPECT_LT(r.evaluations, full.evaluations / 2) << full.status;
     EXPECT_TRUE(r.ok);
     EXPECT_LE(r.objectiveEnd, r.objectiveStart);
 }
 
-// NLopt's global search needs a bounded box: an open upper bound makes it fail with
-// invalid arguments. The fit says so instead of calling the result converged.
-TEST(Fit, AFailedOptimiserPassIsReportedNotCalledConverged) {
+// A fit stopped by its evaluation budget is not converged, and says so.
+TEST(Fit, AStopAtTheBudgetIsNotCalledConverged) {
     const MeasuredData data = noisyLoops(test::defaultRubber(), 3);
     FitProblem p;
     p.start = test::defaultRubber();
-    p.free = {{"calibration.k_dyn", 500.0, HUGE_VAL}};
-    p.maxEvaluations = 60;
+    p.start.calibration.kDynNPerMm = 1300.0;
+    p.maxEvaluations = 30;
     const FitResult r = fitDesign(p, {data});
+    EXPECT_EQ(r.outcome, FitOutcome::Budget) << r.status;
     EXPECT_FALSE(r.converged);
     EXPECT_FALSE(r.cancelled);
-    EXPECT_NE(r.optimiserError.find("global search failed"), std::string::npos) << r.optimiserError;
-    EXPECT_NE(r.status.find("optimiser failed"), std::string::npos) << r.status;
-    EXPECT_EQ(r.status.find("converged"), std::string::npos) << r.status;
+    EXPECT_EQ(r.stopCriterion, "");
+    EXPECT_NE(r.status.find("not converged"), std::string::npos) << r.status;
+    EXPECT_EQ(r.status.rfind("converged", 0), std::string::npos) << r.status;
+    EXPECT_LE(r.objectiveEnd, r.objectiveStart);
 }
 
-// An exception inside the objective (here from the progress sink, in the local pass only)
-// stops NLopt with a bare "failure": the result carries the exception's own message, keeps
-// the best design of the global pass and is not converged.
+// A converged fit names the tolerance that ended it.
+TEST(Fit, AConvergedFitNamesItsTolerance) {
+    DirectionDesign truth = test::defaultRubber();
+    truth.calibration.kDynNPerMm = 1180.0;
+    const MeasuredData data = noisyLoops(truth, 5);
+    FitProblem p;
+    p.start = test::defaultRubber();
+    p.free = {{"calibration.k_dyn", 0, 0}};
+    const FitResult r = fitDesign(p, {data});
+    ASSERT_EQ(r.outcome, FitOutcome::Converged) << r.status;
+    EXPECT_TRUE(r.stopCriterion.rfind("function tolerance", 0) == 0 ||
+                r.stopCriterion.rfind("gradient tolerance", 0) == 0 ||
+                r.stopCriterion.rfind("step tolerance", 0) == 0)
+        << r.stopCriterion;
+    EXPECT_NE(r.status.find(r.stopCriterion), std::string::npos) << r.status;
+    EXPECT_GE(r.starts, 1);
+    EXPECT_GE(r.startsAtOptimum, 1);
+}
+
+// A bound that holds an input is named.
+TEST(Fit, ABoundThatHoldsAnInputIsNamed) {
+    DirectionDesign truth = test::defaultRubber();
+    truth.calibration.kDynNPerMm = 1250.0;
+    const MeasuredData data = noisyLoops(truth, 9);
+    FitProblem p;
+    p.start = test::defaultRubber();
+    p.free = {{"calibration.k_dyn", 1000.0, 1150.0}};
+    const FitResult r = fitDesign(p, {data});
+    ASSERT_TRUE(r.ok) << r.status;
+    ASSERT_EQ(r.heldByBound.size(), 1u) << r.status;
+    EXPECT_EQ(r.heldByBound.front(), "calibration.k_dyn");
+    EXPECT_NE(r.status.find("held by a bound"), std::string::npos) << r.status;
+    EXPECT_NEAR(r.design.calibration.kDynNPerMm, 1150.0, 2.0);
+}
+
+// An exception while evaluating (here from the progress sink, in the least-squares runs
+// only) ends the fit with the exception's own message, the best design so far kept and not
+// converged.
 TEST(Fit, AnExceptionInTheObjectiveIsReportedWithItsMessage) {
-    struct ThrowInLocalPass : ProgressSink {
+    struct ThrowInLeastSquares : ProgressSink {
         void progress(double, const std::string& stage) override {
-            if (stage == "local refinement") throw std::runtime_error("rig database offline");
+            if (stage.rfind("least squares", 0) == 0)
+                throw std::runtime_error("rig database offline");
         }
         bool cancelRequested() override { return false; }
     } sink;
@@ -127,19 +169,35 @@ TEST(Fit, AnExceptionInTheObjectiveIsReportedWithItsMessage) {
     p.start = test::defaultRubber();
     p.start.calibration.kDynNPerMm = 1200.0;  // the data say 1100
     p.free = {{"calibration.k_dyn", 0, 0}};
-    p.maxEvaluations = 60;
     const FitResult r = fitDesign(p, {data}, &sink);
     EXPECT_FALSE(r.converged);
     EXPECT_FALSE(r.cancelled);
-    EXPECT_NE(r.optimiserError.find("local refinement failed: rig database offline"),
-              std::string::npos)
+    EXPECT_EQ(r.outcome, FitOutcome::Failed) << r.status;
+    EXPECT_NE(r.optimiserError.find("failed: rig database offline"), std::string::npos)
         << r.optimiserError;
-    EXPECT_EQ(r.optimiserError.find("global search"), std::string::npos) << r.optimiserError;
     ASSERT_TRUE(r.ok) << r.status;
     EXPECT_NE(r.status.find("best design so far kept"), std::string::npos) << r.status;
-    // the global pass alone brought K_dyn closer to the data's 1100 N/mm than the start
-    EXPECT_LT(std::abs(r.design.calibration.kDynNPerMm - 1100.0), 100.0);
-    EXPECT_LT(r.objectiveEnd, r.objectiveStart);
+    EXPECT_LE(r.objectiveEnd, r.objectiveStart);
+}
+
+// A start the fit cannot use (it cannot be calibrated) is moved inside, and the report says
+// what it broke; the fit still ends at the data's design.
+TEST(Fit, AnInvalidStartIsMovedInsideAndSaysWhy) {
+    DirectionDesign truth = test::defaultRubber();
+    const MeasuredData data = noisyLoops(truth, 13);
+    FitProblem p;
+    p.start = test::defaultRubber();
+    p.start.calibration.kDynNPerMm = 880.0;  // below K_qs: not a valid design
+    p.free = {{"calibration.k_dyn", 600.0, 2000.0}};
+    const FitResult r = fitDesign(p, {data});
+    EXPECT_FALSE(std::isfinite(r.objectiveStart));
+    ASSERT_FALSE(r.startNotes.empty());
+    EXPECT_NE(r.startNotes.front().find("not admitted"), std::string::npos) << r.startNotes.front();
+    EXPECT_NE(r.startNotes.front().find("calibration.k_dyn"), std::string::npos)
+        << r.startNotes.front();
+    ASSERT_TRUE(r.ok) << r.status;
+    EXPECT_TRUE(relNear(r.design.calibration.kDynNPerMm, 1100.0, 0.02))
+        << r.design.calibration.kDynNPerMm;
 }
 
 TEST(Fit, RejectsBadProblems) {
@@ -149,6 +207,8 @@ TEST(Fit, RejectsBadProblems) {
     p.free = {{"calibration.nonsense", 0, 0}};
     EXPECT_THROW(fitDesign(p, {data}), InputError);
     p.free = {{"calibration.k_qs", 1000.0, 500.0}};
+    EXPECT_THROW(fitDesign(p, {data}), InputError);
+    p.free = {{"calibration.k_dyn", 500.0, HUGE_VAL}};
     EXPECT_THROW(fitDesign(p, {data}), InputError);
     p.free = {};
     EXPECT_THROW(fitDesign(p, {}), InputError);

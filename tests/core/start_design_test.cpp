@@ -323,7 +323,9 @@ TEST(FitDetermination, InputsAtABoundAreMarked) {
     EXPECT_TRUE(r.determination[0].atUpperBound);
     EXPECT_FALSE(r.determination[0].atLowerBound);
     EXPECT_LE(r.design.calibration.kQsNPerMm, prob.free[0].upper);  // not a hair beyond
-    EXPECT_NE(r.status.find("at a bound"), std::string::npos) << r.status;
+    EXPECT_NE(r.status.find("held by a bound"), std::string::npos) << r.status;
+    ASSERT_EQ(r.heldByBound.size(), 1u);
+    EXPECT_EQ(r.heldByBound.front(), "calibration.k_qs");
 }
 
 MeasuredData tableOf(const std::vector<std::array<double, 3>>& rows) {

@@ -77,7 +77,8 @@ TEST(FitDialog, FitsOffThreadAndApplyIsOneUndoStep) {
     ASSERT_TRUE(r.ok) << r.status;
     EXPECT_LT(r.objectiveEnd, r.objectiveStart);
     EXPECT_NEAR(r.design.calibration.kDynNPerMm, truth, 0.03 * truth);
-    EXPECT_EQ(r.before.rows.size(), 6u);
+    EXPECT_EQ(r.before.rows.size(), 6u)
+        << r.status << (r.startNotes.empty() ? "" : r.startNotes.front());
     EXPECT_EQ(r.after.rows.size(), 6u);
 
     d.resize(1300, 760);

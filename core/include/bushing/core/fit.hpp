@@ -1,8 +1,13 @@
 #pragma once
-// Fitting a design's inputs to measured data with NLopt: a bounded global pass
-// (controlled random search) followed by a local refinement (BOBYQA), positive inputs
-// searched on a log scale, phases linearly.
+// Fitting a design's inputs to measured data as a nonlinear least-squares problem: the
+// objective is the sum of squares of a residual vector (relative complex-stiffness errors,
+// steady-loop force samples, table rows, smooth penalties for the physical limits), solved
+// by Ceres Solver's bounded trust-region Levenberg-Marquardt from several starts (the given
+// start, further given starts, the best points of a small space-filling set inside the
+// bounds). Positive inputs are searched on a log scale, phases linearly; the Jacobian is by
+// central differences, its columns evaluated in parallel on the machine's cores.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bushing/core/inputs.hpp"
@@ -24,12 +29,17 @@ enum class FitObjective {
     ComplexStiffness,
     LoopForce,  // sum of (RMS loop force error / peak force)^2 over loop tests (tables by eq 4.9)
     // All of them: every loop test by its RMS loop force error of the steady loop (the
-    // loop's whole shape: hardening, friction, phase) and of the design simulated from rest
-    // over the whole record as a solver runs it (so that a design whose steady loop fits but
-    // whose start from rest drifts, e.g. by relaxation times far longer than the test, loses),
-    // every sine test also by its complex stiffness (eq 4.9 weighted), every table row by
-    // eq 4.9. Each term is a relative error squared, so each test weighs the same whatever
-    // its force level.
+    // loop's whole shape: hardening, friction, phase), every sine test also by its complex
+    // stiffness (eq 4.9 weighted), every table row by eq 4.9. Each term is a relative error
+    // squared, so each test weighs the same whatever its force level.
+    // The design simulated from rest over the whole record (as a solver runs it) is
+    // reported (FitResult::loopsBefore/After), not weighed: a rig record usually starts in the
+    // state of a test that ran before (at a turning point of a pre-cycled test), which no
+    // virgin friction state can match in its first half cycle, and weighing that trades the
+    // steady loop away; and the run from rest is driven by the measured displacement, whose
+    // sensor noise reverses Berg's friction at every sample (the steady loop is driven by the
+    // reconstructed, noise-free excitation). A design whose friction runs in for many cycles
+    // is refused by the physical limits instead (kMaxFrictionRunInCycles).
     Combined,
 };
 
@@ -37,12 +47,21 @@ enum class FitObjective {
 // physicalLimitsFor). Outside them the friction element is degenerate: with x2 many times
 // the largest test amplitude it is a spring in disguise whose loop from rest drifts for many
 // cycles. A design whose friction loop from rest needs more than kMaxFrictionRunInCycles to
-// come within 1 % of its steady loop at x0 (validity.hpp) is refused as well.
+// come within 1 % of its steady loop (validity.hpp) at the largest test amplitude is refused
+// as well (read there, not at the design's x0: the same bushing written down at a smaller
+// x0 would otherwise be refused; the validity panel's warning stays at x0).
+// In the fit, x2 and Ffmax beyond their limits are smooth penalties (the solver sees them);
+// the run-in is a hard limit (a design beyond it is not evaluated).
 struct PhysicalLimits {
     double maxFrictionX2Mm = 0.0;  // default: kMaxFrictionX2PerAmplitude x largest test amplitude
     double maxFfmaxN = 0.0;        // default: kMaxFfmaxPerPeakForce x largest measured |force|
+    // default: kMinFrictionX2PerAmplitude x smallest test amplitude. Below it the friction is
+    // a Coulomb step the data cannot resolve (a displacement sensor's noise reverses it at
+    // every sample) and a solver must take steps of microns through its tangent Ffmax / x2.
+    double minFrictionX2Mm = 0.0;
 };
 inline constexpr double kMaxFrictionX2PerAmplitude = 5.0;
+inline constexpr double kMinFrictionX2PerAmplitude = 0.01;
 inline constexpr double kMaxFfmaxPerPeakForce = 3.0;
 PhysicalLimits physicalLimitsFor(const std::vector<MeasuredData>& data);
 
@@ -65,27 +84,70 @@ struct FitProblem {
     DirectionDesign start;
     std::vector<FreeInput> free;  // empty: defaultFreeInputs(start)
     FitObjective objective = FitObjective::ComplexStiffness;
-    PhysicalLimits limits;     // 0: physicalLimitsFor(data)
-    int maxEvaluations = 700;  // global + local
+    PhysicalLimits limits;  // 0: physicalLimitsFor(data)
+    // Further starts (e.g. the user's design beside the one read off the data): only their
+    // freed inputs are read (the rest is `start`'s).
+    std::vector<DirectionDesign> otherStarts;
+    // Points of a space-filling (Latin hypercube) set inside the bounds evaluated before the
+    // least-squares runs; the best kSpaceFillingStarts valid ones become further starts.
+    int spaceFillingPoints = 12;
+    unsigned seed = 20261223;  // of the space-filling set (the same problem, the same fit)
+    // Evaluations of the objective (one residual vector each) over all starts; the fit stops
+    // at this budget and says so (FitOutcome::Budget).
+    int maxEvaluations = 4000;
+};
+inline constexpr int kSpaceFillingStarts = 2;
+
+// How a fit ended. Converged only when a tolerance of the solver ended the best start's
+// run (FitResult::stopCriterion names it); a run stopped at the evaluation budget is not
+// converged, whatever its objective.
+enum class FitOutcome {
+    Converged,
+    Budget,        // the evaluation budget ran out before a tolerance was met
+    Cancelled,     // by the ProgressSink
+    Failed,        // the solver or the objective failed (optimiserError says why)
+    NoValidDesign  // no start could be made valid
+};
+std::string_view fitOutcomeName(FitOutcome o);  // "converged", "stopped at the budget", ...
+
+// One loop test's two figures (RMS force error, % of the record's peak |force|): the steady
+// loop (weighed by the objective) and the design simulated from rest over the whole record
+// (reported only, see FitObjective::Combined).
+struct LoopFitFigures {
+    std::string test;
+    double steadyRmsPct = 0.0, fromRestRmsPct = 0.0;
 };
 
 struct FitResult {
     DirectionDesign design;  // the best design found (the start if nothing better)
     bool ok = false;         // `design` passes the validity checks
-    bool cancelled = false;
-    // Both passes ended by a stopping criterion (tolerance or evaluation budget): false when
-    // one was cancelled or failed.
-    bool converged = false;
-    // What went wrong in the optimiser ("" if nothing): the pass and NLopt's reason (a
-    // failure, invalid arguments, roundoff limits, an exception in the objective). The fit
-    // keeps the best design found before it.
+    FitOutcome outcome = FitOutcome::Failed;
+    bool cancelled = false;  // outcome == Cancelled
+    bool converged = false;  // outcome == Converged (a tolerance, never the budget)
+    // The tolerance that ended the best start's run: "function tolerance", "gradient
+    // tolerance" or "step tolerance" (with Ceres's figures); "" unless converged.
+    std::string stopCriterion;
+    // What went wrong in the optimiser ("" if nothing): the solver's message or the
+    // exception thrown while evaluating the objective. The fit keeps the best design found
+    // before it.
     std::string optimiserError;
-    std::string status;  // human-readable
+    std::string status;  // human-readable: the outcome, the criterion, starts, bounds
     int evaluations = 0;
-    double objectiveStart = 0.0, objectiveEnd = 0.0;
+    double objectiveStart = 0.0, objectiveEnd = 0.0;  // objectiveStart: +inf for an invalid start
+    // Starts run (given, further given, space-filling) and how many of them ended within
+    // 1 % of the best objective.
+    int starts = 0, startsAtOptimum = 0;
+    // What the start broke and how it was moved inside (one sentence each, with figures):
+    // a start that cannot be calibrated or whose friction runs in too long is moved towards
+    // a valid point of the space-filling set; a friction x2 or Ffmax beyond the physical
+    // limits is pulled inside by the penalty.
+    std::vector<std::string> startNotes;
+    // Freed inputs that end at a bound (the optimum may lie beyond it).
+    std::vector<std::string> heldByBound;
     DeviationTable before, after;
-    std::vector<FreeInput> free;  // with the bounds used
-    PhysicalLimits limits;        // as used
+    std::vector<LoopFitFigures> loopsBefore, loopsAfter;  // one per loop test, data order
+    std::vector<FreeInput> free;                          // with the bounds used
+    PhysicalLimits limits;                                // as used
     // One per freed input, in `free`'s order (empty when the fit found no valid design).
     std::vector<InputDetermination> determination;
     // Pairs of freed inputs whose estimates correlate by more than 0.95 in magnitude.
@@ -113,10 +175,16 @@ std::vector<FreeInput> defaultFreeInputs(const DirectionDesign& d);
 bool sameAmplitude(double firstMm, double otherMm);
 // (designInput, the field a key names: inputs.hpp)
 
-// Throws InputError for unknown keys, bad bounds, no tests, or a start that fails
-// validation.
+// Throws InputError for unknown keys, bad bounds (0 < lower < upper, finite), no tests. A
+// start that fails validation is moved inside (FitResult::startNotes); when no valid design
+// is found the result says so (outcome NoValidDesign, ok false).
 FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& data,
                     ProgressSink* progress = nullptr);
+// The objective `problem` gives design d (its objective, physical limits from the data
+// unless set, penalties included): +inf when d is not admitted. What a fit's objectiveEnd
+// is compared with (e.g. a hidden design's in a recovery test).
+double fitObjective(const FitProblem& problem, const DirectionDesign& d,
+                    const std::vector<MeasuredData>& data);
 
 // Fractional Kelvin-Voigt viscous part by eq 4.9 (thesis §4.2.1): K_s(w) = K + b (i w)^alpha
 // fitted to measured complex stiffness points (all at one amplitude), minimising
