@@ -114,8 +114,9 @@ void addSpringPotPeriodic(const SpringPotParameters& sp, const std::vector<doubl
 // Maxwell branches at the periodic solution of the exact update: each branch's force y
 // follows y_k = d y_{k-1} + c (1 - d) v_k (d = e^{-h/tau}, v_k the step's mean velocity), and
 // the periodic start is y_0 = S / (1 - e^{-T/tau}) with S the end of a pass from y = 0; the
-// periodic pass is then the pass from 0 plus y_0 d^k. On steps of one length (to 1e-13, as
-// a reconstructed period's are) every branch advances in the same loop over the samples,
+// periodic pass is then the pass from 0 plus y_0 d^k. On steps of one length (to 1e-9, as a
+// reconstructed period's k / (n f) are to round-off; one decay then differs from a step's own
+// by less than 1e-9 h / tau) every branch advances in the same loop over the samples,
 // branches in the inner loop (independent recurrences the compiler vectorises); otherwise
 // branch by branch with each step's own decay.
 void addMaxwellPeriodic(const std::vector<MaxwellBranch>& branches, const std::vector<double>& t,
@@ -125,7 +126,7 @@ void addMaxwellPeriodic(const std::vector<MaxwellBranch>& branches, const std::v
     const double h = period / static_cast<double>(n - 1);
     bool uniform = true;
     for (std::size_t k = 1; k < n && uniform; ++k)
-        uniform = std::abs((t[k] - t[k - 1]) - h) <= 1e-13 * h;
+        uniform = std::abs((t[k] - t[k - 1]) - h) <= 1e-9 * h;
     if (!uniform) {
         for (const auto& b : branches) {
             const double tau = b.tauS();

@@ -32,7 +32,9 @@ const std::map<std::string, std::string>& descriptions() {
          "FIESUB call, variable-frequency model, 3 corrector calls per step, partials every call"},
         {"BM_FiesubModel", "FIESUB call, {} model, fixed step, partials every call"},
         {"BM_ImportMillionRows", "measured-CSV import, 10^6 rows"},
-        {"BM_FitFourInputsSixLoops", "fit of 4 inputs to 6 noisy loops (CRS2 + BOBYQA)"},
+        {"BM_FitFourInputsSixLoops", "fit of 4 inputs to 6 noisy loops (least squares)"},
+        {"BM_FitTestMatrix13", "fit of a 13-test matrix, no options (wall time; {})"},
+        {"BM_FitRigRecord", "fit of the one-loop rig record, no options (wall time; {})"},
         {"BM_DefaultFitRigData", "default fit from the data (start design + fit), {}"},
         {"BM_ModelLoopsAtSixMeasuredTests", "model loops at 6 measured tests (overlay)"},
         {"BM_DeviationTableSixLoops65Points", "deviation table, 6 loops + 65 table points"},
@@ -84,6 +86,11 @@ const std::multimap<std::string, Goal>& goals() {
         return b.value("ratio_to_kernel", 1e9) <= 2.5;
     };
     const auto importGoal = [](const nlohmann::json& b) { return cpuNs(b) <= 150e6; };
+    const auto wallNs = [](const nlohmann::json& b) {
+        nlohmann::json w = b;
+        w["cpu_time"] = b.value("real_time", 0.0);
+        return cpuNs(w);
+    };
     static const std::multimap<std::string, Goal> g = {
         {"BM_Calibrate",
          {"<= 200 us", "exact", [](const nlohmann::json& b) { return cpuNs(b) <= 200e3; }}},
@@ -91,6 +98,8 @@ const std::multimap<std::string, Goal>& goals() {
         {"BM_FiesubVariableStepWithTrials", {"<= 2.5x the kernel", "", kernel}},
         {"BM_FiesubNewStepSizeEveryCall", {"<= 2.5x the kernel", "", kernel}},
         {"BM_ImportMillionRows", {"<= 150 ms", "", importGoal}},
+        {"BM_FitTestMatrix13",
+         {"<= 1 s (issue 22)", "", [wallNs](const nlohmann::json& b) { return wallNs(b) <= 1e9; }}},
         {"BM_ImportMillionRowsFile", {"<= 150 ms", "", importGoal}},
         {"BM_DesignerSliderToReplot",
          {"median <= 16.7 ms (a 60 Hz frame), worst <= 33 ms", "", frame}},

@@ -1,6 +1,8 @@
 // Measured-data import and fitting (figures reported, never asserted).
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -159,6 +161,62 @@ static void BM_DefaultFitRigData(benchmark::State& state) {
     state.SetLabel(state.range(0) == 0 ? "one 200-sample rig loop" : "7-test set");
 }
 BENCHMARK(BM_DefaultFitRigData)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The fit of a supplier's test matrix (issue 22): 13 tests of a hidden design (exact routine,
+// hardening from 0.6 mm) with 0.5 % noise, 0.1 / 0.3 / 1 / 1.5 mm at 1 / 10 / 25 Hz and a
+// 1 mm quasi-static loop at 0.05 Hz, fitted as `bushing-cli fit FILES` does with no option.
+// Wall time (the Jacobian runs on both cores); the label gives the evaluations and the
+// objective against the hidden design's on the same data.
+static void BM_FitTestMatrix13(benchmark::State& state) {
+    DirectionDesign truth = defaultDesign().directions.at(Direction::X);
+    truth.calibration.kQsNPerMm = 1500.0;
+    truth.calibration.phaseQsDeg = 6.0;
+    truth.calibration.kDynNPerMm = 1900.0;
+    truth.calibration.phaseDynDeg = 12.0;
+    truth.elastic = {900.0, 0.6, 1.2, 300.0, 800.0, 6000.0};
+    SyntheticLoopSpec grid;
+    grid.amplitudesMm = {0.1, 0.3, 1.0, 1.5};
+    grid.frequenciesHz = {1.0, 10.0, 25.0};
+    grid.noise = 0.005;
+    grid.seed = 11;
+    grid.runInCycles = 3;
+    grid.pointsPerCycle = 512;
+    SyntheticLoopSpec qs = grid;
+    qs.amplitudesMm = {1.0};
+    qs.frequenciesHz = {0.05};
+    qs.seed = 12;
+    const std::vector<MeasuredData> data{importMeasured(synthesizeLoopCsv(truth, grid), "m.csv"),
+                                         importMeasured(synthesizeLoopCsv(truth, qs), "q.csv")};
+    FitResult r;
+    FitProblem problem;
+    for (auto _ : state) {
+        problem = startDesignFromData(data).problem();
+        r = fitDesign(problem, data);
+        benchmark::DoNotOptimize(r);
+    }
+    char label[160];
+    std::snprintf(label, sizeof label, "%d evaluations, objective %.4g, hidden design's %.4g",
+                  r.evaluations, r.objectiveEnd, fitObjective(problem, truth, data));
+    state.SetLabel(label);
+}
+BENCHMARK(BM_FitTestMatrix13)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+// The one-loop rig record alone (the shipped subframe loop), fitted with no option: wall
+// time, evaluations and the steady loop's RMS error before and after (issue 22's goal 1.6 %).
+static void BM_FitRigRecord(benchmark::State& state) {
+    const std::string dir = std::string(BUSHING_SOURCE_DIR) + "/resources/examples/rig/";
+    const std::vector<MeasuredData> data{importMeasuredFile(dir + "subframe_qs_single_loop.csv")};
+    FitResult r;
+    for (auto _ : state) {
+        r = fitDesign(startDesignFromData(data).problem(), data);
+        benchmark::DoNotOptimize(r);
+    }
+    char label[160];
+    std::snprintf(label, sizeof label, "%d evaluations, steady loop %.2f %% -> %.2f %% RMS",
+                  r.evaluations, r.loopsBefore.at(0).steadyRmsPct, r.loopsAfter.at(0).steadyRmsPct);
+    state.SetLabel(label);
+}
+BENCHMARK(BM_FitRigRecord)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 // The designer's measured data, as the shipped examples: 6 loop tests (0.2 / 0.5 / 1 mm at
 // 0.03 and 15 Hz, 1 % noise) and a 65-point stiffness table (5 amplitudes x 13
