@@ -83,7 +83,9 @@ const CommandUsage kCommands[] = {
     {"fit",
      "  fit MEASURED.csv... [--design START.json] [--free KEY[=LO:HI],...] [--routine R]\n"
      "              [--objective combined|stiffness|force|kv] [--amplitude X0]\n"
-     "              [--direction D] [--out DESIGN.json]\n"
+     "              [--direction D] [--max-evaluations N] [--out DESIGN.json]\n"
+     "              (least squares from several starts; says converged only when a\n"
+     "              tolerance ended it, else stopped at the budget N, default 4000)\n"
      "              (--free names inputs the routine reads; a key it ignores is refused;\n"
      "              kv: fractional Kelvin-Voigt law by eq 4.9 with friction, applied as\n"
      "              routine fractional-kv; the stiffness points at one amplitude, --amplitude\n"
@@ -1083,6 +1085,15 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         }
         direction = ownDirectionOption(a, design, "the start design");
         prob.start = design.directions.at(direction);
+        // the design read off the data is a further start beside the given one (the fit
+        // keeps the best; the report says how many starts reached it)
+        if (hasLoops && objective != "kv") {
+            try {
+                prob.otherStarts.push_back(startDesignFromData(data).design);
+            } catch (const InputError&) {
+                // (data a start cannot be read off: the given design alone)
+            }
+        }
     }
     checkMotion(data, direction,
                 fromData && !a.opt("direction") ? " (the fit reads the data into x unless "
@@ -1115,6 +1126,14 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     prob.objective = objective == "force"       ? FitObjective::LoopForce
                      : objective == "stiffness" ? FitObjective::ComplexStiffness
                                                 : FitObjective::Combined;
+    if (auto m = a.opt("max-evaluations")) {
+        char* end = nullptr;
+        const long v = std::strtol(m->c_str(), &end, 10);
+        if (end == m->c_str() || *end != '\0' || v < 1 || v > 10000000)
+            throw UsageError(
+                "--max-evaluations: expected a whole number from 1 to 10000000, got '" + *m + "'");
+        prob.maxEvaluations = static_cast<int>(v);
+    }
     StderrProgress progress(err);
     const FitResult r = fitDesign(prob, data, &progress);
     out << "\nstart design: " << designName << ", direction " << directionName(direction)
@@ -1472,7 +1491,7 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
         if (cmd == "fit")
             return cmdFit(parseArgs(argv,
                                     {"design", "free", "routine", "out", "objective", "direction",
-                                     "amplitude"},
+                                     "amplitude", "max-evaluations"},
                                     {}),
                           out, err);
         if (cmd == "compare-routines")

@@ -271,6 +271,36 @@ TEST(Cli, CompareAndFitTheShippedExampleData) {
     EXPECT_EQ(cli("check " + out.string()).code, 0);
 }
 
+// The fit says how it ended, in the words of FitOutcome: "converged (<tolerance>..." only
+// when a tolerance ended it, "stopped at the evaluation budget (not converged)" when the
+// budget did; both with the starts that reached the optimum, and the loop tests' steady and
+// from-rest figures before and after.
+TEST(Cli, FitSaysConvergedOnlyWhenAToleranceEndedIt) {
+    const std::string ex = std::string(BUSHING_SOURCE_DIR) + "/resources/examples/";
+    CliRun r = cli("fit " + ex + "synthetic_loops.csv");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::size_t at = r.out.find("\nfit converged (");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string line = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+    EXPECT_TRUE(line.find("function tolerance") != std::string::npos ||
+                line.find("gradient tolerance") != std::string::npos ||
+                line.find("step tolerance") != std::string::npos)
+        << line;
+    EXPECT_NE(line.find("starts reached the same optimum"), std::string::npos) << line;
+    EXPECT_NE(r.out.find("steady loop (weighed)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("from rest (reported)"), std::string::npos) << r.out;
+
+    r = cli("fit " + ex + "synthetic_loops.csv --max-evaluations 25");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out.find("fit converged"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("fit stopped at the evaluation budget (not converged)"), std::string::npos)
+        << r.out;
+
+    r = cli("fit " + ex + "synthetic_loops.csv --max-evaluations many");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--max-evaluations"), std::string::npos) << r.err;
+}
+
 // fit --objective kv: eq 4.9 (with friction) on the shipped table's 0.5 mm points, applied
 // as a fractional-kv direction that passes check and reproduces the table within 2 %.
 TEST(Cli, FitsTheFractionalKelvinVoigtLawAndWritesAFractionalKvDesign) {
