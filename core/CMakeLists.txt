@@ -23,6 +23,7 @@ add_library(bushing_core
   src/curves.cpp
   src/evaluation.cpp
   src/measured.cpp
+  src/column_words.cpp
   src/measured_analysis.cpp
   src/start_design.cpp
   src/fit.cpp

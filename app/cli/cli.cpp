@@ -54,6 +54,7 @@ const CommandUsage kCommands[] = {
      "              [--method frequency|time] [--routine R] [--out FILE.csv|-]\n"},
     {"simulate",
      "  simulate DESIGN --input DISP.csv [--out FORCE.csv|-] [--routine R]\n"
+     "              [--columns time=NAME|N,displacement=NAME|N] [--header-line N]\n"
      "              (the input's header as the measured importer reads it: time and\n"
      "              displacement columns with units, e.g. 'time [ms]', 'displacement [m]')\n"},
     {"runin",
@@ -79,11 +80,13 @@ const CommandUsage kCommands[] = {
      "              ARRAY the FIELD's USER(0, id) names)\n"},
     {"compare",
      "  compare DESIGN MEASURED.csv... [--direction D] [--routine R] [--json] [--out FILE|-]\n"
+     "              [--columns ROLE=NAME|N,...] [--header-line N]\n"
      "              deviation table, model vs measurement (also the tool's own loop output)\n"},
     {"fit",
      "  fit MEASURED.csv... [--design START.json] [--free KEY[=LO:HI],...] [--routine R]\n"
      "              [--objective combined|stiffness|force|kv] [--amplitude X0]\n"
-     "              [--direction D] [--out DESIGN.json]\n"
+     "              [--direction D] [--out DESIGN.json] [--columns ROLE=NAME|N,...]\n"
+     "              [--header-line N]\n"
      "              (--free names inputs the routine reads; a key it ignores is refused;\n"
      "              kv: fractional Kelvin-Voigt law by eq 4.9 with friction, applied as\n"
      "              routine fractional-kv; the stiffness points at one amplitude, --amplitude\n"
@@ -96,6 +99,7 @@ const CommandUsage kCommands[] = {
      "              (SYNTHETIC example data from the model plus noise)\n"},
     {"datasheet",
      "  datasheet DESIGN [--measured FILE...] --out FILE.pdf [--direction D] [--date ISO]\n"
+     "              [--columns ROLE=NAME|N,...] [--header-line N]\n"
      "              A4 PDF to hand on: inputs, derived parameters, findings, the five plots of\n"
      "              direction D, the deviation table of the measured files (tests in D) and\n"
      "              the FIELD statements (export defaults); --date: the issue date printed\n"
@@ -105,6 +109,11 @@ const CommandUsage kCommands[] = {
 const char* kUsageFooter =
     "Common: --direction x|y|z|rx|ry|rz (default: x, or the first direction in the file);\n"
     "        COMMAND --help prints the command's usage.\n"
+    "Measured files: columns are found by name (\"Axial Force [kN]\", \"Standardweg\") or, for\n"
+    "        a name that says nothing, by unit; --columns time=NAME|N,displacement=...,\n"
+    "        force=... names them (N: the column's number from 1; roles also frequency,\n"
+    "        amplitude, stiffness, loss_angle, test), --header-line N the header row (from 1),\n"
+    "        for every file of the command.\n"
     "Units: translational directions mm, N, N/mm; rotational (rx, ry, rz) deg, N*mm,\n"
     "N*mm/deg; s, Hz, loss angles in degrees; energies in N*mm.\n"
     "Exit codes: 0 ok, 1 check found errors, 2 bad input.\n";
@@ -663,12 +672,83 @@ int cmdSweep(const Args& a, std::ostream& out) {
     return 0;
 }
 
+// "time, displacement, ... or test" for a message.
+std::string roleKeys() {
+    std::string s;
+    for (std::size_t i = 0; i < kColumnRoles.size(); ++i)
+        s += std::string(i == 0                         ? ""
+                         : i + 1 == kColumnRoles.size() ? " or "
+                                                        : ", ") +
+             std::string(columnRoleKey(kColumnRoles[i]));
+    return s;
+}
+
+// --columns ROLE=NAME|NUMBER,...: the import dialog's column mapping. A name is a header cell
+// (its unit may be left out; it may hold commas); a number is the column's, counted from 1.
+ColumnMapping parseColumns(const std::string& list) {
+    const auto roleAt = [&](std::size_t at) -> std::optional<ColumnRole> {
+        const auto eq = list.find('=', at);
+        if (eq == std::string::npos) return std::nullopt;
+        std::string key = list.substr(at, eq - at);
+        key.erase(0, key.find_first_not_of(' '));
+        key.erase(key.find_last_not_of(' ') + 1);
+        for (ColumnRole r : kColumnRoles)
+            if (key == columnRoleKey(r)) return r;
+        return std::nullopt;
+    };
+    // the items: split at the commas a ROLE= follows (a column name may hold commas)
+    std::vector<std::string> items;
+    std::size_t from = 0;
+    for (std::size_t i = 0; i <= list.size(); ++i)
+        if (i == list.size() || (list[i] == ',' && roleAt(i + 1))) {
+            items.push_back(list.substr(from, i - from));
+            from = i + 1;
+        }
+    ColumnMapping m;
+    for (const std::string& item : items) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos)
+            throw UsageError("--columns: expected ROLE=NAME or ROLE=NUMBER, got '" + item +
+                             "' (roles: " + roleKeys() + ")");
+        std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+        for (std::string* t : {&key, &value}) {
+            t->erase(0, t->find_first_not_of(' '));
+            t->erase(t->find_last_not_of(' ') + 1);
+        }
+        if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+            value = value.substr(1, value.size() - 2);
+        std::optional<ColumnRole> r;
+        for (ColumnRole k : kColumnRoles)
+            if (key == columnRoleKey(k)) r = k;
+        if (!r)
+            throw UsageError("--columns: unknown role '" + key + "' (expected " + roleKeys() + ")");
+        if (value.empty()) throw UsageError("--columns: " + key + "= names no column");
+        if (!m[*r].empty()) throw UsageError("--columns: " + key + " given twice");
+        const bool number = value.find_first_not_of("0123456789") == std::string::npos;
+        if (number && value.find_first_not_of('0') == std::string::npos)
+            throw UsageError("--columns: " + key + "=" + value + ": columns count from 1");
+        if (number && value.size() > 9)
+            throw UsageError("--columns: " + key + "=" + value + ": no such column");
+        m[*r] = number ? "#" + value : value;  // "#N": the core's column number
+    }
+    return m;
+}
+
+// The import options of --columns and --header-line (the same for every file of a command).
+ImportOptions importOptions(const Args& a) {
+    ImportOptions o;
+    if (auto c = a.opt("columns")) o.mapping = parseColumns(*c);
+    o.headerLine = a.integer("header-line", 0, 1, 100000000);
+    return o;
+}
+
 int cmdSimulate(const Args& a, std::ostream& out) {
     const Loaded l = loadFor(a);
     const Units u = unitsOf(l.direction);
     const auto input = a.opt("input");
     if (!input) throw UsageError("missing --input DISP.csv");
-    const DisplacementHistory h = readDisplacementCsv(*input);
+    const ImportOptions imports = importOptions(a);
+    const DisplacementHistory h = readDisplacementCsv(*input, imports.mapping, imports.headerLine);
     if (const std::string why = motionMismatch(h.motion, h.motionColumn, l.direction); !why.empty())
         throw InputError(*input, h.headerLine, h.displacementColumn, "", why);
     const Model m(calibrated(l, a.positional[0]));
@@ -847,9 +927,10 @@ ojson deviationJson(const DeviationTable& t, Direction direction) {
             {"by_amplitude", avg}};
 }
 
-std::vector<MeasuredData> importAll(const std::vector<std::string>& paths) {
+std::vector<MeasuredData> importAll(const std::vector<std::string>& paths, const Args& a) {
+    const ImportOptions o = importOptions(a);
     std::vector<MeasuredData> out;
-    for (const auto& p : paths) out.push_back(importMeasuredFile(p));
+    for (const auto& p : paths) out.push_back(importMeasuredFile(p, o));
     return out;
 }
 
@@ -865,6 +946,10 @@ void checkMotion(const std::vector<MeasuredData>& data, Direction dir,
 void describeImports(const std::vector<MeasuredData>& data, std::ostream& out,
                      Direction dir = Direction::X) {
     for (const auto& d : data) {
+        if (d.mergedRows > 0)
+            out << "# " << d.source << ": " << d.mergedRows
+                << (d.mergedRows == 1 ? " row" : " rows")
+                << " with the time stamp of the row before merged into it (the mean)\n";
         if (d.kind == MeasuredData::Kind::Table) {
             out << "# " << d.source << ": stiffness table, " << d.table.size() << " points\n";
             continue;
@@ -886,7 +971,7 @@ int cmdCompare(const Args& a, std::ostream& out) {
     da.positional = {a.positional[0]};
     const Loaded l = loadFor(da);
     (void)calibrated(l, a.positional[0]);
-    const auto data = importAll({a.positional.begin() + 1, a.positional.end()});
+    const auto data = importAll({a.positional.begin() + 1, a.positional.end()}, a);
     checkMotion(data, l.direction);
     const DeviationTable t = compareWithMeasured(l.rubber, data);
     std::ostringstream text;
@@ -954,7 +1039,7 @@ int fitKelvinVoigt(const Args& a, Design& design, const std::string& designName,
                    Direction direction, const DirectionDesign& start, std::ostream& out) {
     if (a.opt("free"))
         throw UsageError("--free does not apply to --objective kv (it fits K, K'', b and alpha)");
-    const auto data = importAll(a.positional);
+    const auto data = importAll(a.positional, a);
     describeImports(data, out, direction);
     std::vector<StiffnessPoint> all = stiffnessPoints(data), points;
     if (auto am = a.opt("amplitude")) {
@@ -1038,7 +1123,7 @@ void printDetermination(const FitProblem& prob, const FitResult& r, std::ostream
 
 int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     if (a.positional.empty()) throw UsageError("expected at least one MEASURED.csv");
-    const auto data = importAll(a.positional);
+    const auto data = importAll(a.positional, a);
     const std::optional<Direction> named =
         a.opt("direction") ? directionFromName(*a.opt("direction")) : std::nullopt;
     describeImports(data, out, named.value_or(Direction::X));
@@ -1386,9 +1471,10 @@ int cmdDatasheet(const Args& a, std::ostream& out) {
     const Design design = loadDesign(designPath);
     DatasheetOptions o;
     o.plot.direction = ownDirectionOption(a, design, "this design");
+    const ImportOptions imports = importOptions(a);
     for (std::size_t i = 1; i < a.positional.size(); ++i)
         o.plot.measured.push_back(
-            std::make_shared<const MeasuredData>(importMeasuredFile(a.positional[i])));
+            std::make_shared<const MeasuredData>(importMeasuredFile(a.positional[i], imports)));
     o.issued = a.opt("date").value_or(utcTimestampNow());
     o.source = designPath;
     writeDatasheetPdf(design, o, *outPath);
@@ -1445,11 +1531,13 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
                                         "amplitude", "frequency", "cycles", "layout"},
                                        {}),
                              out);
-        if (cmd == "compare") return cmdCompare(parseArgs(argv, with({"out"}), {"json"}), out);
+        if (cmd == "compare")
+            return cmdCompare(parseArgs(argv, with({"out", "columns", "header-line"}), {"json"}),
+                              out);
         if (cmd == "fit")
             return cmdFit(parseArgs(argv,
                                     {"design", "free", "routine", "out", "objective", "direction",
-                                     "amplitude"},
+                                     "amplitude", "columns", "header-line"},
                                     {}),
                           out, err);
         if (cmd == "compare-routines")
@@ -1457,8 +1545,13 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
         if (cmd == "synthesize")
             return cmdSynthesize(parseArgs(argv, with({"kind", "out", "noise", "seed"}), {}), out);
         if (cmd == "datasheet")
-            return cmdDatasheet(parseArgs(argv, {"out", "direction", "date"}, {"measured"}), out);
-        if (cmd == "simulate") return cmdSimulate(parseArgs(argv, with({"input", "out"}), {}), out);
+            return cmdDatasheet(
+                parseArgs(argv, {"out", "direction", "date", "columns", "header-line"},
+                          {"measured"}),
+                out);
+        if (cmd == "simulate")
+            return cmdSimulate(
+                parseArgs(argv, with({"input", "out", "columns", "header-line"}), {}), out);
         if (cmd == "runin")
             return cmdRunIn(
                 parseArgs(argv, with({"amplitude", "frequency", "cycles", "start", "out"}),

@@ -28,57 +28,66 @@ std::string formatNumber(double v) {
     return std::string(buf, r.ptr);
 }
 
-DisplacementHistory parseDisplacementCsv(const std::string& text, const std::string& src) {
+DisplacementHistory parseDisplacementCsv(const std::string& text, const std::string& src,
+                                         const ColumnMapping& mapping, int headerLine) {
     const std::size_t start = detail::checkTextEncoding(text, src);
     DisplacementHistory h;
     int timeCol = -1, dispCol = -1;
     double timeScale = 1.0, dispScale = 1.0;  // header unit -> s, mm
     std::size_t ncols = 0;
     bool header = false;
-    // the delimiter from the first line that holds something, as the measured importer does
+    // the delimiter from the header line (the first that holds something, or the options'),
+    // as the measured importer does
     detail::LineScanner lines(text);
     char delim = ',';
-    for (std::size_t pos = start; pos < text.size();) {
+    int at = 1;
+    for (std::size_t pos = start; pos < text.size(); ++at) {
         const detail::TextLine l = lines.at(pos);
         pos = l.next;
         const std::string_view line = detail::lineContent(text, l);
-        if (line.empty() || line.front() == '#') continue;
+        if (line.empty() || (line.front() == '#' && headerLine == 0)) continue;
+        if (headerLine > 0 && at < headerLine) continue;
         delim = detail::detectDelimiter(line);
         break;
     }
     detail::forEachCsvRecord(text, start, 1, delim, src, [&](const detail::CsvRecord& r) {
         const int lineNo = r.line;
+        if (!header && lineNo < headerLine) return true;  // lines before the header
         if (!header) {
             ncols = r.cells.size();
-            // the measured importer's header rules: aliases and units ("time [ms]",
-            // "displacement [m]", "disp_mm")
-            for (std::size_t i = 0; i < r.cells.size(); ++i) {
-                const std::string cell(r.cells[i]);
-                const HeaderColumn hc = readHeaderCell(cell);
-                const bool isTime = hc.role == ColumnRole::Time && timeCol < 0;
-                const bool isDisp = hc.role == ColumnRole::Displacement && dispCol < 0;
-                if (!isTime && !isDisp) continue;
+            // the measured importer's header rules: the mapping, names and units ("time [ms]",
+            // "displacement [m]", "disp_mm", "Stroke [mm]")
+            const std::vector<std::string> cells(r.cells.begin(), r.cells.end());
+            const HeaderRoles roles = readHeaderRoles(
+                cells, mapping, {ColumnRole::Time, ColumnRole::Displacement}, src, lineNo);
+            for (ColumnRole role : {ColumnRole::Time, ColumnRole::Displacement}) {
+                const int i = roles[role];
+                if (i < 0) continue;
+                const HeaderColumn& hc = roles.read[static_cast<std::size_t>(role)];
+                const std::string& cell = cells[static_cast<std::size_t>(i)];
                 if (std::isnan(hc.scale))
-                    throw InputError(src, lineNo, static_cast<int>(i) + 1, detail::excerpt(cell),
+                    throw InputError(src, lineNo, i + 1, detail::excerpt(cell),
                                      "unknown unit '" + hc.unit + "' for " +
-                                         std::string(columnRoleKey(*hc.role)) + " (expected " +
-                                         unitList(*hc.role) + ")");
-                (isTime ? timeCol : dispCol) = static_cast<int>(i);
+                                         std::string(columnRoleKey(role)) + " (expected " +
+                                         unitList(role) + ")");
+                const bool isTime = role == ColumnRole::Time;
+                (isTime ? timeCol : dispCol) = i;
                 (isTime ? timeScale : dispScale) = hc.scale;
-                if (isDisp) {
+                if (!isTime) {
                     h.motion = hc.motion;
                     h.motionColumn = detail::excerpt(cell);
-                    h.displacementColumn = static_cast<int>(i) + 1;
+                    h.displacementColumn = i + 1;
                     h.headerLine = lineNo;
                 }
             }
             if (timeCol < 0)
                 throw InputError(src, lineNo, 0, "time_s",
-                                 "header has no time column (expected 'time_s')");
+                                 "header has no time column (expected 'time_s'; --columns "
+                                 "time=NAME|NUMBER names one)");
             if (dispCol < 0)
-                throw InputError(
-                    src, lineNo, 0, "displacement",
-                    "header has no displacement column (expected 'displacement' in mm)");
+                throw InputError(src, lineNo, 0, "displacement",
+                                 "header has no displacement column (expected 'displacement' "
+                                 "in mm; --columns displacement=NAME|NUMBER names one)");
             header = true;
             return true;
         }
@@ -113,16 +122,19 @@ DisplacementHistory parseDisplacementCsv(const std::string& text, const std::str
         return true;
     });
     if (!header)
-        throw InputError(src, 0, 0, "",
-                         "empty file: expected a header 'time_s,displacement' and rows");
+        throw InputError(src, headerLine, 0, "",
+                         headerLine > 0
+                             ? "the header line is beyond the file's end or blank"
+                             : "empty file: expected a header 'time_s,displacement' and rows");
     if (h.timeS.size() < 2)
         throw InputError(src, 0, 0, "",
                          "needs at least 2 data rows, found " + std::to_string(h.timeS.size()));
     return h;
 }
 
-DisplacementHistory readDisplacementCsv(const std::string& path) {
-    return parseDisplacementCsv(readTextFile(path), path);
+DisplacementHistory readDisplacementCsv(const std::string& path, const ColumnMapping& mapping,
+                                        int headerLine) {
+    return parseDisplacementCsv(readTextFile(path), path, mapping, headerLine);
 }
 
 }  // namespace bushing::core

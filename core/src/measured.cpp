@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string_view>
 
 #include "bushing/core/atomic_file.hpp"
 #include "bushing/core/csv.hpp"
 #include "bushing/core/simulation.hpp"
 #include "bushing/core/units.hpp"
+#include "column_words.hpp"
 #include "csv_tokenizer.hpp"
 #include "decimal_parse.hpp"
 #include "huge_pages.hpp"
@@ -28,73 +30,32 @@ using detail::trimView;
 // What a column measures: it decides the units the column may be written in.
 enum class Quantity { Time, Length, Force, Frequency, Stiffness, Angle, Text };
 
-// One row per column role: its key, what it measures, and the header names (normalised:
-// lower case, '_' for blanks and dashes, unit removed) it is found by without a mapping,
-// English and the German a spreadsheet in that locale writes ("Zeit", "Weg", "Kraft"); the
-// names of a torsion rig's columns ("angle", "torque") say the test is rotational.
+// One row per column role: its key, what it measures, and the mapping and unit override
+// fields that name its column. The words a header names a role by are the vocabulary of
+// column_words.cpp.
 struct RoleRow {
     ColumnRole role;
     std::string_view key;
     Quantity quantity;
-    std::vector<std::string_view> aliases;
     std::string ColumnMapping::*mapping;  // the role's column name
     std::string ColumnUnits::*units;      // its unit override; null: no unit (test ids)
-    std::vector<std::string_view> rotationalAliases = {};
 };
 
 const std::vector<RoleRow>& roleTable() {
     static const std::vector<RoleRow> rows = {
-        {ColumnRole::Time,
-         "time",
-         Quantity::Time,
-         {"time", "t", "zeit"},
-         &ColumnMapping::time,
-         &ColumnUnits::time},
-        {ColumnRole::Displacement,
-         "displacement",
-         Quantity::Length,
-         {"displacement", "disp", "x", "deflection", "travel", "position", "weg", "verschiebung"},
-         &ColumnMapping::displacement,
-         &ColumnUnits::displacement,
-         {"angle", "rotation", "twist", "winkel", "drehwinkel", "verdrehwinkel", "verdrehung"}},
-        {ColumnRole::Force,
-         "force",
-         Quantity::Force,
-         {"force", "f", "load", "kraft"},
-         &ColumnMapping::force,
-         &ColumnUnits::force,
-         {"torque", "moment", "drehmoment"}},
-        {ColumnRole::Frequency,
-         "frequency",
-         Quantity::Frequency,
-         {"frequency", "freq", "frequenz"},
-         &ColumnMapping::frequency,
+        {ColumnRole::Time, "time", Quantity::Time, &ColumnMapping::time, &ColumnUnits::time},
+        {ColumnRole::Displacement, "displacement", Quantity::Length, &ColumnMapping::displacement,
+         &ColumnUnits::displacement},
+        {ColumnRole::Force, "force", Quantity::Force, &ColumnMapping::force, &ColumnUnits::force},
+        {ColumnRole::Frequency, "frequency", Quantity::Frequency, &ColumnMapping::frequency,
          &ColumnUnits::frequency},
-        {ColumnRole::Amplitude,
-         "amplitude",
-         Quantity::Length,
-         {"amplitude", "amp", "x0"},
-         &ColumnMapping::amplitude,
+        {ColumnRole::Amplitude, "amplitude", Quantity::Length, &ColumnMapping::amplitude,
          &ColumnUnits::amplitude},
-        {ColumnRole::Stiffness,
-         "stiffness",
-         Quantity::Stiffness,
-         {"stiffness", "k_dyn", "kdyn", "dynamic_stiffness", "k", "k*", "steifigkeit"},
-         &ColumnMapping::stiffness,
-         &ColumnUnits::stiffness,
-         {"torsional_stiffness", "rotational_stiffness", "drehsteifigkeit"}},
-        {ColumnRole::LossAngle,
-         "loss_angle",
-         Quantity::Angle,
-         {"loss_angle", "lossangle", "phase", "delta", "phase_angle", "loss", "verlustwinkel"},
-         &ColumnMapping::lossAngle,
+        {ColumnRole::Stiffness, "stiffness", Quantity::Stiffness, &ColumnMapping::stiffness,
+         &ColumnUnits::stiffness},
+        {ColumnRole::LossAngle, "loss_angle", Quantity::Angle, &ColumnMapping::lossAngle,
          &ColumnUnits::lossAngle},
-        {ColumnRole::Test,
-         "test",
-         Quantity::Text,
-         {"test", "test_id", "id", "case", "run"},
-         &ColumnMapping::test,
-         nullptr},
+        {ColumnRole::Test, "test", Quantity::Text, &ColumnMapping::test, nullptr},
     };
     return rows;
 }
@@ -197,37 +158,46 @@ double unitScale(ColumnRole role, const std::string& unitIn) {
     return row ? row->toCoreUnit : std::nan("");
 }
 
-// Header cell -> (normalised name, unit text).
-std::pair<std::string, std::string> nameAndUnit(const std::string& cell) {
+// A header cell's name (case kept, its unit removed) and unit text: "Force [kN]", "Disp (mm)",
+// "Tensile strain (Extension) (%)" (the last group), "time_s", "force_kn" (a unit suffix).
+struct CellName {
+    std::string name, unit;
+};
+CellName nameAndUnit(const std::string& cell) {
     std::string s = trim(cell), unit;
     for (auto [open, close] : {std::pair{'[', ']'}, std::pair{'(', ')'}}) {
         const auto a = s.find(open);
         const auto b = s.rfind(close);
         if (a != std::string::npos && b != std::string::npos && b > a) {
             unit = trim(s.substr(a + 1, b - a - 1));
+            // several groups: the unit is the last
+            if (unit.find_first_of("[]()") != std::string::npos) {
+                const auto last = s.rfind(open, b);
+                unit = trim(s.substr(last + 1, b - last - 1));
+            }
             s = trim(s.substr(0, a));
             break;
         }
     }
-    std::string n = lower(s);
-    for (char& c : n)
-        if (c == ' ' || c == '-') c = '_';
     // unit suffixes written into the name: time_s, force_kn, displacement_mm, ...
     static const char* suffixes[] = {
         "_n_per_mm", "_kn_per_mm", "_n_per_m", "_nmm_per_deg", "_nm_per_deg", "_nm_per_rad",
         "_s",        "_ms",        "_mm",      "_m",           "_um",         "_n",
         "_kn",       "_nmm",       "_nm",      "_hz",          "_deg",        "_rad"};
     if (unit.empty()) {
+        std::string n = lower(s);
+        for (char& c : n)
+            if (c == ' ' || c == '-') c = '_';
         for (const char* suf : suffixes) {
             const std::string sfx(suf);
             if (n.size() > sfx.size() && n.compare(n.size() - sfx.size(), sfx.size(), sfx) == 0) {
                 unit = sfx.substr(1);
-                n = n.substr(0, n.size() - sfx.size());
+                s = s.substr(0, s.size() - sfx.size());
                 break;
             }
         }
     }
-    return {n, unit};
+    return {s, unit};
 }
 
 bool parseCell(std::string_view cell, bool decimalComma, double& v) {
@@ -296,33 +266,125 @@ constexpr std::size_t kPreviewColumns = 256;
 
 using RoleColumns = std::array<int, kColumnRoles.size()>;  // by role: 0-based column, -1 if none
 
-bool namedBy(const std::vector<std::string_view>& aliases, const std::string& name) {
-    return std::find(aliases.begin(), aliases.end(), name) != aliases.end();
-}
+// How strongly a header says a column's role, weakest first: by its unit alone ("Channel 1
+// [mm]", a units row's "mm"), by a word of its name ("Axial Force"), by its whole name being
+// one of the importer's names ("force": the first such column takes the role), by the mapping.
+enum class Evidence { None, Unit, Word, Alias, Mapping };
 
-// Whether header cell `cell` (normalised name `name`) is the column of `role`: the
-// mapping's name when it gives one, else one of the role's aliases.
-bool namesRole(const std::string& cell, const std::string& name, ColumnRole role,
-               const ColumnMapping& mapping) {
-    const std::string& mapped = mapping[role];
-    if (!mapped.empty()) return lower(trim(mapped)) == lower(trim(cell)) || lower(mapped) == name;
-    return namedBy(roleRow(role).aliases, name) || namedBy(roleRow(role).rotationalAliases, name);
-}
+// What one header cell says of its column without a mapping.
+struct ColumnReading {
+    std::optional<ColumnRole> role;
+    Evidence evidence = Evidence::None;
+    MeasuredMotion nameMotion = MeasuredMotion::Unstated;  // what the name says ("torque")
+    std::string unit;  // the header's, else the units row's; "" for none
+};
 
-// The column of each role in a header row (the first column naming a role takes it).
-RoleColumns assignRoles(const std::vector<std::string>& cells, const ColumnMapping& mapping) {
-    RoleColumns columnOf;
-    columnOf.fill(-1);
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-        const std::string name = nameAndUnit(cells[c]).first;
-        for (ColumnRole role : kColumnRoles) {
-            int& column = columnOf[static_cast<std::size_t>(role)];
-            if (column >= 0 || !namesRole(cells[c], name, role, mapping)) continue;
-            column = static_cast<int>(c);
-            break;
+// The roles a name-less column's unit may say: a time, a length or angle, a force or torque.
+constexpr std::array<ColumnRole, 3> kUnitRoles = {ColumnRole::Time, ColumnRole::Displacement,
+                                                  ColumnRole::Force};
+
+// `rowUnit`: the column's cell of the units row under the header ("" for none). A name's
+// word counts only when the unit, if any, is one of the role's ("Displacement Rate [mm/s]"
+// is no displacement); a whole-name alias is read as always (a wrong unit is refused).
+ColumnReading readColumn(const std::string& cell, const std::string& rowUnit) {
+    const CellName cn = nameAndUnit(cell);
+    ColumnReading c;
+    c.unit = cn.unit.empty() ? rowUnit : cn.unit;
+    const detail::NameReading n = detail::readName(cn.name);
+    if (n.evidence == detail::NameEvidence::Alias) {
+        c.role = n.role;
+        c.evidence = Evidence::Alias;
+        c.nameMotion = n.motion;
+    } else if (n.evidence == detail::NameEvidence::Word) {
+        if (c.unit.empty() || findUnit(*n.role, c.unit)) {
+            c.role = n.role;
+            c.evidence = Evidence::Word;
+            c.nameMotion = n.motion;
         }
+    } else if (n.evidence == detail::NameEvidence::None && !c.unit.empty()) {
+        for (ColumnRole r : kUnitRoles)
+            if (findUnit(r, c.unit)) {
+                c.role = r;
+                c.evidence = Evidence::Unit;
+                break;
+            }
     }
-    return columnOf;
+    return c;
+}
+
+// The 1-based column number of a mapping "#N"; 0 for "#0"; nullopt for a column name.
+std::optional<std::size_t> mappedNumber(const std::string& mapped) {
+    const std::string m = trim(mapped);
+    if (m.size() < 2 || m.front() != '#' ||
+        !std::all_of(m.begin() + 1, m.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) ||
+        m.size() > 10)
+        return std::nullopt;
+    return static_cast<std::size_t>(std::stoul(m.substr(1)));
+}
+
+// Whether the mapping's name `mapped` names header cell `cell`: the cell as written, or its
+// name without the unit ("Position Feedback" for "Position Feedback [mm]"), blanks, case and
+// '_' aside.
+bool mappingNames(const std::string& mapped, const std::string& cell) {
+    if (lower(trim(mapped)) == lower(trim(cell))) return true;
+    const std::vector<std::string> words = detail::nameWords(nameAndUnit(cell).name);
+    return !words.empty() && words == detail::nameWords(nameAndUnit(mapped).name);
+}
+
+// The columns of a header row's roles: by the mapping where it names one, else the column
+// with the strongest evidence. Two columns with the same evidence below an alias are not
+// guessed: the role gets none and `candidates` names them.
+struct RoleAssignment {
+    RoleColumns columnOf;  // -1: no column (or several candidates)
+    std::array<std::vector<int>, kColumnRoles.size()> candidates;  // when ambiguous
+    std::vector<ColumnReading> readings;                           // by column
+
+    int column(ColumnRole r) const { return columnOf[static_cast<std::size_t>(r)]; }
+    bool ambiguous(ColumnRole r) const { return !candidates[static_cast<std::size_t>(r)].empty(); }
+};
+
+// `unitsRow`: the cells of a units row under the header (empty: none). `minimum`: the
+// weakest evidence that counts (the header search reads a row holding numbers by its names
+// only).
+RoleAssignment assignRoles(const std::vector<std::string>& cells,
+                           const std::vector<std::string>& unitsRow, const ColumnMapping& mapping,
+                           Evidence minimum = Evidence::Unit) {
+    RoleAssignment a;
+    a.columnOf.fill(-1);
+    std::vector<bool> taken(cells.size(), false);
+    for (std::size_t c = 0; c < cells.size(); ++c)
+        a.readings.push_back(
+            readColumn(cells[c], unitsRow.size() == cells.size() ? unitsRow[c] : std::string()));
+    for (ColumnRole role : kColumnRoles) {
+        const std::string& mapped = mapping[role];
+        if (mapped.empty()) continue;
+        int& column = a.columnOf[static_cast<std::size_t>(role)];
+        if (const std::optional<std::size_t> n = mappedNumber(mapped)) {
+            if (*n >= 1 && *n <= cells.size()) column = static_cast<int>(*n - 1);
+        } else {
+            for (std::size_t c = 0; c < cells.size() && column < 0; ++c)
+                if (mappingNames(mapped, cells[c])) column = static_cast<int>(c);
+        }
+        if (column >= 0) taken[static_cast<std::size_t>(column)] = true;
+    }
+    for (ColumnRole role : kColumnRoles) {
+        if (!mapping[role].empty()) continue;
+        Evidence best = Evidence::None;
+        std::vector<int> found;
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+            const ColumnReading& r = a.readings[c];
+            if (taken[c] || r.role != role || r.evidence < minimum || r.evidence < best) continue;
+            if (r.evidence > best) found.clear();
+            best = r.evidence;
+            found.push_back(static_cast<int>(c));
+        }
+        if (found.empty()) continue;
+        if (found.size() == 1 || best == Evidence::Alias)
+            a.columnOf[static_cast<std::size_t>(role)] = found.front();
+        else
+            a.candidates[static_cast<std::size_t>(role)] = found;
+    }
+    return a;
 }
 
 // The roles a time series needs, and those a stiffness table needs.
@@ -331,31 +393,78 @@ constexpr std::array<ColumnRole, 3> kLoopRoles = {ColumnRole::Time, ColumnRole::
 constexpr std::array<ColumnRole, 3> kTableRoles = {ColumnRole::Frequency, ColumnRole::Stiffness,
                                                    ColumnRole::LossAngle};
 
-int countNamed(const RoleColumns& columns, const std::array<ColumnRole, 3>& roles) {
+// The roles of `roles` a header names (one column, or several candidates).
+int countNamed(const RoleAssignment& a, const std::array<ColumnRole, 3>& roles) {
     int n = 0;
-    for (ColumnRole r : roles) n += columns[static_cast<std::size_t>(r)] >= 0;
+    for (ColumnRole r : roles) n += a.column(r) >= 0 || a.ambiguous(r);
     return n;
 }
 
-// Where the header is: its line, where that line starts, its delimiter and cells, and the
-// lines before it.
+// A unit as a units row writes it: "kN", "[kN]", "(kN)"; "" and "-" for none.
+std::string unitCell(std::string_view cell) {
+    std::string u = trim(std::string(cell));
+    if (u.size() >= 2 &&
+        ((u.front() == '[' && u.back() == ']') || (u.front() == '(' && u.back() == ')')))
+        u = trim(u.substr(1, u.size() - 2));
+    return u == "-" ? std::string() : u;
+}
+
+// Whether a cell holds a number (either decimal separator).
+bool holdsNumber(std::string_view cell) {
+    double v = 0.0;
+    const std::string_view c = detail::trimBlanks(cell);
+    return parseCell(c, false, v) || parseCell(c, true, v);
+}
+
+// The units of a row under a header, if it is a units row as rigs write one ("s,mm,N",
+// "(sec),(mm),(N)"): no cell a number, one at least a unit of a time, length or force.
+// Empty otherwise.
+std::vector<std::string> unitsRowOf(const std::vector<std::string>& cells) {
+    bool unit = false;
+    for (const std::string& c : cells) {
+        if (holdsNumber(c)) return {};
+        const std::string u = unitCell(c);
+        for (ColumnRole r : kUnitRoles) unit = unit || (!u.empty() && findUnit(r, u));
+    }
+    if (!unit) return {};
+    std::vector<std::string> out;
+    for (const std::string& c : cells) out.push_back(unitCell(c));
+    return out;
+}
+
+// Where the header is: its line, where that line starts, its delimiter and cells, the
+// units row under it (if the next line is one), and the lines before it.
 struct HeaderLocation {
     bool found = false;  // a row names the roles (or the options give the line)
     int line = 0;        // 0: the text has no non-blank line
     std::size_t offset = 0;
     char delimiter = ',';
     std::vector<std::string> cells;
+    std::vector<std::string> unitsRow;                  // empty: none
     std::vector<std::pair<int, std::string>> preamble;  // line, text
 };
 
 // The header: the options' line, else the first of the first kHeaderSearchLines lines
-// whose cells name all roles of a time series or a table. Not found: the line naming the
-// most roles, else the first non-blank line (for the message, or the preview).
+// whose cells (with the units row under them) name all roles of a time series or a table.
+// Not found: the line naming the most roles, else the first non-blank line (for the
+// message, or the preview).
 HeaderLocation locateHeader(std::string_view text, std::size_t start, const ImportOptions& o) {
     HeaderLocation best;
     int bestNamed = -1;
     std::vector<std::pair<int, std::string>> before;
     detail::LineScanner lines(text);
+    // the next non-blank line's content after `pos` (a scanner of its own: they only go
+    // forward)
+    detail::LineScanner ahead(text);
+    const auto nextContent = [&](std::size_t pos) {
+        while (pos < text.size()) {
+            const detail::TextLine l = ahead.at(pos);
+            const std::string_view content = detail::lineContent(text, l);
+            if (!content.empty()) return content;
+            pos = l.next;
+        }
+        return std::string_view();
+    };
     int lineNo = 1;
     for (std::size_t pos = start;
          pos < text.size() && lineNo <= std::max(o.headerLine, kHeaderSearchLines); ++lineNo) {
@@ -374,7 +483,15 @@ HeaderLocation locateHeader(std::string_view text, std::size_t start, const Impo
         here.preamble = before;
         if (content.front() != '#' || o.headerLine > 0) {
             here.cells = detail::tokeniseLine(content, here.delimiter);
-            const RoleColumns roles = assignRoles(here.cells, o.mapping);
+            const std::string_view next = nextContent(pos);
+            if (!next.empty() && next.front() != '#')
+                here.unitsRow = unitsRowOf(detail::tokeniseLine(next, here.delimiter));
+            // a row holding numbers (a data row, "Gauge length [mm],50") names roles by its
+            // names only, never by its units
+            const bool numbers = std::any_of(here.cells.begin(), here.cells.end(),
+                                             [](const std::string& c) { return holdsNumber(c); });
+            const RoleAssignment roles = assignRoles(here.cells, here.unitsRow, o.mapping,
+                                                     numbers ? Evidence::Alias : Evidence::Unit);
             const int named =
                 std::max(countNamed(roles, kLoopRoles), countNamed(roles, kTableRoles));
             if (named == 3 || o.headerLine > 0) {
@@ -404,6 +521,7 @@ struct ImportHeader {
     // (index in kColumnRoles), -1 for a column no row is read at.
     std::vector<ColumnRole> readRoles;
     std::vector<int> roleOfColumn;
+    std::vector<MeasuredMotion> nameMotion;  // by column: what its name says ("torque")
 
     int column(ColumnRole r) const { return columnOf[static_cast<std::size_t>(r)]; }
     bool has(ColumnRole r) const { return column(r) >= 0; }
@@ -419,9 +537,72 @@ std::string roleList(const std::vector<ColumnRole>& roles) {
     return s;
 }
 
-// Reads the header row: each column's role and unit, the file's kind and decimal separator
-// (into `d`, whose delimiter is set).
-ImportHeader readHeader(const std::vector<std::string_view>& cells, int lineNo,
+// The mapping a message suggests for column `c` of role `role`: its name without the unit
+// when that names no other column, else its number.
+std::string suggestedMapping(const std::vector<std::string>& cells, std::size_t c,
+                             ColumnRole role) {
+    const std::string name = nameAndUnit(cells[c]).name;
+    bool unique = !detail::nameWords(name).empty();
+    for (std::size_t k = 0; k < cells.size() && unique; ++k)
+        unique = k == c || !mappingNames(name, cells[k]);
+    const std::string value = unique && name.find_first_of("\",=") == std::string::npos
+                                  ? (name.find(' ') == std::string::npos ? name : '"' + name + '"')
+                                  : std::to_string(c + 1);
+    return std::string(columnRoleKey(role)) + "=" + value;
+}
+
+// InputError at the header for a mapping that names no column or one column twice, and for
+// two or more candidates of one of `needed` roles (the columns named, with the mapping that
+// picks one).
+void checkAssignment(const RoleAssignment& a, const std::vector<std::string>& cells,
+                     const std::vector<std::string>& keys, const ColumnMapping& mapping,
+                     const std::vector<ColumnRole>& needed, const std::string& src, int line) {
+    for (ColumnRole role : kColumnRoles) {
+        const std::string& mapped = mapping[role];
+        const std::string key(columnRoleKey(role));
+        if (mapped.empty()) continue;
+        if (a.column(role) < 0) {
+            const std::optional<std::size_t> n = mappedNumber(mapped);
+            throw InputError(
+                src, line, 0, detail::excerpt(mapped),
+                !n ? "the mapping names column '" + detail::excerpt(mapped) + "' for " + key +
+                         ", but the header has no such column"
+                : *n == 0
+                    ? "the mapping names column 0 for " + key + ": columns count from 1"
+                    : "the mapping names column " + std::to_string(*n) + " for " + key +
+                          ", but the header has " + std::to_string(cells.size()) + " columns");
+        }
+        for (ColumnRole other : kColumnRoles)
+            if (other < role && !mapping[other].empty() && a.column(other) == a.column(role)) {
+                const auto c = static_cast<std::size_t>(a.column(role));
+                throw InputError(src, line, a.column(role) + 1, keys[c],
+                                 "the mapping names column '" + keys[c] + "' for both " +
+                                     std::string(columnRoleKey(other)) + " and " + key);
+            }
+    }
+    for (ColumnRole role : needed) {
+        const std::vector<int>& cs = a.candidates[static_cast<std::size_t>(role)];
+        if (cs.empty()) continue;
+        std::string list;
+        for (std::size_t i = 0; i < cs.size(); ++i)
+            list += std::string(i == 0               ? ""
+                                : i + 1 == cs.size() ? " and "
+                                                     : ", ") +
+                    "'" + keys[static_cast<std::size_t>(cs[i])] + "' (column " +
+                    std::to_string(cs[i] + 1) + ")";
+        const std::string key(columnRoleKey(role));
+        throw InputError(src, line, cs.front() + 1, keys[static_cast<std::size_t>(cs.front())],
+                         std::to_string(cs.size()) + " columns could be the " + key + ", " + list +
+                             ": pick one with a column mapping, e.g. --columns " +
+                             suggestedMapping(cells, static_cast<std::size_t>(cs.back()), role) +
+                             " on the command line or the " + key + " column in the import dialog");
+    }
+}
+
+// Reads the header row (with the units row under it, if any): each column's role and unit,
+// the file's kind and decimal separator (into `d`, whose delimiter is set).
+ImportHeader readHeader(const std::vector<std::string_view>& cells,
+                        const std::vector<std::string>& unitsRow, int lineNo,
                         const std::string& src, const ImportOptions& o, MeasuredData& d) {
     ImportHeader h;
     h.line = lineNo;
@@ -429,11 +610,13 @@ ImportHeader readHeader(const std::vector<std::string_view>& cells, int lineNo,
         h.cells.emplace_back(trim(std::string(c)));
         h.keys.push_back(detail::excerpt(h.cells.back()));
     }
-    h.columnOf = assignRoles(h.cells, o.mapping);
+    const RoleAssignment roles = assignRoles(h.cells, unitsRow, o.mapping);
+    h.columnOf = roles.columnOf;
+    for (const ColumnReading& r : roles.readings) h.nameMotion.push_back(r.nameMotion);
     h.scales.assign(h.cells.size(), 1.0);
     d.columns.clear();
     for (std::size_t c = 0; c < h.cells.size(); ++c) {
-        DetectedColumn dc{h.cells[c], "", nameAndUnit(h.cells[c]).second, 1.0};
+        DetectedColumn dc{h.cells[c], "", nameAndUnit(h.cells[c]).unit, 1.0};
         for (ColumnRole role : kColumnRoles) {
             if (h.column(role) != static_cast<int>(c)) continue;
             const std::string key(columnRoleKey(role));
@@ -450,23 +633,22 @@ ImportHeader readHeader(const std::vector<std::string_view>& cells, int lineNo,
         }
         d.columns.push_back(dc);
     }
-    for (ColumnRole role : kColumnRoles) {
-        const std::string& mapped = o.mapping[role];
-        if (!mapped.empty() && !h.has(role))
-            throw InputError(src, lineNo, 0, detail::excerpt(mapped),
-                             "the mapping names column '" + detail::excerpt(mapped) + "' for " +
-                                 std::string(columnRoleKey(role)) +
-                                 ", but the header has no such column");
+    const bool loops = countNamed(roles, kLoopRoles) == 3;
+    const bool table = !loops && countNamed(roles, kTableRoles) == 3;
+    std::vector<ColumnRole> needed;
+    if (loops || table) {
+        const auto& kindRoles = loops ? kLoopRoles : kTableRoles;
+        needed.assign(kindRoles.begin(), kindRoles.end());
+        needed.push_back(loops ? ColumnRole::Test : ColumnRole::Amplitude);  // optional
     }
-    const bool loops = countNamed(h.columnOf, kLoopRoles) == 3;
-    const bool table = countNamed(h.columnOf, kTableRoles) == 3;
+    checkAssignment(roles, h.cells, h.keys, o.mapping, needed, src, lineNo);
     if (!loops && !table) {
         // name what is missing of the kind the row comes closest to
-        const bool nearLoops =
-            countNamed(h.columnOf, kLoopRoles) >= countNamed(h.columnOf, kTableRoles);
+        const bool nearLoops = countNamed(roles, kLoopRoles) >= countNamed(roles, kTableRoles);
         const auto& kindRoles = nearLoops ? kLoopRoles : kTableRoles;
         std::vector<ColumnRole> named, missing;
-        for (ColumnRole r : kindRoles) (h.has(r) ? named : missing).push_back(r);
+        for (ColumnRole r : kindRoles)
+            (h.has(r) || roles.ambiguous(r) ? named : missing).push_back(r);
         std::string row;
         for (const std::string& c : h.cells) row += (row.empty() ? "" : " | ") + c;
         const std::string message =
@@ -476,10 +658,14 @@ ImportHeader readHeader(const std::vector<std::string_view>& cells, int lineNo,
                       (o.headerLine > 0 ? std::string()
                                         : ", nor does any row of the first " +
                                               std::to_string(kHeaderSearchLines) + " lines") +
-                      "; this row reads '" + detail::excerpt(row, 80) + "'"
+                      "; this row reads '" + detail::excerpt(row, 80) +
+                      "' (--header-line and --columns pick them)"
                 : "header names " + roleList(named) + " but no " + roleList(missing) +
                       " column (a " + (nearLoops ? "time series" : "stiffness table") + " needs " +
-                      roleList({kindRoles.begin(), kindRoles.end()}) + ")";
+                      roleList({kindRoles.begin(), kindRoles.end()}) +
+                      "; name it with a column mapping, e.g. --columns " +
+                      std::string(columnRoleKey(missing.front())) +
+                      "=NAME|NUMBER on the command line or in the import dialog)";
         throw InputError(src, lineNo, 0, "", message);
     }
     d.kind = loops ? MeasuredData::Kind::Loops : MeasuredData::Kind::Table;
@@ -498,15 +684,6 @@ ImportHeader readHeader(const std::vector<std::string_view>& cells, int lineNo,
         h.roleOfColumn[static_cast<std::size_t>(h.column(role))] = static_cast<int>(role);
     }
     return h;
-}
-
-// A unit as a units row writes it: "kN", "[kN]", "(kN)"; "" and "-" for none.
-std::string unitCell(std::string_view cell) {
-    std::string u = trim(std::string(cell));
-    if (u.size() >= 2 &&
-        ((u.front() == '[' && u.back() == ']') || (u.front() == '(' && u.back() == ')')))
-        u = trim(u.substr(1, u.size() - 2));
-    return u == "-" ? std::string() : u;
 }
 
 // The row under the header, if it is a units row (no role's cell holds a number, one
@@ -736,11 +913,24 @@ class LoopGroups {
         Group& g = groups_[current_];
         const double t = row[ColumnRole::Time], x = row[ColumnRole::Displacement],
                      f = row[ColumnRole::Force];
+        if (g.rows > 0 && t == g.lastTimeS) {
+            // the same time stamp as the test's sample before (a turning point logged twice, a
+            // rounded time stamp): one sample, the mean of the rows
+            const double n = static_cast<double>(++g.sameTimeRows);
+            double& xm = displacementMm_[g.lastRow];
+            double& fm = forceN_[g.lastRow];
+            xm += (x - xm) / n;
+            fm += (f - fm) / n;
+            ++merged_;
+            return;
+        }
         if (g.rows > 0 && !(t > g.lastTimeS))
             failAt(header, src_, row.line, ColumnRole::Time,
-                   "time does not increase (" + formatNumber(t) + " after " +
+                   "time goes backwards (" + formatNumber(t) + " after " +
                        formatNumber(g.lastTimeS) + ")");
         g.lastTimeS = t;
+        g.lastRow = timeS_.size();
+        g.sameTimeRows = 1;
         ++g.rows;
         timeS_.push_back(t);
         displacementMm_.push_back(x);
@@ -748,6 +938,8 @@ class LoopGroups {
         if (groups_.size() > 1) testOfRow_.push_back(current_);
     }
     bool empty() const { return groups_.empty(); }
+    // Rows merged into the sample before them (the same time stamp), over all tests.
+    std::size_t mergedRows() const { return merged_; }
     // Analyses every test (analyseMeasuredLoop) into `out`; a test that cannot be analysed
     // is refused at the line of its first row (the file named once, the test by its id).
     void analyseInto(std::vector<MeasuredLoop>& out) {
@@ -793,7 +985,9 @@ class LoopGroups {
         std::string id;
         int firstLine = 0;  // line of its first row
         double lastTimeS = 0.0;
-        std::size_t rows = 0;
+        std::size_t rows = 0;          // samples (merged rows count once)
+        std::size_t lastRow = 0;       // index of its last sample in the file-long columns
+        std::size_t sameTimeRows = 1;  // rows averaged into that sample
     };
     const std::string& src_;
     std::vector<Group> groups_;  // in the order they first appear
@@ -801,6 +995,7 @@ class LoopGroups {
     std::size_t current_ = 0;  // the group of the last row
     std::vector<double> timeS_, displacementMm_, forceN_;
     std::vector<std::size_t> testOfRow_;  // by row: its group (once a second test appears)
+    std::size_t merged_ = 0;
 };
 
 StiffnessPoint readStiffnessPoint(const RowValues& row, const ImportHeader& h,
@@ -830,8 +1025,8 @@ void readMotion(const ImportHeader& h, MeasuredData& d, const std::string& src) 
         MeasuredMotion m = MeasuredMotion::Unstated;
         if (const UnitRow* u = findUnit(role, d.columns[c].unit))
             m = u->rotational ? MeasuredMotion::Rotational : MeasuredMotion::Translational;
-        else if (namedBy(roleRow(role).rotationalAliases, nameAndUnit(h.cells[c]).first))
-            m = MeasuredMotion::Rotational;
+        else
+            m = h.nameMotion[c];
         if (m == MeasuredMotion::Unstated) continue;
         const std::string column =
             h.keys[c] +
@@ -947,7 +1142,7 @@ MeasuredData importMeasured(const std::string& text, const std::string& src,
         text, loc.offset, loc.line, d.delimiter, src,
         [&](const detail::CsvRecord& r) {
             if (!header) {
-                header = readHeader(r.cells, r.line, src, o, d);
+                header = readHeader(r.cells, loc.unitsRow, r.line, src, o, d);
                 if (d.kind == MeasuredData::Kind::Loops)
                     groups.reserve(rows);
                 else
@@ -971,6 +1166,7 @@ MeasuredData importMeasured(const std::string& text, const std::string& src,
     if (header) readMotion(*header, d, src);
     const bool noRows = d.kind == MeasuredData::Kind::Table ? d.table.empty() : groups.empty();
     if (noRows) throw InputError(src, d.headerLine, 0, "", "no data rows after the header");
+    d.mergedRows = groups.mergedRows();
     groups.analyseInto(d.loops);
     return d;
 }
@@ -979,22 +1175,43 @@ MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o)
     return importMeasured(readTextFile(path, o.maxBytes), path, o);
 }
 
-HeaderColumn readHeaderCell(const std::string& cell) {
+namespace {
+// Column `c`'s unit, its scale to `role`'s core unit and the motion it says, as `role`.
+HeaderColumn readAs(ColumnRole role, const ColumnReading& r) {
     HeaderColumn h;
-    const auto [name, unit] = nameAndUnit(cell);
-    h.unit = unit;
-    for (ColumnRole role : kColumnRoles) {
-        const bool rotationalName = namedBy(roleRow(role).rotationalAliases, name);
-        if (!rotationalName && !namedBy(roleRow(role).aliases, name)) continue;
-        h.role = role;
-        h.scale = unitScale(role, unit);
-        if (const UnitRow* row = findUnit(role, unit))
-            h.motion = row->rotational ? MeasuredMotion::Rotational : MeasuredMotion::Translational;
-        else if (rotationalName)
-            h.motion = MeasuredMotion::Rotational;
-        break;
-    }
+    h.role = role;
+    h.unit = r.unit;
+    h.scale = unitScale(role, r.unit);
+    if (const UnitRow* row = findUnit(role, r.unit))
+        h.motion = row->rotational ? MeasuredMotion::Rotational : MeasuredMotion::Translational;
+    else
+        h.motion = r.nameMotion;
     return h;
+}
+}  // namespace
+
+HeaderColumn readHeaderCell(const std::string& cell) {
+    const ColumnReading r = readColumn(cell, "");
+    if (r.role) return readAs(*r.role, r);
+    HeaderColumn h;
+    h.unit = r.unit;
+    return h;
+}
+
+HeaderRoles readHeaderRoles(const std::vector<std::string>& cells, const ColumnMapping& mapping,
+                            const std::vector<ColumnRole>& needed, const std::string& src,
+                            int line) {
+    const RoleAssignment a = assignRoles(cells, {}, mapping);
+    std::vector<std::string> keys;
+    for (const std::string& c : cells) keys.push_back(detail::excerpt(c));
+    checkAssignment(a, cells, keys, mapping, needed, src, line);
+    HeaderRoles out;
+    out.column = a.columnOf;
+    for (ColumnRole role : kColumnRoles)
+        if (const int c = a.column(role); c >= 0)
+            out.read[static_cast<std::size_t>(role)] =
+                readAs(role, a.readings[static_cast<std::size_t>(c)]);
+    return out;
 }
 
 }  // namespace bushing::core

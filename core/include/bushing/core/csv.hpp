@@ -23,8 +23,12 @@ struct DisplacementHistory {
 // tolerated). InputError with file, line and column for a non-numeric cell (quoted in a short
 // excerpt), a ragged row, NaN/Inf, non-increasing time, missing columns, fewer than 2 rows,
 // UTF-16/32 text or NUL bytes.
-DisplacementHistory parseDisplacementCsv(const std::string& text, const std::string& sourceName);
-DisplacementHistory readDisplacementCsv(const std::string& path);
+// `mapping` (time and displacement) and `headerLine` (1-based; 0: the first line) as in the
+// measured importer's ImportOptions.
+DisplacementHistory parseDisplacementCsv(const std::string& text, const std::string& sourceName,
+                                         const ColumnMapping& mapping = {}, int headerLine = 0);
+DisplacementHistory readDisplacementCsv(const std::string& path, const ColumnMapping& mapping = {},
+                                        int headerLine = 0);
 
 // Shortest text that reads back to the same double ("%.17g" trimmed).
 std::string formatNumber(double v);

@@ -2,6 +2,7 @@
 // Measured test-rig data: CSV import of force-displacement time series and of
 // dynamic-stiffness tables, detection of excitation and steady cycles, and the
 // model-vs-measurement deviation table (thesis Table 6.1).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -101,6 +102,10 @@ struct MeasuredData {
     int unitsLine = 0;                  // line of the units row under the header; 0: none
     std::vector<std::string> preamble;  // non-blank lines before the header (rig metadata)
     std::vector<MeasuredLoop> loops;
+    // Rows merged into the row before them: consecutive rows of a test with the same time
+    // stamp (a turning point logged twice, a fast logger's rounded time) are one sample, the
+    // mean of their displacements and forces; the loops hold the merged record.
+    std::size_t mergedRows = 0;
     std::vector<StiffnessPoint> table;
     MeasuredMotion motion = MeasuredMotion::Unstated;
     std::string motionColumn;  // the header cell that says so (its unit added), or ""
@@ -114,6 +119,16 @@ std::string measuredMotionMismatch(const MeasuredData& data, Direction d);
 // The same for any file whose `column` says it moves by `motion` ("" when Unstated).
 std::string motionMismatch(MeasuredMotion motion, const std::string& column, Direction d);
 
+// Column roles: by the mapping where it names a column; else by the column's name, the
+// whole name one of the importer's names ("time", "disp", "Kraft": the first such column
+// takes the role) or a word of it from the vocabulary of testing-machine and rig software
+// ("Axial Displacement", "Standardweg", "Load Cell", "Running Time", "Drehmoment"); else,
+// for a name that says nothing ("LVDT"-like channel names, "Channel 1"), by its unit (s, ms,
+// min: time; a length or angle: displacement; a force or torque: force), from the header
+// cell or a units row under it. Two columns with the same evidence for a role a file needs
+// are not guessed: InputError at the header naming both and the mapping that picks one.
+// Time must increase within a test; consecutive rows of the same time are merged
+// (MeasuredData::mergedRows), a time going backwards is refused at its line.
 // Reads CSV text, tokenised by RFC 4180 (quoted cells may hold delimiters, quotes and line
 // breaks; LF, CRLF or CR line ends). The header is the first row naming the roles (lines of
 // metadata before it are skipped and kept in `preamble`), or ImportOptions::headerLine;
@@ -145,10 +160,10 @@ struct CsvPreview {
 CsvPreview previewMeasured(const std::string& text, std::size_t maxRows = 20,
                            const ImportOptions& o = {});
 
-// How the importer reads one header cell without a mapping: the role whose alias the
-// cell's name is (nullopt: none), the unit it names ("" for none) and the factor to the
-// core unit (NaN: a unit the role cannot be written in). The displacement-history reader
-// (csv.hpp) reads its header by this, so both accept the same headers and units.
+// How the importer reads one header cell without a mapping: the role its name or, for a
+// name that says none, its unit names (nullopt: none), the unit it names ("" for none) and the
+// factor to the core unit (NaN: a unit the role cannot be written in). The displacement-history
+// reader (csv.hpp) reads its header by this, so both accept the same headers and units.
 struct HeaderColumn {
     std::optional<ColumnRole> role;
     std::string unit;
@@ -157,6 +172,19 @@ struct HeaderColumn {
     MeasuredMotion motion = MeasuredMotion::Unstated;
 };
 HeaderColumn readHeaderCell(const std::string& cell);
+// The columns of a header row's roles as the importer finds them (the mapping, then names,
+// then units): by role, the 0-based column (-1: none) and how it reads as that role.
+// InputError at `line` of `src` for a mapping that names no column, or one column for two
+// roles, and for two or more candidates of one of the `needed` roles (the importer's
+// messages). The displacement-history reader (csv.hpp) finds its columns by this.
+struct HeaderRoles {
+    std::array<int, kColumnRoles.size()> column{};
+    std::array<HeaderColumn, kColumnRoles.size()> read;
+    int operator[](ColumnRole r) const { return column[static_cast<std::size_t>(r)]; }
+};
+HeaderRoles readHeaderRoles(const std::vector<std::string>& cells, const ColumnMapping& mapping,
+                            const std::vector<ColumnRole>& needed, const std::string& src,
+                            int line);
 
 // Detects shape, frequency, amplitude and steady cycles of one loop test and analyses
 // it; used by the importer, exposed for tests. Throws InputError if the record holds

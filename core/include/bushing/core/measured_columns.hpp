@@ -40,7 +40,9 @@ std::string_view columnRoleKey(ColumnRole r);
 // N/mm, deg); none for the test id.
 std::vector<std::string_view> columnRoleUnits(ColumnRole r);
 
-// Explicit column names (header text without unit); empty = find by alias.
+// Explicit columns: a header cell as written or its name without the unit ("Position
+// Feedback" for "Position Feedback [mm]"), or "#N" for the N-th column (1-based, for a
+// header whose names say nothing); empty = found by name or unit.
 struct ColumnMapping {
     std::string time, displacement, force;                   // loops
     std::string frequency, amplitude, stiffness, lossAngle;  // tables
