@@ -20,6 +20,8 @@ add_executable(core_tests
   core/measured_forms_test.cpp
   core/measured_fast_path_test.cpp
   core/measured_rotational_test.cpp
+  core/measured_header_corpus_test.cpp
+  core/measured_repeated_time_test.cpp
   core/fit_test.cpp
   core/start_design_test.cpp
   core/family_test.cpp
@@ -38,7 +40,8 @@ target_compile_definitions(core_tests PRIVATE BUSHING_SOURCE_DIR="${PROJECT_SOUR
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
-add_executable(cli_tests cli/cli_test.cpp cli/cli_rig_test.cpp cli/datasheet_cli_test.cpp)
+add_executable(cli_tests cli/cli_test.cpp cli/cli_rig_test.cpp cli/datasheet_cli_test.cpp
+                         cli/cli_import_test.cpp)
 target_link_libraries(cli_tests PRIVATE bushing_core nlohmann_json::nlohmann_json bushing_warnings
                                         GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE

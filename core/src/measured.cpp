@@ -595,7 +595,7 @@ void checkAssignment(const RoleAssignment& a, const std::vector<std::string>& ce
                          std::to_string(cs.size()) + " columns could be the " + key + ", " + list +
                              ": pick one with a column mapping, e.g. --columns " +
                              suggestedMapping(cells, static_cast<std::size_t>(cs.back()), role) +
-                             " on the command line or the " + key + " column in the import dialog");
+                             " on the command line, or in the import dialog's columns");
     }
 }
 
@@ -1108,7 +1108,7 @@ MeasuredData importMeasured(const std::string& text, const std::string& src,
                          "file too large (" + std::to_string(text.size()) + " bytes)");
     const std::size_t start = detail::checkTextEncoding(text, src);
     const HeaderLocation loc = locateHeader(text, start, o);
-    if (loc.line == 0)
+    if (loc.line == 0 && o.headerLine == 0)
         throw InputError(src, 0, 0, "", "empty file: expected a header row and data rows");
     if (o.headerLine > 0 && !loc.found)
         throw InputError(src, o.headerLine, 0, "",
