@@ -946,10 +946,8 @@ void checkMotion(const std::vector<MeasuredData>& data, Direction dir,
 void describeImports(const std::vector<MeasuredData>& data, std::ostream& out,
                      Direction dir = Direction::X) {
     for (const auto& d : data) {
-        if (d.mergedRows > 0)
-            out << "# " << d.source << ": " << d.mergedRows
-                << (d.mergedRows == 1 ? " row" : " rows")
-                << " with the time stamp of the row before merged into it (the mean)\n";
+        if (const std::string merged = mergedRowsNote(d); !merged.empty())
+            out << "# " << d.source << ": " << merged << "\n";
         if (d.kind == MeasuredData::Kind::Table) {
             out << "# " << d.source << ": stiffness table, " << d.table.size() << " points\n";
             continue;

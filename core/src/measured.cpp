@@ -1171,6 +1171,12 @@ MeasuredData importMeasured(const std::string& text, const std::string& src,
     return d;
 }
 
+std::string mergedRowsNote(const MeasuredData& d) {
+    if (d.mergedRows == 0) return "";
+    return std::to_string(d.mergedRows) + (d.mergedRows == 1 ? " row" : " rows") +
+           " with the time stamp of the row before merged into it (the mean)";
+}
+
 MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o) {
     return importMeasured(readTextFile(path, o.maxBytes), path, o);
 }

@@ -84,4 +84,61 @@ TEST(MeasuredImportForms, TheUserPicksTheHeaderLineAndMapsTheColumns) {
     EXPECT_NEAR(loop.frequencyHz, 5.0, 1e-3);
 }
 
+// A writer of the rig file `name`: a header, then one 5 Hz, 1 mm sine of 257 rows t, x, F
+// (t, x, x, F: `twoLengths`), the row `repeat` (if any) logged twice.
+QString rigFile(const QTemporaryDir& dir, const char* name, const QByteArray& header,
+                int repeat = -1, bool twoLengths = false) {
+    const QString path = dir.filePath(QString::fromLatin1(name));
+    QByteArray text = header + '\n';
+    for (int k = 0; k <= 256; ++k) {
+        const double x = std::sin(2.0 * 3.141592653589793 * k / 64.0);
+        const QByteArray row = QByteArray::number(k / 320.0, 'g', 10) + ',' +
+                               QByteArray::number(x, 'g', 12) + ',' +
+                               (twoLengths ? QByteArray::number(x, 'g', 12) + ',' : QByteArray()) +
+                               QByteArray::number(1000.0 * x, 'g', 12) + '\n';
+        text += row;
+        if (k == repeat) text += row;
+    }
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(text);
+    return path;
+}
+
+// A header of a testing machine's words reads by them; rows of one time stamp merge, and
+// the detection says how many.
+TEST(MeasuredImportForms, MachineWordsReadAndRepeatedTimeStampsAreSaid) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    MeasuredImportDialog d;
+    ASSERT_TRUE(d.load(rigFile(dir, "utm.csv", "Zeit [s],Standardweg [mm],Standardkraft [N]", 16)));
+    ASSERT_TRUE(d.model().ok()) << d.model().error().toStdString();
+    EXPECT_EQ(d.model().detectedColumn(ColumnRole::Displacement), "Standardweg [mm]");
+    EXPECT_EQ(d.model().data()->mergedRows, 1u);
+    EXPECT_TRUE(d.model().detectionText().contains(
+        QStringLiteral("1 row with the time stamp of the row before merged")))
+        << d.model().detectionText().toStdString();
+}
+
+// Two candidates for a role: the dialog says which and that its columns pick one; picking
+// one in its Displacement box reads the file.
+TEST(MeasuredImportForms, AnAmbiguousHeaderNamesBothColumnsAndTheMappingPicksOne) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    MeasuredImportDialog d;
+    ASSERT_TRUE(d.load(
+        rigFile(dir, "rig.csv", "Time [s],Crosshead [mm],Extensometer [mm],Load [N]", -1, true)));
+    EXPECT_FALSE(d.model().ok());
+    const QString error = d.model().error();
+    EXPECT_TRUE(error.contains(QStringLiteral("'Crosshead [mm]' (column 2)")))
+        << error.toStdString();
+    EXPECT_TRUE(error.contains(QStringLiteral("'Extensometer [mm]' (column 3)")));
+    QComboBox* combo = d.roleCombo(ColumnRole::Displacement);
+    const int index = combo->findText(QStringLiteral("Extensometer [mm]"));
+    ASSERT_GT(index, 0);
+    combo->setCurrentIndex(index);
+    ASSERT_TRUE(d.model().ok()) << d.model().error().toStdString();
+    EXPECT_NEAR(d.model().data()->loops.at(0).amplitudeMm, 1.0, 1e-3);
+}
+
 }  // namespace

@@ -66,6 +66,8 @@ QString MeasuredFile::summary() const {
         parts << QStringLiteral("%1 constant-speed test%2")
                      .arg(triangle)
                      .arg(triangle == 1 ? "" : "s");
+    if (const std::string merged = core::mergedRowsNote(*data); !merged.empty())
+        parts << QString::fromStdString(merged);
     return parts.join(QStringLiteral(", "));
 }
 

@@ -175,6 +175,8 @@ QString MeasuredImportModel::detectionText(core::Direction direction) const {
     lines << QStringLiteral("%1 test%2 (time series)")
                  .arg(data_->loops.size())
                  .arg(data_->loops.size() == 1 ? "" : "s");
+    if (const std::string merged = core::mergedRowsNote(*data_); !merged.empty())
+        lines << QString::fromStdString(merged);
     for (const core::MeasuredLoop& l : data_->loops) {
         QString name = QString::fromStdString(l.name);
         const qsizetype open = name.lastIndexOf(QLatin1Char('['));

@@ -140,6 +140,9 @@ std::string motionMismatch(MeasuredMotion motion, const std::string& column, Dir
 // refused with "save as UTF-8".
 MeasuredData importMeasured(const std::string& text, const std::string& sourceName,
                             const ImportOptions& o = {});
+// What the import says of its merged rows (MeasuredData::mergedRows), for the CLI's import
+// description and the designer's import dialog and dock: "" for none.
+std::string mergedRowsNote(const MeasuredData& d);
 MeasuredData importMeasuredFile(const std::string& path, const ImportOptions& o = {});
 
 // The first rows of a CSV file as the importer splits them, for an import preview: the
