@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.24)
 project(BushingDesigner VERSION 0.1.0 LANGUAGES CXX)
 
 # Bushing Designer: calibration-point driven rubber bushing models for MSC Adams.
-# core/  : Qt-free numerical library (links Eigen, NLopt, nlohmann_json only)
+# core/  : Qt-free numerical library (links Eigen, Ceres, nlohmann_json, libcsv only)
 # ui/    : Qt6 widgets + QCustomPlot on top of core
 # app/   : main.cpp files only (bushing-cli, bushing-designer)
 
@@ -30,7 +30,6 @@ if(BUSHING_WARNINGS_AS_ERRORS)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(NLopt REQUIRED)
 # Ceres Solver (Debian libceres-dev): the fit's bounded Levenberg-Marquardt
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -23,6 +23,7 @@ add_library(bushing_core
   src/curves.cpp
   src/evaluation.cpp
   src/measured.cpp
+  src/column_words.cpp
   src/measured_analysis.cpp
   src/start_design.cpp
   src/fit.cpp
@@ -46,7 +47,7 @@ if(NOT LIBCSV_INCLUDE_DIR OR NOT LIBCSV_LIBRARY)
 endif()
 target_include_directories(bushing_core SYSTEM PRIVATE ${LIBCSV_INCLUDE_DIR})
 target_link_libraries(bushing_core
-  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt Ceres::ceres ${LIBCSV_LIBRARY} bushing_warnings)
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json Ceres::ceres ${LIBCSV_LIBRARY} bushing_warnings)
 target_compile_definitions(bushing_core PUBLIC BUSHING_VERSION="${PROJECT_VERSION}")
 set_target_properties(bushing_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

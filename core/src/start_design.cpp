@@ -355,7 +355,7 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
     d.type = BushingType::Rubber;
     d.routine = Routine::Exact;
     d.elastic = ref0.elastic;
-    double umax = ref0.reachMm, hardening = ref0.hardening;
+    double hardening = ref0.hardening;
     out.notes.push_back("elastic curve from the loop's centre line: K = " + num(d.elastic.kNPerMm) +
                         " N/mm, hardening from x1 = " + num(d.elastic.x1Mm) + " mm (c1 = " +
                         num(d.elastic.c1NPerMm3) + " N/mm^3) and x2 = " + num(d.elastic.x2Mm) +
@@ -378,7 +378,6 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
                 d.elastic.c2NPerMm3 = far.elastic.c2NPerMm3 * scale;
                 d.elastic.kmaxNPerMm =
                     std::max(far.elastic.kmaxNPerMm * scale, kKmaxMargin * d.elastic.kNPerMm);
-                umax = far.reachMm;
                 hardening = far.hardening;
                 out.notes.push_back("hardening from the largest loop, " + big->name + " (x0 = " +
                                     num(big->amplitudeMm) + " mm): x1 = " + num(d.elastic.x1Mm) +

@@ -42,7 +42,7 @@ expected="FIESUB Fiesub bushing_fiesub_last_error bushing_fiesub_reset bushing_f
 # the Adams utilities stay weak references the solver resolves
 nm -D "$lib" | grep -q ' w c_errmes$' || fail "c_errmes is not a weak reference"
 # the library loads and needs only the C++ runtime
-if ldd "$lib" | grep -qE 'libcsv|libnlopt'; then fail "depends on a third-party library"; fi
+if ldd "$lib" | grep -qE 'libcsv|libnlopt|libceres'; then fail "depends on a third-party library"; fi
 
 # the CMake build provides the library under the ROUTINE default's name too
 for name in bushing_fiesub.so libbushing_fiesub.so; do

@@ -1,5 +1,5 @@
 // The boundaries between targets, enforced: the core's public headers include only the
-// standard library and each other (Eigen, nlohmann_json and NLopt are linked privately, so
+// standard library and each other (Eigen, nlohmann_json and Ceres are linked privately, so
 // a consumer of bushing_core cannot use them through it), and the design header does not
 // pull in the measured-data importer.
 #include <gtest/gtest.h>
@@ -60,7 +60,7 @@ TEST(Boundary, PublicCoreHeadersIncludeOnlyTheStandardLibraryAndEachOther) {
     const auto all = publicIncludes();
     ASSERT_GT(all.size(), 20u);
     // standard headers are single words (<vector>, <complex>); third-party ones are not
-    // (<Eigen/Dense>, <nlohmann/json.hpp>, <nlopt.hpp>)
+    // (<Eigen/Dense>, <nlohmann/json.hpp>, <ceres/ceres.h>)
     const std::regex standard(R"([a-z_]+)");
     for (const auto& [header, targets] : all) {
         for (const std::string& t : targets) {
