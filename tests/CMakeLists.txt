@@ -29,6 +29,7 @@ add_executable(core_tests
   core/boundary_test.cpp
   core/runin_test.cpp
   core/datasheet_test.cpp
+  core/input_origin_test.cpp
 )
 # bushing_field: family and variable-frequency tests run the FIESUB evaluator directly;
 # nlohmann_json: design tests read the written JSON (the core keeps its copy private).

@@ -1185,9 +1185,18 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         out << "  the model cannot follow the data here: " << l << "\n";
     if (!r.ok) throw InputError("", 0, 0, "", "the fit found no valid design");
     if (auto o = a.opt("out")) {
+        // r.design carries where its inputs came from (start read off the data: read off /
+        // assumed; the inputs the fit moved: fitted); the file keeps it
         design.directions[direction] = r.design;
         if (!fromData) design.name = design.name + " (fitted)";
         saveDesign(design, *o);
+        std::string fitted;
+        for (const auto& [key, p] : r.design.origins)
+            if (p.origin == InputOrigin::Fitted) fitted += " " + key;
+        if (!fitted.empty()) out << "  fitted:" << fitted << "\n";
+        if (const std::string assumed = assumedInputsText(r.design, isRotational(direction));
+            !assumed.empty())
+            out << "  " << assumed << "\n";
         out << "wrote " << *o << "\n";
     }
     return 0;

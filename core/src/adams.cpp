@@ -350,6 +350,10 @@ std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) 
                                     ", friction Kmax = " + formatNumber(c.kmaxFrictionNPerMm) +
                                     " " + fu + "/" + xu);
         }
+        // what the data did not say (a fit to a quasi-static test: the dynamic points)
+        if (const std::string assumed = assumedInputsText(r, isRotational(direction));
+            !assumed.empty())
+            out << commentBlock("ASSUMED" + assumed.substr(std::string("assumed").size()));
         const std::vector<double> par =
             encodeParList(cal.parameters, r.routine, direction, o.units, r.type);
         if (o.parListInArray) {

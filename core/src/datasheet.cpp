@@ -344,7 +344,10 @@ double drawInputs(Page& page, double x, double y, double w, const Group& g) {
         const double v = in.get(d);
         page.text(valueRight, row, in.count ? std::to_string(static_cast<int>(v)) : n(v), kBody,
                   Align::Right);
-        page.text(valueRight + 3.0, row, unitLabel(in.unit, rot, UnitText::Unicode), kNote);
+        const std::string unit = unitLabel(in.unit, rot, UnitText::Unicode);
+        page.text(valueRight + 3.0, row, unit, kNote);
+        if (d.originOf(std::string(in.key)) == InputOrigin::Assumed)
+            page.text(valueRight + 3.0 + pdf::textWidth(unit + "  ", kNote), row, "assumed", kNote);
         row -= 8.6;
     }
     return y - row;
@@ -761,6 +764,11 @@ std::string datasheetPdf(const Design& design, const DatasheetOptions& options) 
                        colW - 8.0, groups[i]);
         sheet.down(tallest + 2.0);
     }
+    // what the data did not say, by direction
+    for (const Group& g : groups)
+        if (const std::string assumed = assumedInputsText(*g.design, isRotational(g.direction));
+            !assumed.empty())
+            sheet.paragraph(memberNames(g) + ": " + assumed + ".", kNote);
     std::string notModelled;
     for (Direction dir : kAllDirections)
         if (!design.directions.count(dir) && !design.sameAs.count(dir))

@@ -131,7 +131,7 @@ void lineColumn(const std::string& text, std::size_t byte, int& line, int& col) 
 
 DirectionDesign readDirection(const Reader& r, const json& j, const std::string& path) {
     r.object(j, path);
-    std::vector<std::string> keys{"type", "routine", "comment"};
+    std::vector<std::string> keys{"type", "routine", "comment", "origins"};
     for (const Block& b : kBlocks) keys.emplace_back(b.name);
     r.allowOnly(j, path, keys);
     DirectionDesign d;
@@ -187,6 +187,32 @@ DirectionDesign readDirection(const Reader& r, const json& j, const std::string&
         }
         for (const InputDef& in : designInputs())
             if (in.block() == b.name) r.input(*it, p, in, d);
+    }
+    if (auto it = j.find("origins"); it != j.end()) {
+        // {"<key path>": {"origin": "assumed", "note": "..."}}; an input not listed is entered
+        const std::string p = path + ".origins";
+        r.object(*it, p);
+        for (auto o = it->begin(); o != it->end(); ++o) {
+            const std::string k = p + "." + o.key();
+            if (!findInput(o.key()))
+                r.fail(k, "not a design input (expected a key path such as calibration.k_dyn)");
+            r.object(o.value(), k);
+            r.allowOnly(o.value(), k, {"origin", "note"});
+            const auto origin = o.value().find("origin");
+            const std::optional<InputOrigin> which =
+                origin != o.value().end() && origin->is_string()
+                    ? inputOriginFromName(origin->get<std::string>())
+                    : std::nullopt;
+            if (!which)
+                r.fail(k + ".origin",
+                       "must be one of \"entered\", \"read-off-data\", \"fitted\", \"assumed\"");
+            std::string note;
+            if (const auto n = o.value().find("note"); n != o.value().end()) {
+                if (!n->is_string()) r.fail(k + ".note", "must be a string");
+                note = n->get<std::string>();
+            }
+            d.setOrigin(o.key(), *which, std::move(note));
+        }
     }
     return d;
 }
@@ -408,6 +434,15 @@ std::string designToJson(const Design& d) {
                     block[k] = in.get(r);
             }
             dir[b.name] = block;
+        }
+        if (!r.origins.empty()) {
+            ojson origins = ojson::object();
+            for (const auto& [key, p] : r.origins) {
+                ojson e = {{"origin", std::string(inputOriginName(p.origin))}};
+                if (!p.note.empty()) e["note"] = p.note;
+                origins[key] = e;
+            }
+            dir["origins"] = origins;
         }
         dirs[name] = dir;
     }

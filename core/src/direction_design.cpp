@@ -53,6 +53,44 @@ std::optional<BushingType> bushingTypeFromName(std::string_view s) {
     return std::nullopt;
 }
 
+std::string_view inputOriginName(InputOrigin o) {
+    switch (o) {
+        case InputOrigin::Entered:
+            return "entered";
+        case InputOrigin::ReadOffData:
+            return "read-off-data";
+        case InputOrigin::Fitted:
+            return "fitted";
+        case InputOrigin::Assumed:
+            return "assumed";
+    }
+    return "entered";
+}
+
+std::optional<InputOrigin> inputOriginFromName(std::string_view s) {
+    for (InputOrigin o : {InputOrigin::Entered, InputOrigin::ReadOffData, InputOrigin::Fitted,
+                          InputOrigin::Assumed})
+        if (inputOriginName(o) == s) return o;
+    return std::nullopt;
+}
+
+InputOrigin DirectionDesign::originOf(const std::string& key) const {
+    const InputProvenance* p = provenanceOf(key);
+    return p ? p->origin : InputOrigin::Entered;
+}
+
+const InputProvenance* DirectionDesign::provenanceOf(const std::string& key) const {
+    const auto it = origins.find(key);
+    return it != origins.end() ? &it->second : nullptr;
+}
+
+void DirectionDesign::setOrigin(const std::string& key, InputOrigin origin, std::string note) {
+    if (origin == InputOrigin::Entered)
+        origins.erase(key);
+    else
+        origins[key] = InputProvenance{origin, std::move(note)};
+}
+
 double LinearInputs::dampingNsPerMm() const {
     return byLossAngle ? kNPerMm * std::tan(degToRad(lossAngleDeg)) / hzToRadPerS(frequencyHz)
                        : cNsPerMm;

@@ -532,19 +532,6 @@ std::vector<std::vector<double>> latinHypercube(const std::vector<double>& lb,
     return pts;
 }
 
-std::vector<LoopFitFigures> loopFigures(const DirectionDesign& d,
-                                        const std::vector<MeasuredData>& data) {
-    std::vector<LoopFitFigures> out;
-    const CalibrationResult cal = calibrate(d);
-    if (!cal.ok()) return out;
-    const Model m(cal.parameters);
-    for (const MeasuredData& md : data)
-        for (const MeasuredLoop& l : md.loops)
-            out.push_back(
-                {l.name, modelResponse(m, l).rmsForceErrorPct, fromRestRmsForceErrorPct(m, l)});
-    return out;
-}
-
 }  // namespace
 
 std::string_view fitOutcomeName(FitOutcome o) {
@@ -561,6 +548,19 @@ std::string_view fitOutcomeName(FitOutcome o) {
             return "no valid design found";
     }
     return "failed";
+}
+
+std::vector<LoopFitFigures> loopFitFigures(const DirectionDesign& d,
+                                           const std::vector<MeasuredData>& data) {
+    std::vector<LoopFitFigures> out;
+    const CalibrationResult cal = calibrate(d);
+    if (!cal.ok()) return out;
+    const Model m(cal.parameters);
+    for (const MeasuredData& md : data)
+        for (const MeasuredLoop& l : md.loops)
+            out.push_back(
+                {l.name, modelResponse(m, l).rmsForceErrorPct, fromRestRmsForceErrorPct(m, l)});
+    return out;
 }
 
 PhysicalLimits physicalLimitsFor(const std::vector<MeasuredData>& data) {
@@ -717,9 +717,9 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     out.objectiveStart = startAdmitted ? sumOfSquares(rStart) : HUGE_VAL;
     if (!startAdmitted) out.startNotes.push_back("the start design is not admitted: " + startWhy);
     // the start's tables whenever it can be calibrated (admitted or not)
-    out.before = calibrate(problem.start).ok() ? compareWithMeasured(problem.start, data)
-                                               : DeviationTable{};
-    out.loopsBefore = loopFigures(problem.start, data);
+    out.before =
+        calibrate(problem.start).ok() ? compareWithMeasured(problem.start, data) : DeviationTable{};
+    out.loopsBefore = loopFitFigures(problem.start, data);
     if (startAdmitted) {
         const FrictionParameters fr = calibrate(problem.start).parameters.friction;
         if (fr.ffmaxN > 0.0 && fr.x2Mm > res.limits.maxFrictionX2Mm)
@@ -923,10 +923,21 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     out.converged = out.outcome == FitOutcome::Converged;
     if (out.converged) out.stopCriterion = bestRun->criterion;
     out.after = out.ok ? compareWithMeasured(out.design, data) : out.before;
-    out.loopsAfter = loopFigures(out.design, data);
+    out.loopsAfter = loopFitFigures(out.design, data);
     if (out.ok) determine(res, out, lb, ub);
     for (const InputDetermination& d : out.determination)
         if (d.atLowerBound || d.atUpperBound) out.heldByBound.push_back(d.key);
+    // where the inputs came from: the start's record, the freed inputs the fit moved fitted
+    {
+        DirectionDesign start = problem.start;
+        out.design.origins = start.origins;
+        for (const FreeInput& f : res.free) {
+            const double before = *designInput(start, f.key),
+                         after = *designInput(out.design, f.key);
+            if (after != before)
+                out.design.setOrigin(f.key, InputOrigin::Fitted, "start " + num(before));
+        }
+    }
 
     std::string status(fitOutcomeName(out.outcome));
     if (out.converged) status += " (" + out.stopCriterion + ")";

@@ -587,3 +587,33 @@ bool inputUsed(const DirectionDesign& d, const InputDef& in) {
 }
 
 }  // namespace bushing::core
+
+namespace bushing::core {
+
+std::vector<const InputDef*> assumedInputs(const DirectionDesign& d) {
+    std::vector<const InputDef*> out;
+    for (const InputDef& in : designInputs())
+        if (inputUsed(d, in) && d.originOf(std::string(in.key)) == InputOrigin::Assumed)
+            out.push_back(&in);
+    return out;
+}
+
+std::string assumedInputsText(const DirectionDesign& d, bool rotational) {
+    const std::vector<const InputDef*> assumed = assumedInputs(d);
+    if (assumed.empty()) return "";
+    std::string values, notes;
+    for (const InputDef* in : assumed) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.5g", in->get(d));
+        const std::string unit = unitLabel(in->unit, rotational);
+        values += (values.empty() ? "" : ", ") + std::string(in->symbol) + " = " + buf +
+                  (unit.empty() ? "" : " " + unit);
+        const InputProvenance* p = d.provenanceOf(std::string(in->key));
+        if (p && !p->note.empty() && notes.find(p->note) == std::string::npos)
+            notes += (notes.empty() ? "" : "; ") + p->note;
+    }
+    return "assumed, not informed by the measured data: " + values +
+           (notes.empty() ? "" : " (" + notes + ")");
+}
+
+}  // namespace bushing::core

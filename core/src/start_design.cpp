@@ -520,6 +520,26 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
                             num(100.0 * hardening) +
                             " % of the force at the largest displacement): its hardening is not "
                             "informed");
+    // where each input came from: read off the data, except the calibration frequency (where
+    // the dynamic points are stated, as entered) and what the data do not inform (assumed)
+    const std::string dynamicNote =
+        "no sine test above " + num(kDynamicMinHz) +
+        " Hz and no stiffness table: from the built-in design's viscous law scaled to this "
+        "bushing's stiffness; a sine test at f_cal = " +
+        num(c.frequencyHz) + " Hz would inform it";
+    for (const InputDef& in : designInputs()) {
+        const std::string key(in.key);
+        if (in.count || !inputUsed(d, in) || key == "calibration.frequency_hz") continue;
+        const bool informed =
+            std::find(out.notInformed.begin(), out.notInformed.end(), key) == out.notInformed.end();
+        if (informed)
+            d.setOrigin(key, InputOrigin::ReadOffData);
+        else
+            d.setOrigin(key, InputOrigin::Assumed,
+                        key == "calibration.k_dyn" || key == "calibration.phase_dyn_deg"
+                            ? dynamicNote
+                            : "not informed by the measured data: the start value is kept");
+    }
     return out;
 }
 

@@ -16,7 +16,10 @@
 #include "bushing/core/adams.hpp"
 #include "bushing/core/design.hpp"
 #include "bushing/core/hydro.hpp"
+#include "bushing/core/inputs.hpp"
+#include "bushing/core/measured.hpp"
 #include "bushing/core/runin.hpp"
+#include "bushing/core/start_design.hpp"
 #include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -299,6 +302,46 @@ TEST(Cli, FitSaysConvergedOnlyWhenAToleranceEndedIt) {
     r = cli("fit " + ex + "synthetic_loops.csv --max-evaluations many");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--max-evaluations"), std::string::npos) << r.err;
+}
+
+// Issue 22 item 8: a fit to a quasi-static test alone writes a design that says what the data
+// did not: K_dyn and phi_dyn assumed (and why), the freed inputs the fit moved fitted, the
+// rest of the start read off the data; the FIELD export of that file names the assumed ones.
+TEST(Cli, FitOfAQuasiStaticTestWritesWhereEachInputCameFrom) {
+    namespace core = bushing::core;
+    const std::string loop =
+        std::string(BUSHING_SOURCE_DIR) + "/resources/examples/rig/subframe_qs_single_loop.csv";
+    const fs::path out = dir() / "qs-fitted.json";
+    CliRun r = cli("fit " + loop + " --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("assumed, not informed by the measured data: K_dyn = "), std::string::npos)
+        << r.out;
+    const core::Design d = core::loadDesign(out.string());
+    const core::DirectionDesign& x = d.directions.at(core::Direction::X);
+    EXPECT_EQ(x.originOf("calibration.k_dyn"), core::InputOrigin::Assumed);
+    EXPECT_EQ(x.originOf("calibration.phase_dyn_deg"), core::InputOrigin::Assumed);
+    // the inputs the data start frees: each fitted when the fit moved it, else read off
+    const core::StartDesign s = core::startDesignFromData({core::importMeasuredFile(loop)});
+    core::DirectionDesign start = s.design, fitted = x;
+    int moved = 0;
+    for (const core::FreeInput& f : s.free) {
+        const bool changed = *core::designInput(start, f.key) != *core::designInput(fitted, f.key);
+        EXPECT_EQ(x.originOf(f.key),
+                  changed ? core::InputOrigin::Fitted : core::InputOrigin::ReadOffData)
+            << f.key;
+        moved += changed;
+    }
+    EXPECT_GT(moved, 0);
+    EXPECT_EQ(x.originOf("calibration.amplitude"), core::InputOrigin::ReadOffData);
+
+    const fs::path adm = dir() / "qs-fitted.adm";
+    r = cli("export " + out.string() + " --format adams-field --out " + adm.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string field = slurp(adm);
+    EXPECT_NE(field.find("! ASSUMED, not informed by the measured data: K_dyn = "),
+              std::string::npos)
+        << field;
+    EXPECT_NE(field.find("phi_dyn = "), std::string::npos);
 }
 
 // fit --objective kv: eq 4.9 (with friction) on the shipped table's 0.5 mm points, applied

@@ -4,7 +4,8 @@
 //    "directions": {
 //      "x": {"type": "rubber", "routine": "exact" | "qs-phase" | "kmax" | "original" |
 //                                       "variable-frequency" | "fractional-kv",
-//            "calibration": {...}, "elastic": {...}, "viscous": {"branches": n}},
+//            "calibration": {...}, "elastic": {...}, "viscous": {"branches": n},
+//            "origins": {"calibration.k_dyn": {"origin": "assumed", "note": "..."}, ...}},
 //      "y": {"same_as": "x"},                      (the same bushing, same kind only)
 //      "z": {"type": "linear", "linear": {"k", and "c" or "loss_angle_deg" + "frequency_hz"}},
 //      "rz": {"type": "hydro", "hydro": {...}},
@@ -13,7 +14,9 @@
 //                  "mapping": {<role>: <column name>}, "units": {<role>: <unit>}}]}
 // The keys of the calibration, elastic, viscous, linear and hydro blocks, their units
 // and ranges are the rows of inputs.hpp (one row per key); missing keys take the
-// defaults of DirectionDesign. Directions not listed are not modelled.
+// defaults of DirectionDesign. Directions not listed are not modelled. "origins" (optional)
+// says where inputs came from (InputOrigin: "read-off-data", "fitted", "assumed"); an input
+// it does not list was entered, so files written before it read as entirely entered.
 #include <map>
 #include <string>
 #include <utility>

@@ -2,7 +2,9 @@
 // The inputs of one direction as the designer gives them: its type, the calibration
 // routine and the numbers each type reads. Plain value types; what each number means,
 // its unit, range and design-file key are declared once in inputs.hpp.
+#include <map>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -61,6 +63,22 @@ struct LinearInputs {
     double dampingNsPerMm() const;  // c, either way
 };
 
+// Where an input's value came from, so that what the data did not say stays visible.
+enum class InputOrigin {
+    Entered,      // typed by the user (the default: an input without a record)
+    ReadOffData,  // read off measured data (the start design of a fit)
+    Fitted,       // freed by a fit and changed by it
+    Assumed,      // the data do not inform it: kept at a value taken from elsewhere
+};
+std::string_view inputOriginName(InputOrigin o);  // "entered", "read-off-data", "fitted", ...
+std::optional<InputOrigin> inputOriginFromName(std::string_view s);
+struct InputProvenance {
+    InputOrigin origin = InputOrigin::Entered;
+    // One short sentence: why (Assumed: what the value is taken from and which test would
+    // inform it; Fitted: the start value). May be empty.
+    std::string note;
+};
+
 // One direction as designed, whatever its type: the type's inputs are read, the others
 // kept (so switching a direction's type and back loses nothing).
 struct DirectionDesign {
@@ -71,6 +89,13 @@ struct DirectionDesign {
     int viscousBranches = 16;  // Maxwell branches realising the viscous law (range: inputs.hpp)
     LinearInputs linear;       // type linear
     HydroInputs hydro;         // type hydro (main spring: linear, k_static)
+    // Where inputs came from, by key path (inputs.hpp): only inputs not Entered are listed.
+    std::map<std::string, InputProvenance> origins;
+
+    InputOrigin originOf(const std::string& key) const;
+    const InputProvenance* provenanceOf(const std::string& key) const;  // nullptr: Entered
+    // Entered removes the record.
+    void setOrigin(const std::string& key, InputOrigin origin, std::string note = {});
 };
 
 }  // namespace bushing::core

@@ -117,10 +117,16 @@ struct LoopFitFigures {
     std::string test;
     double steadyRmsPct = 0.0, fromRestRmsPct = 0.0;
 };
+// The figures of every loop test of `data` for design d (data order; empty when d does not
+// calibrate): what FitResult::loopsBefore / loopsAfter hold, for a design before a fit runs.
+std::vector<LoopFitFigures> loopFitFigures(const DirectionDesign& d,
+                                           const std::vector<MeasuredData>& data);
 
 struct FitResult {
-    DirectionDesign design;  // the best design found (the start if nothing better)
-    bool ok = false;         // `design` passes the validity checks
+    // The best design found (the start if nothing better). Its origins are the start's, the
+    // freed inputs the fit changed Fitted (note: the start value).
+    DirectionDesign design;
+    bool ok = false;  // `design` passes the validity checks
     FitOutcome outcome = FitOutcome::Failed;
     bool cancelled = false;  // outcome == Cancelled
     bool converged = false;  // outcome == Converged (a tolerance, never the budget)

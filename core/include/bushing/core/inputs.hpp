@@ -84,4 +84,11 @@ std::vector<std::string> routineInputs(Routine r);
 bool inputUsed(const DirectionDesign& d, std::string_view key);
 bool inputUsed(const DirectionDesign& d, const InputDef& in);  // the same for a row
 
+// The inputs `d` reads whose origin is Assumed, in table order.
+std::vector<const InputDef*> assumedInputs(const DirectionDesign& d);
+// One sentence naming them with their values and units and why, for the datasheet and the
+// FIELD comment: "assumed, not informed by the measured data: K_dyn = 5118 N/mm, phi_dyn =
+// 30.46 deg (<the notes>)"; "" when none is assumed. Symbols plain ("phi_dyn").
+std::string assumedInputsText(const DirectionDesign& d, bool rotational);
+
 }  // namespace bushing::core

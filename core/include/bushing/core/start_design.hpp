@@ -17,6 +17,9 @@
 //   calibration    K_qs, phi_qs at f_qs (the reference loop's frequency) and K_dyn, phi_dyn
 //                  at f_cal, read off that start model at x0 (the dynamic tests' amplitude, or
 //                  the default 0.5 mm). The routine is exact.
+//   origins        every number the design reads is ReadOffData, except f_cal (entered: where
+//                  the dynamic points are stated) and the notInformed inputs (Assumed, with
+//                  what they are taken from and which test would inform them).
 // The quasi-static reference loop is the largest-amplitude loop test below 1 Hz (else the
 // lowest-frequency loop). Viscous forces are neglected in it (documented choice: at rig
 // speeds of a quasi-static test they are a few percent of the friction force).
