@@ -7,6 +7,9 @@
 
 #include <QDir>
 #include <QImage>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
 #include <QThread>
 #include <QUndoStack>
 #include <algorithm>
@@ -20,8 +23,10 @@
 #include "bushing/core/units.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
+#include "bushing/ui/input_panel.hpp"
 #include "bushing/ui/main_window.hpp"
 #include "bushing/ui/measured_data.hpp"
+#include "bushing/ui/parameter_row.hpp"
 #include "ui_test_support.hpp"
 
 namespace bushing::ui {
@@ -101,6 +106,7 @@ TEST(FitDialog, FitsOffThreadAndApplyIsOneUndoStep) {
 TEST(FitDialog, CancelStopsTheFitEarly) {
     Window s;
     FitDialog d(s.w.measuredController());
+    d.setStart(FitStart::Data);
     ASSERT_TRUE(waitUntil([&] { return d.startReady(); }, 60000));
     d.setMaxEvaluations(20000);
     ASSERT_TRUE(d.run());
@@ -186,43 +192,79 @@ TEST(FitDialog, FractionalKelvinVoigtFitAndApply) {
     w.presenter()->newDesign();
 }
 
-// Issue 12: the shipped rig file (one recorded quasi-static loop, semicolon and decimal
-// comma, kN) fitted as Measured > New Design from Measured Data does it, with the defaults
-// of `bushing-cli fit`: the start read off the data, the Combined objective. The fitted
-// design simulated from rest on the measured record follows it within 3 % of the peak force
-// (the issue's criterion), and it becomes the new design's only direction.
+// Issues 12 and 22: the shipped rig file (one recorded quasi-static loop, semicolon and
+// decimal comma, kN) fitted as Measured > New Design from Measured Data does it, with the
+// defaults of `bushing-cli fit`: the start read off the data, the Combined objective. The
+// dialog waits for Fit, says how the fit ended, shows both figures of the loop test before
+// and after, and applies nothing until Apply as New Design, which makes a design of the one
+// fitted direction whose assumed inputs the calibration panel marks.
 TEST(FitDialog, RigLoopFitsFromTheDataStart) {
     test::ShownWindow s;
     DesignPresenter* p = s.w.presenter();
     s.measured()->addFile(example("rig/subframe_qs_single_loop.csv"), {});
     ASSERT_TRUE(waitForEvaluation(*p));
     ASSERT_EQ(s.measured()->activeData().size(), 1u);
+    const std::size_t directions = p->design().directions.size();
+    ASSERT_GT(directions, 1u);
     FitDialog d(s.w.measuredController());
-    EXPECT_EQ(d.start(), FitStart::Data);  // a loop test: the data start, as the CLI
+    // Fit to Measured Data starts from the design that is open
+    EXPECT_EQ(d.start(), FitStart::Current);
+    d.setNewDesignMode(true);  // New Design from Measured Data: the data start
+    EXPECT_EQ(d.start(), FitStart::Data);
+    EXPECT_EQ(d.applyButton()->text(), QStringLiteral("Apply as New Design"));
     ASSERT_TRUE(waitUntil([&] { return d.startReady(); }, 120000));
     ASSERT_TRUE(d.startOutcome()->ok()) << d.startOutcome()->error.toStdString();
+    // ... and waits: no fit runs until the user presses Fit
+    waitUntil([] { return false; }, 300);
+    EXPECT_FALSE(d.isRunning());
+    EXPECT_FALSE(d.outcome());
+    EXPECT_FALSE(d.applyButton()->isEnabled());
+    EXPECT_TRUE(d.statusText().contains(QStringLiteral("press Fit")))
+        << d.statusText().toStdString();
     // the elastic curve is freed, labelled as the input panel labels it (name, symbol, unit)
     const QStringList labels = d.inputLabels();
     ASSERT_FALSE(labels.isEmpty());
     EXPECT_TRUE(labels.filter(QStringLiteral("[N/mm]")).size() >= 2)
         << labels.join(", ").toStdString();
     for (const QString& l : labels) EXPECT_FALSE(l.contains(QLatin1Char('.'))) << l.toStdString();
-    // the before table at once: the one loop test, compared with the start's loop
+    // the before table at once: the one loop test, compared with the start's loop, with both
+    // of its figures
     ASSERT_EQ(d.startOutcome()->before.rows.size(), 1u);
     ASSERT_EQ(d.startOutcome()->loops.size(), 1u);
     EXPECT_FALSE(d.startOutcome()->loops[0].startF.empty());
+    ASSERT_EQ(d.loopFiguresTable(false)->rowCount(), 1);
+    EXPECT_TRUE(d.loopFiguresTable(false)->item(0, 1)->text().endsWith(QStringLiteral("%")));
+    EXPECT_TRUE(d.loopFiguresTable(false)->item(0, 2)->text().endsWith(QStringLiteral("%")));
 
-    d.setNewDesignMode(true);  // runs the fit now that the start is ready
+    ASSERT_TRUE(d.run());
     EXPECT_TRUE(d.isRunning());
     ASSERT_TRUE(waitUntil([&] { return !d.isRunning(); }, 900000));
     ASSERT_TRUE(d.outcome());
     ASSERT_TRUE(d.outcome()->ok()) << d.outcome()->error.toStdString();
     const core::FitResult& r = d.outcome()->result;
     ASSERT_TRUE(r.ok) << r.status;
+    // the status in FitOutcome's words, the starts at the optimum
+    const QString status = d.statusText();
+    EXPECT_TRUE(status.contains(QStringLiteral("Converged by the ")) ||
+                status.contains(QStringLiteral("Stopped at the evaluation budget (not converged)")))
+        << status.toStdString();
+    if (r.converged) EXPECT_TRUE(status.contains(QString::fromStdString(r.stopCriterion)));
+    EXPECT_TRUE(status.contains(QStringLiteral("%1 of %2 starts reached the same optimum")
+                                    .arg(r.startsAtOptimum)
+                                    .arg(r.starts)))
+        << status.toStdString();
+    // both figures before and after, as the fit reports them
+    ASSERT_EQ(r.loopsBefore.size(), 1u);
+    ASSERT_EQ(r.loopsAfter.size(), 1u);
+    ASSERT_EQ(d.loopFiguresTable(true)->rowCount(), 1);
+    EXPECT_EQ(d.loopFiguresTable(true)->item(0, 1)->text(),
+              QStringLiteral("%1 %").arg(QString::number(r.loopsAfter[0].steadyRmsPct, 'g', 3)));
+    EXPECT_EQ(d.loopFiguresTable(true)->item(0, 2)->text(),
+              QStringLiteral("%1 %").arg(QString::number(r.loopsAfter[0].fromRestRmsPct, 'g', 3)));
+    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, r.loopsBefore[0].steadyRmsPct);
+    EXPECT_LE(r.loopsAfter[0].fromRestRmsPct, 3.0);
     ASSERT_EQ(d.outcome()->loops.size(), 1u);
     const FitLoopComparison& loop = d.outcome()->loops[0];
-    EXPECT_LE(loop.fromRestFittedPct, 3.0);
-    EXPECT_LT(loop.fromRestFittedPct, loop.fromRestStartPct);
     // the fitted steady loop spans the measured force range (a loop, not a line)
     const auto [fMin, fMax] = std::minmax_element(loop.fittedF.begin(), loop.fittedF.end());
     const auto [mMin, mMax] = std::minmax_element(loop.measuredF.begin(), loop.measuredF.end());
@@ -230,13 +272,15 @@ TEST(FitDialog, RigLoopFitsFromTheDataStart) {
     EXPECT_EQ(r.determination.size(), r.free.size());
     EXPECT_TRUE(d.reportText().contains(QStringLiteral("from rest")));
     EXPECT_EQ(d.loopPlot()->content().series.size(), 3u);  // measured, start, fitted
-    // applied as the new design: the fitted direction alone, modified and unsaved
-    EXPECT_EQ(p->design().directions.size(), 1u);
-    EXPECT_TRUE(p->isModified());
-    EXPECT_NEAR(p->rubber().calibration.kQsNPerMm, r.design.calibration.kQsNPerMm,
-                1e-9 * r.design.calibration.kQsNPerMm);
-    std::printf("designer fit of the rig loop: %.2f %% from rest (start %.2f %%)\n",
-                loop.fromRestFittedPct, loop.fromRestStartPct);
+    // nothing applied behind the user's back: Apply as New Design is offered
+    waitUntil([] { return false; }, 300);
+    EXPECT_EQ(p->design().directions.size(), directions);
+    EXPECT_TRUE(d.applyButton()->isEnabled());
+    std::printf(
+        "designer fit of the rig loop: steady %.2f %% (start %.2f %%), from rest %.2f %% "
+        "(start %.2f %%)\n",
+        r.loopsAfter[0].steadyRmsPct, r.loopsBefore[0].steadyRmsPct, r.loopsAfter[0].fromRestRmsPct,
+        r.loopsBefore[0].fromRestRmsPct);
 
     d.resize(1500, 900);
     d.show();
@@ -245,6 +289,77 @@ TEST(FitDialog, RigLoopFitsFromTheDataStart) {
     shot.save(QDir::temp().filePath(QStringLiteral("fitdlg_shot.png")));
     const QImage png = savedAndReadBack(shot, QStringLiteral("fit_dialog_rig.png"));
     EXPECT_TRUE(showsItsTables(png, d));
+
+    // applied as the new design: the fitted direction alone, modified and unsaved, one step
+    const int steps = p->undoStack()->count();
+    d.applyButton()->click();
+    EXPECT_EQ(p->undoStack()->count(), steps + 1);
+    EXPECT_FALSE(d.applyButton()->isEnabled());
+    ASSERT_EQ(p->design().directions.size(), 1u);
+    EXPECT_TRUE(p->design().sameAs.empty());
+    EXPECT_TRUE(p->isModified());
+    EXPECT_NEAR(p->rubber().calibration.kQsNPerMm, r.design.calibration.kQsNPerMm,
+                1e-9 * r.design.calibration.kQsNPerMm);
+    // where its inputs came from: K_dyn assumed (the panel marks it), the moved ones fitted
+    EXPECT_EQ(p->rubber().originOf("calibration.k_dyn"), core::InputOrigin::Assumed);
+    ASSERT_TRUE(waitForEvaluation(*p));
+    ParameterRow* kDyn = s.w.inputPanel()->row("calibration.k_dyn");
+    EXPECT_EQ(kDyn->origin(), core::InputOrigin::Assumed);
+    EXPECT_FALSE(kDyn->originTag()->isHidden());
+    bool anyFitted = false;
+    for (const core::FreeInput& f : r.free)
+        anyFitted =
+            anyFitted || s.w.inputPanel()->row(f.key)->origin() == core::InputOrigin::Fitted;
+    EXPECT_TRUE(anyFitted);
+    s.settle();
+    savedAndReadBack(s.w.grab().toImage(), QStringLiteral("fitted_design_origins.png"));
+}
+
+// Issue 22 item 8: the calibration panel marks an assumed input (a tag, a tint, a tooltip
+// saying why and what test would inform it); editing it makes it entered again, in the same
+// undo step as the edit.
+TEST(InputOrigins, PanelMarksAssumedInputsAndAnEditClearsTheMark) {
+    test::ShownWindow s;
+    DesignPresenter* p = s.w.presenter();
+    core::Design d = p->design();
+    d.directions.at(core::Direction::X)
+        .setOrigin("calibration.k_dyn", core::InputOrigin::Assumed,
+                   "no sine test above 2 Hz: a sine test at f_cal = 15 Hz would inform it");
+    d.directions.at(core::Direction::X)
+        .setOrigin("calibration.k_qs", core::InputOrigin::Fitted, "start 850");
+    p->setDesign(d, QStringLiteral("fit"));
+    ASSERT_TRUE(waitForEvaluation(*p));
+    ParameterRow* kDyn = s.w.inputPanel()->row("calibration.k_dyn");
+    ParameterRow* kQs = s.w.inputPanel()->row("calibration.k_qs");
+    ParameterRow* phi = s.w.inputPanel()->row("calibration.phase_dyn_deg");
+    EXPECT_EQ(kDyn->origin(), core::InputOrigin::Assumed);
+    EXPECT_FALSE(kDyn->originTag()->isHidden());
+    EXPECT_EQ(kDyn->originTag()->text(), QStringLiteral("assumed"));
+    EXPECT_TRUE(kDyn->spinBox()->toolTip().contains(QStringLiteral("Assumed")));
+    EXPECT_TRUE(kDyn->spinBox()->toolTip().contains(QStringLiteral("sine test")));
+    EXPECT_NE(kDyn->spinBox()->palette().color(QPalette::Base),
+              phi->spinBox()->palette().color(QPalette::Base));  // tinted
+    EXPECT_EQ(kQs->originTag()->text(), QStringLiteral("fitted"));
+    EXPECT_TRUE(phi->originTag()->isHidden());  // entered: no tag
+    s.settle();
+    savedAndReadBack(s.w.grab().toImage(), QStringLiteral("assumed_input.png"));
+
+    const int steps = p->undoStack()->count();
+    p->setValue("calibration.k_dyn", p->rubber().calibration.kDynNPerMm + 50.0);
+    p->finishEdit();
+    EXPECT_EQ(p->undoStack()->count(), steps + 1);  // one step: the value and its origin
+    EXPECT_EQ(p->rubber().originOf("calibration.k_dyn"), core::InputOrigin::Entered);
+    EXPECT_EQ(kDyn->origin(), core::InputOrigin::Entered);
+    EXPECT_TRUE(kDyn->originTag()->isHidden());
+    EXPECT_FALSE(kDyn->spinBox()->toolTip().contains(QStringLiteral("Assumed")));
+    EXPECT_EQ(kQs->origin(), core::InputOrigin::Fitted);  // the others keep theirs
+    p->undoStack()->undo();
+    EXPECT_EQ(p->rubber().originOf("calibration.k_dyn"), core::InputOrigin::Assumed);
+    EXPECT_EQ(kDyn->origin(), core::InputOrigin::Assumed);
+    // saved and read back, the mark stays
+    const core::Design back = core::parseDesign(core::designToJson(p->design()), "saved.json");
+    EXPECT_EQ(back.directions.at(core::Direction::X).originOf("calibration.k_dyn"),
+              core::InputOrigin::Assumed);
 }
 
 }  // namespace

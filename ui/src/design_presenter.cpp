@@ -330,7 +330,9 @@ void DesignPresenter::setValue(const std::string& key, double value) {
     setInputValue(probe, key, value);
     const double after = inputValue(probe, key);
     if (after == before || (std::isnan(after) && std::isnan(before))) return;
-    undo_.push(new SetInputCommand(this, direction_, key, before, after, editSession_));
+    const core::InputProvenance* origin = rubber().provenanceOf(key);
+    undo_.push(new SetInputCommand(this, direction_, key, before, after, editSession_,
+                                   origin ? std::optional(*origin) : std::nullopt));
 }
 
 void DesignPresenter::finishEdit() {
@@ -473,9 +475,16 @@ void DesignPresenter::applyDesign(const core::Design& design, core::Direction di
     changed();
 }
 
-void DesignPresenter::applyValue(core::Direction direction, const std::string& key, double value) {
+void DesignPresenter::applyValue(core::Direction direction, const std::string& key, double value,
+                                 const std::optional<core::InputProvenance>& origin) {
     showDirection(direction);
-    if (core::DirectionDesign* d = editableRubber()) setInputValue(*d, key, value);
+    if (core::DirectionDesign* d = editableRubber()) {
+        setInputValue(*d, key, value);
+        if (origin)
+            d->origins[key] = *origin;
+        else
+            d->origins.erase(key);
+    }
     changed();
 }
 

@@ -6,13 +6,15 @@
 namespace bushing::ui {
 
 SetInputCommand::SetInputCommand(DesignPresenter* p, core::Direction direction, std::string key,
-                                 double before, double after, int session)
+                                 double before, double after, int session,
+                                 std::optional<core::InputProvenance> beforeOrigin)
     : presenter_(p),
       direction_(direction),
       key_(std::move(key)),
       before_(before),
       after_(after),
-      session_(session) {
+      session_(session),
+      beforeOrigin_(std::move(beforeOrigin)) {
     const InputSpec* spec = findInput(key_);
     setText(QStringLiteral("change %1 %2")
                 .arg(directionTitle(direction_),
@@ -20,17 +22,18 @@ SetInputCommand::SetInputCommand(DesignPresenter* p, core::Direction direction, 
 }
 
 void SetInputCommand::redo() {
-    presenter_->applyValue(direction_, key_, after_);
+    presenter_->applyValue(direction_, key_, after_, std::nullopt);
 }
 void SetInputCommand::undo() {
-    presenter_->applyValue(direction_, key_, before_);
+    presenter_->applyValue(direction_, key_, before_, beforeOrigin_);
 }
 
 bool SetInputCommand::mergeWith(const QUndoCommand* other) {
     const auto* o = static_cast<const SetInputCommand*>(other);
     if (o->key_ != key_ || o->session_ != session_ || o->direction_ != direction_) return false;
     after_ = o->after_;
-    setObsolete(after_ == before_);
+    // back to the value it had: nothing changed, where it came from included
+    setObsolete(after_ == before_ && !beforeOrigin_);
     return true;
 }
 

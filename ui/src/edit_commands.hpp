@@ -4,6 +4,7 @@
 // reaches designChanged() and a recompute. Each remembers the direction it was made in:
 // undoing or redoing it shows that direction again.
 #include <QUndoCommand>
+#include <optional>
 #include <string>
 
 #include "bushing/core/calibration.hpp"
@@ -15,8 +16,11 @@ class DesignPresenter;
 
 class SetInputCommand : public QUndoCommand {
   public:
+    // An edit makes the input entered; undo restores its value and where it came from
+    // (`beforeOrigin`, nullopt: it was entered).
     SetInputCommand(DesignPresenter* p, core::Direction direction, std::string key, double before,
-                    double after, int session);
+                    double after, int session,
+                    std::optional<core::InputProvenance> beforeOrigin = std::nullopt);
     void redo() override;
     void undo() override;
     int id() const override { return 1; }
@@ -30,6 +34,7 @@ class SetInputCommand : public QUndoCommand {
     double before_;
     double after_;
     int session_;
+    std::optional<core::InputProvenance> beforeOrigin_;
 };
 
 class SetRoutineCommand : public QUndoCommand {

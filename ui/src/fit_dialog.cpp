@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "bushing/core/calibration.hpp"
 #include "bushing/core/model.hpp"
@@ -65,8 +66,8 @@ void fitColumns(QTableWidget* t) {
     t->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
 }
 
-// The start's (`fitted` false) or the fitted design's steady loop at every loop test and
-// its RMS force error simulated from rest, into `loops` (made from the data when empty).
+// The start's (`fitted` false) or the fitted design's steady loop at every loop test, into
+// `loops` (made from the data when empty).
 void compareLoops(const core::DirectionDesign& design, const std::vector<core::MeasuredData>& data,
                   bool fitted, std::vector<FitLoopComparison>& loops) {
     if (loops.empty()) {
@@ -91,8 +92,6 @@ void compareLoops(const core::DirectionDesign& design, const std::vector<core::M
             FitLoopComparison& c = loops[i++];
             const core::ModelLoopResponse r = core::modelResponse(model, l);
             (fitted ? c.fittedF : c.startF) = r.periodForceN;
-            (fitted ? c.fromRestFittedPct : c.fromRestStartPct) =
-                core::fromRestRmsForceErrorPct(model, l);
         }
 }
 
@@ -124,13 +123,15 @@ FitDialog::FitDialog(MeasuredController* controller, QWidget* parent)
       inputs_(new QTableWidget),
       objective_(new QComboBox),
       maxEvaluations_(new QSpinBox),
-      run_(new QPushButton(QStringLiteral("Run"))),
+      run_(new QPushButton(QStringLiteral("Fit"))),
       cancel_(new QPushButton(QStringLiteral("Cancel"))),
       apply_(new QPushButton(QStringLiteral("Apply to Design"))),
       progress_(new QProgressBar),
       status_(new QLabel),
       before_(new DeviationTableView(nullptr, true)),
       after_(new DeviationTableView(nullptr, true)),
+      figuresBefore_(new QTableWidget),
+      figuresAfter_(new QTableWidget),
       changes_(new QTableWidget),
       report_(new QLabel),
       loopTest_(new QComboBox),
@@ -154,7 +155,7 @@ FitDialog::FitDialog(MeasuredController* controller, QWidget* parent)
     startFrom_->addItem(QStringLiteral("the data (read off the measured tests)"),
                         static_cast<int>(FitStart::Data));
     startFrom_->addItem(QStringLiteral("the current design"), static_cast<int>(FitStart::Current));
-    startFrom_->setCurrentIndex(hasLoops(data_) ? 0 : 1);
+    startFrom_->setCurrentIndex(1);  // the design that is open (New Design: the data's)
     startForm->addRow(QStringLiteral("Start from:"), startFrom_);
     problemLayout->addLayout(startForm);
     startNotes_->setWordWrap(true);
@@ -174,7 +175,7 @@ FitDialog::FitDialog(MeasuredController* controller, QWidget* parent)
     fitColumns(inputs_);
     problemLayout->addWidget(inputs_, 1);
     auto* form = new QFormLayout;
-    objective_->addItem(QStringLiteral("Combined (loops steady and from rest, stiffness)"),
+    objective_->addItem(QStringLiteral("Combined (steady loops, stiffness, table rows)"),
                         static_cast<int>(core::FitObjective::Combined));
     objective_->addItem(QStringLiteral("Complex stiffness (eq 4.9)"),
                         static_cast<int>(core::FitObjective::ComplexStiffness));
@@ -231,11 +232,35 @@ FitDialog::FitDialog(MeasuredController* controller, QWidget* parent)
     auto* resultsLayout = new QVBoxLayout(results);
     resultsLayout->setContentsMargins(0, 0, 0, 0);
     auto* tables = new QSplitter(Qt::Horizontal);
-    for (auto [view, title] : {std::pair{before_, QStringLiteral("Before (the start)")},
-                               std::pair{after_, QStringLiteral("After (the fit)")}}) {
+    for (auto [view, figures, title] :
+         {std::tuple{before_, figuresBefore_, QStringLiteral("Before (the start)")},
+          std::tuple{after_, figuresAfter_, QStringLiteral("After (the fit)")}}) {
         auto* box = new QGroupBox(title);
         auto* l = new QVBoxLayout(box);
-        l->addWidget(view);
+        l->addWidget(view, 1);
+        // both figures of each loop test: the steady loop (what the objective weighs) and the
+        // run from rest over the record (reported)
+        figures->setColumnCount(3);
+        figures->setHorizontalHeaderLabels({QStringLiteral("Loop test"),
+                                            QStringLiteral("Steady loop (weighed)"),
+                                            QStringLiteral("From rest (reported)")});
+        figures->horizontalHeaderItem(1)->setToolTip(QStringLiteral(
+            "RMS force error of the steady loop, % of the record's peak force: what the fit's "
+            "objective weighs"));
+        figures->horizontalHeaderItem(2)->setToolTip(QStringLiteral(
+            "RMS force error of the design simulated from rest over the whole record (as a "
+            "solver runs it), % of peak: reported, not weighed (a rig record usually starts in "
+            "the state of a test that ran before)"));
+        figures->verticalHeader()->setVisible(false);
+        figures->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        figures->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        figures->setTextElideMode(Qt::ElideMiddle);
+        figures->setWordWrap(false);
+        figures->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+        figures->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+        figures->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Maximum);
+        figures->hide();
+        l->addWidget(figures);
         // side by side without sideways scrolling: the test names give way (elided)
         QTableWidget* rows = view->rowsTable();
         rows->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -358,16 +383,21 @@ void FitDialog::setStart(FitStart from) {
 
 void FitDialog::setNewDesignMode(bool on) {
     newDesignMode_ = on;
-    runWhenReady_ = on;
     apply_->setText(on ? QStringLiteral("Apply as New Design") : QStringLiteral("Apply to Design"));
+    apply_->setToolTip(on ? QStringLiteral("Replace the design by a new one whose only direction "
+                                           "is the fitted one (one undo step)")
+                          : QStringLiteral("Replace the edited direction's inputs by the fitted "
+                                           "ones (one undo step)"));
+    setWindowTitle(on ? QStringLiteral("New Design from Measured Data")
+                      : QStringLiteral("Fit to Measured Data"));
     if (on && start() != FitStart::Data) setStart(FitStart::Data);
-    if (on && startReady()) run();
 }
 
 void FitDialog::prepareStart() {
     startOutcome_.reset();
     inputs_->setRowCount(0);
     before_->setTable({});
+    showLoopFigures(figuresBefore_, {});
     run_->setEnabled(false);
     status_->setStyleSheet(QString());
     if (data_.empty()) {
@@ -414,6 +444,7 @@ void FitDialog::prepareStart() {
             // the current design has errors: the table stays empty, the fit says why
         }
         compareLoops(o.design, measured, false, o.loops);
+        o.figures = core::loopFitFigures(o.design, measured);
         return o;
     }));
 }
@@ -450,6 +481,7 @@ void FitDialog::onStartPrepared() {
     fillInputs();
     before_->setTable(startOutcome_->before);
     loops_ = startOutcome_->loops;
+    showLoopFigures(figuresBefore_, startOutcome_->figures);
     loopTest_->blockSignals(true);
     loopTest_->clear();
     for (const FitLoopComparison& c : loops_) loopTest_->addItem(c.test);
@@ -457,15 +489,11 @@ void FitDialog::onStartPrepared() {
     showLoop();
     const std::size_t tests = data_.size();
     status_->setText(
-        QStringLiteral("%1 file%2 of measured data. Check the inputs to free, then Run.")
+        QStringLiteral("%1 file%2 of measured data. Check the inputs to free, then press Fit.")
             .arg(tests)
             .arg(tests == 1 ? "" : "s"));
     run_->setEnabled(true);
     emit startPrepared();
-    if (runWhenReady_) {
-        runWhenReady_ = false;
-        run();
-    }
 }
 
 void FitDialog::fillInputs() {
@@ -616,8 +644,7 @@ void FitDialog::onFinished() {
     startFrom_->setEnabled(true);
     cancel_->setEnabled(false);
     progress_->setValue(outcome_->ok() && !outcome_->result.cancelled ? 1000 : progress_->value());
-    showResult();
-    if (newDesignMode_ && outcome_->ok() && outcome_->result.ok) apply();
+    showResult();  // nothing is applied until the user presses Apply
     emit finished();
 }
 
@@ -647,18 +674,10 @@ QString FitDialog::reportText() const {
     for (const std::string& l : r.familyLimits)
         lines << QStringLiteral("The model cannot follow the data here: ") +
                      QString::fromStdString(l);
-    if (!outcome_->loops.empty()) {
+    if (!r.loopsAfter.empty())
         lines << QStringLiteral(
-            "RMS force error simulated from rest on each measured record "
-            "(as a solver runs it), % of peak:");
-        for (const FitLoopComparison& c : outcome_->loops)
-            lines << QStringLiteral("  %1: start %2 % \u2192 fitted %3 %")
-                         .arg(c.test,
-                              std::isfinite(c.fromRestStartPct) ? sig(c.fromRestStartPct, 3)
-                                                                : QStringLiteral("\u2013"),
-                              std::isfinite(c.fromRestFittedPct) ? sig(c.fromRestFittedPct, 3)
-                                                                 : QStringLiteral("\u2013"));
-    }
+            "Loop tests: the objective weighs the steady loop; the run from rest over each "
+            "record (as a solver runs it) is reported beside it in the tables, not weighed.");
     return lines.join(QStringLiteral("\n"));
 }
 
@@ -670,14 +689,13 @@ void FitDialog::showResult() {
         return;
     }
     const core::FitResult& r = outcome_->result;
-    status_->setStyleSheet(r.ok ? QString() : QStringLiteral("color: #b00020"));
-    status_->setText(QStringLiteral("%1%2 after %3 evaluations; objective %4 \u2192 %5")
-                         .arg(r.cancelled ? QStringLiteral("Cancelled: ") : QString(),
-                              QString::fromStdString(r.status))
-                         .arg(r.evaluations)
-                         .arg(number(r.objectiveStart), number(r.objectiveEnd)));
+    status_->setStyleSheet(!r.ok ? QStringLiteral("color: #b00020")
+                                 : (r.converged ? QString() : QStringLiteral("color: #8a5a00")));
+    status_->setText(outcomeText(r));
     before_->setTable(r.before);
     after_->setTable(r.after);
+    showLoopFigures(figuresBefore_, r.loopsBefore);
+    showLoopFigures(figuresAfter_, r.loopsAfter);
     changes_->setRowCount(static_cast<int>(r.free.size()));
     core::DirectionDesign startDesign = startOutcome_ ? startOutcome_->design : current_;
     core::DirectionDesign fitted = r.design;
@@ -718,6 +736,79 @@ void FitDialog::showResult() {
     if (!outcome_->loops.empty()) loops_ = outcome_->loops;
     showLoop();
     apply_->setEnabled(r.ok);
+}
+
+QString FitDialog::outcomeText(const core::FitResult& r) const {
+    QStringList lines;
+    switch (r.outcome) {
+        case core::FitOutcome::Converged:
+            lines << QStringLiteral("Converged by the %1.")
+                         .arg(QString::fromStdString(r.stopCriterion));
+            break;
+        case core::FitOutcome::Budget:
+            lines << QStringLiteral(
+                "Stopped at the evaluation budget (not converged): the best design so far is "
+                "kept; raise the budget to go on.");
+            break;
+        case core::FitOutcome::Cancelled:
+            lines << QStringLiteral("Cancelled: the best design so far is kept.");
+            break;
+        case core::FitOutcome::Failed:
+            lines << QStringLiteral("Failed (%1).")
+                         .arg(QString::fromStdString(
+                             r.optimiserError.empty() ? std::string("no run") : r.optimiserError));
+            break;
+        case core::FitOutcome::NoValidDesign:
+            lines << QStringLiteral("No valid design found.");
+            break;
+    }
+    lines << QStringLiteral("%1 evaluations; objective %2 \u2192 %3.")
+                 .arg(r.evaluations)
+                 .arg(std::isfinite(r.objectiveStart) ? number(r.objectiveStart)
+                                                      : QStringLiteral("n/a (start not admitted)"),
+                      number(r.objectiveEnd));
+    if (r.starts > 0)
+        lines << QStringLiteral("%1 of %2 starts reached the same optimum.")
+                     .arg(r.startsAtOptimum)
+                     .arg(r.starts);
+    if (!r.heldByBound.empty()) {
+        QStringList held;
+        for (const std::string& k : r.heldByBound) held << inputLabel(k);
+        lines << QStringLiteral("Held by a bound (the optimum may lie beyond it: widen it): %1.")
+                     .arg(held.join(QStringLiteral(", ")));
+    }
+    for (const std::string& n : r.startNotes)
+        lines << QStringLiteral("Start: %1.").arg(QString::fromStdString(n));
+    return lines.join(QStringLiteral("\n"));
+}
+
+void FitDialog::showLoopFigures(QTableWidget* table,
+                                const std::vector<core::LoopFitFigures>& figures) {
+    table->setRowCount(static_cast<int>(figures.size()));
+    for (std::size_t i = 0; i < figures.size(); ++i) {
+        const int row = static_cast<int>(i);
+        // the test as the loop plot names it (same order: the data's loop tests)
+        const QString name =
+            i < loops_.size() ? loops_[i].test : QString::fromStdString(figures[i].test);
+        auto* test = readOnly(name);
+        test->setToolTip(name);
+        table->setItem(row, 0, test);
+        auto pct = [](double v) {
+            auto* item = readOnly(std::isfinite(v) ? QStringLiteral("%1 %").arg(sig(v, 3))
+                                                   : QStringLiteral("\u2013"));
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            return item;
+        };
+        table->setItem(row, 1, pct(figures[i].steadyRmsPct));
+        table->setItem(row, 2, pct(figures[i].fromRestRmsPct));
+    }
+    table->setVisible(!figures.empty());
+    // as tall as its rows (a few loop tests), so the deviation table keeps the room
+    table->resizeRowsToContents();
+    int h = table->horizontalHeader()->sizeHint().height() + 2 * table->frameWidth();
+    for (int r = 0; r < table->rowCount(); ++r) h += table->rowHeight(r);
+    table->setMaximumHeight(std::min(h, 160));
+    table->setMinimumHeight(std::min(h, 160));
 }
 
 void FitDialog::showLoop() {
@@ -779,9 +870,13 @@ bool FitDialog::apply() {
         newDesignMode_
             ? QStringLiteral("New design from measured data")
             : QStringLiteral("Apply fit to measured data (%1)").arg(directionTitle(direction_)));
-    status_->setText(status_->text() + QStringLiteral("\n") +
-                     QStringLiteral("Applied to direction %1 (Edit > Undo restores the inputs).")
-                         .arg(directionTitle(direction_)));
+    status_->setText(
+        status_->text() + QStringLiteral("\n") +
+        (newDesignMode_
+             ? QStringLiteral("Applied as a new design: direction %1 fitted, the others not "
+                              "modelled (Edit > Undo restores the previous design).")
+             : QStringLiteral("Applied to direction %1 (Edit > Undo restores the inputs)."))
+            .arg(directionTitle(direction_)));
     apply_->setEnabled(false);
     refreshCurrentValues();
     return true;

@@ -168,6 +168,10 @@ void InputPanel::refresh() {
                          .arg(directionTitle(direction), target);
         }
         r->setUsed(used, whyNot);
+        const core::InputProvenance* origin = d.provenanceOf(key);
+        r->setOrigin(
+            origin && shown && inputUsed(d, key) ? origin->origin : core::InputOrigin::Entered,
+            origin ? QString::fromStdString(origin->note) : QString());
     }
 }
 

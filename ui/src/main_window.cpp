@@ -685,8 +685,9 @@ void MainWindow::newDesignFromMeasured() {
     plots_->resetViews();
     for (const QString& path : paths) importMeasuredDialog(path, path == paths.front());
     if (measured_->activeData().empty()) return;
-    // the same data start and fit as `bushing-cli fit MEASURED...`; the fitted direction
-    // becomes the new (modified, unsaved) design, the dialog shows the report
+    // the same data start and fit as `bushing-cli fit MEASURED...`: the dialog opens with the
+    // start read off the data and waits for Fit; Apply as New Design makes the fitted
+    // direction the new (modified, unsaved) design
     FitDialog dialog(measured_, this);
     dialog.setNewDesignMode(true);
     dialog.exec();

@@ -56,7 +56,8 @@ ParameterRow::ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QW
       status_(new QLabel(parent)),
       label_(new QLabel(parent)),
       slider_(new QSlider(Qt::Horizontal, parent)),
-      spin_(new QDoubleSpinBox(parent)) {
+      spin_(new QDoubleSpinBox(parent)),
+      originTag_(new QLabel(parent)) {
     const QString key = QString::fromStdString(spec_.key);
     status_->setFixedSize(kIconPx, kIconPx);
     label_->setTextFormat(Qt::RichText);
@@ -90,6 +91,19 @@ ParameterRow::ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QW
     grid->addWidget(label_, row, 1);
     grid->addWidget(slider_, row, 2);
     grid->addWidget(spin_, row, 3);
+    // the tag keeps its width when hidden, so the spin boxes line up across the groups
+    originTag_->setObjectName(QStringLiteral("origin:") + key);
+    QFont small = originTag_->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    originTag_->setFont(small);
+    originTag_->setAlignment(Qt::AlignCenter);
+    originTag_->setFixedWidth(QFontMetrics(small).horizontalAdvance(QStringLiteral("from data")) +
+                              10);
+    QSizePolicy tagPolicy = originTag_->sizePolicy();
+    tagPolicy.setRetainSizeWhenHidden(true);
+    originTag_->setSizePolicy(tagPolicy);
+    originTag_->hide();
+    grid->addWidget(originTag_, row, 4);
 
     connect(slider_, &QSlider::valueChanged, this, [this](int position) {
         emit edited(spec_.key, roundForDisplay(scale_.value(position), spec_.decimals));
@@ -132,11 +146,45 @@ void ParameterRow::setIssue(std::optional<core::Severity> severity, const QStrin
     issue_ = severity;
     issueMessage_ = message;
     status_->setPixmap(severity ? severityPixmap(*severity, status_) : QPixmap());
+    updateTint();
+    updateToolTips();
+}
+
+void ParameterRow::updateTint() {
+    // an issue's colour first, else an assumed value's
     QPalette p = QApplication::palette(spin_);
-    if (severity)
-        p.setColor(QPalette::Base, *severity == core::Severity::Error ? QColor(255, 228, 228)
-                                                                      : QColor(255, 244, 214));
-    spin_->setPalette(severity ? p : QPalette());
+    if (issue_)
+        p.setColor(QPalette::Base, *issue_ == core::Severity::Error ? QColor(255, 228, 228)
+                                                                    : QColor(255, 244, 214));
+    else if (origin_ == core::InputOrigin::Assumed)
+        p.setColor(QPalette::Base, QColor(255, 236, 210));
+    spin_->setPalette(issue_ || origin_ == core::InputOrigin::Assumed ? p : QPalette());
+}
+
+void ParameterRow::setOrigin(core::InputOrigin origin, const QString& note) {
+    if (origin == origin_ && note == originNote_) return;
+    origin_ = origin;
+    originNote_ = note;
+    switch (origin) {
+        case core::InputOrigin::Entered:
+            originTag_->clear();
+            break;
+        case core::InputOrigin::ReadOffData:
+            originTag_->setText(QStringLiteral("from data"));
+            break;
+        case core::InputOrigin::Fitted:
+            originTag_->setText(QStringLiteral("fitted"));
+            break;
+        case core::InputOrigin::Assumed:
+            originTag_->setText(QStringLiteral("assumed"));
+            break;
+    }
+    const bool assumed = origin == core::InputOrigin::Assumed;
+    originTag_->setStyleSheet(
+        assumed ? QStringLiteral("color: #7a3e00; background: #ffe2b8; border-radius: 3px;")
+                : QStringLiteral("color: #666;"));
+    originTag_->setVisible(origin != core::InputOrigin::Entered);
+    updateTint();
     updateToolTips();
 }
 
@@ -154,8 +202,30 @@ void ParameterRow::updateToolTips() {
     if (!used_ && !unusedBy_.isEmpty())
         tip += QStringLiteral("<br><i>%1</i>").arg(unusedBy_.toHtmlEscaped());
     if (issue_) tip += QStringLiteral("<hr>%1").arg(issueMessage_.toHtmlEscaped());
+    switch (origin_) {
+        case core::InputOrigin::Entered:
+            break;
+        case core::InputOrigin::ReadOffData:
+            tip += QStringLiteral("<hr>Read off the measured data by the fit's start design.");
+            break;
+        case core::InputOrigin::Fitted:
+            tip += QStringLiteral("<hr>Fitted to the measured data");
+            tip += originNote_.isEmpty()
+                       ? QStringLiteral(".")
+                       : QStringLiteral(" (%1).").arg(originNote_.toHtmlEscaped());
+            break;
+        case core::InputOrigin::Assumed:
+            tip += QStringLiteral("<hr><b>Assumed</b>: the measured data do not inform it");
+            tip += originNote_.isEmpty()
+                       ? QStringLiteral(".")
+                       : QStringLiteral(" (%1).").arg(
+                             panelNotation(originNote_.toStdString()).toHtmlEscaped());
+            tip += QStringLiteral(" Enter a value to replace it.");
+            break;
+    }
     for (QWidget* w : {static_cast<QWidget*>(label_), static_cast<QWidget*>(slider_),
-                       static_cast<QWidget*>(spin_), static_cast<QWidget*>(status_)})
+                       static_cast<QWidget*>(spin_), static_cast<QWidget*>(status_),
+                       static_cast<QWidget*>(originTag_)})
         w->setToolTip(tip);
 }
 

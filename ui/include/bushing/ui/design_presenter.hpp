@@ -117,6 +117,7 @@ class DesignPresenter : public QObject {
     static bool writeTextFile(const QString& path, const QString& text, QString* error);
 
   public slots:
+    // An edit: the input becomes entered (core::InputOrigin), in the same undo step.
     void setValue(const std::string& key, double value);
     // Ends the current interaction: the next edit starts a new undo step.
     void finishEdit();
@@ -155,7 +156,9 @@ class DesignPresenter : public QObject {
 
     // The current direction's own inputs, or null when it is not Modelled.
     core::DirectionDesign* editableRubber();
-    void applyValue(core::Direction direction, const std::string& key, double value);
+    // Sets the value and where it came from (nullopt: entered).
+    void applyValue(core::Direction direction, const std::string& key, double value,
+                    const std::optional<core::InputProvenance>& origin);
     void applyRoutine(core::Direction direction, core::Routine routine);
     void applyName(const std::string& name);
     void applyDesign(const core::Design& design, core::Direction direction);

@@ -1,17 +1,21 @@
 #pragma once
 // Measured > Fit to Measured Data, with the defaults of `bushing-cli fit`: start from the
-// data (core::startDesignFromData: its notes, the inputs it frees with their data bounds,
-// what the data do not inform) or from the current design (core::defaultFreeInputs), the
-// Combined objective. The inputs as a checklist with editable bounds, labelled as the input
-// panel labels them (name, symbol, unit); Run (core::fitDesign off the GUI thread, a
-// progress bar, Cancel); the deviation tables before (at once) and after; per freed input
-// start, fitted, standard error, bounds, at-bound marks; the correlated pairs, the family
-// limits, the RMS force error of each loop test simulated from rest; the measured loop of a
-// chosen test with the start's and the fit's steady loops. Apply: the fitted direction
-// replaces the edited one as one undo step (or, for Measured > New Design from Measured
-// Data, becomes the new design's only direction). Also the fractional Kelvin-Voigt fit
-// (K, b, alpha) of eq 4.9 to the imported stiffness points, off the GUI thread, which can be
-// applied as a fractional-kv direction.
+// current design (core::defaultFreeInputs; Fit to Measured Data) or from the data
+// (core::startDesignFromData: its notes, the inputs it frees with their data bounds, what the
+// data do not inform; New Design from Measured Data), the Combined objective. The inputs as
+// a checklist with editable bounds, labelled as the input panel labels them (name, symbol,
+// unit); Fit (core::fitDesign off the GUI thread, a progress bar, Cancel): nothing runs
+// until the user presses it. The status says how the fit ended in FitOutcome's words (the
+// tolerance that ended it, the budget, cancelled, failed), the starts that reached the
+// optimum, the inputs held by a bound and what the start broke. The deviation tables before
+// (at once) and after, each with both figures of every loop test (the steady loop, weighed,
+// and the run from rest, reported: core::LoopFitFigures); per freed input start, fitted,
+// standard error, bounds, at-bound marks; the correlated pairs, the family limits; the
+// measured loop of a chosen test with the start's and the fit's steady loops. Apply: the
+// fitted direction (with where its inputs came from, core::InputOrigin) replaces the edited
+// one as one undo step, or, for New Design from Measured Data, becomes the new design's only
+// direction. Also the fractional Kelvin-Voigt fit (K, b, alpha) of eq 4.9 to the imported
+// stiffness points, off the GUI thread, which can be applied as a fractional-kv direction.
 #include <QDialog>
 #include <QFutureWatcher>
 #include <QTimer>
@@ -41,8 +45,8 @@ class MeasuredController;
 class DeviationTableView;
 class PlotView;
 
-// Where a fit starts: the design read off the measured data (the default when a loop test
-// is shown, as `bushing-cli fit` without --design) or the direction being edited.
+// Where a fit starts: the direction being edited (the default) or the design read off the
+// measured data (as `bushing-cli fit` without --design; New Design from Measured Data).
 enum class FitStart { Data, Current };
 
 // The designer's ProgressSink: written by the fit thread, read by the dialog's timer.
@@ -61,14 +65,13 @@ class FitProgress : public core::ProgressSink {
     std::string stage_;
 };
 
-// One loop test before and after a fit: its steady measured samples, the start's and the
-// fitted design's steady loops at its excitation, and the RMS force error of each design
-// simulated from rest over the whole record [% of peak] (NaN: not computed).
+// One loop test before and after a fit, for the loop plot: its steady measured samples, the
+// start's and the fitted design's steady loops at its excitation. (Its figures:
+// core::LoopFitFigures.)
 struct FitLoopComparison {
     QString test;
     std::vector<double> measuredX, measuredF;
     std::vector<double> periodX, startF, fittedF;
-    double fromRestStartPct = std::nan(""), fromRestFittedPct = std::nan("");
 };
 
 // The start of a fit, prepared off the GUI thread: the start design, what it frees, and
@@ -79,8 +82,9 @@ struct FitStartOutcome {
     std::vector<core::FreeInput> free;
     std::vector<std::string> notInformed, notes;
     core::DeviationTable before;
-    std::vector<FitLoopComparison> loops;  // the start's side
-    QString error;                         // the start cannot be read off the data / compared
+    std::vector<core::LoopFitFigures> figures;  // the start's, as FitResult::loopsBefore
+    std::vector<FitLoopComparison> loops;       // the start's side
+    QString error;                              // the start cannot be read off the data / compared
     bool ok() const { return error.isEmpty(); }
 };
 
@@ -111,9 +115,15 @@ class FitDialog : public QDialog {
     FitStart start() const;
     bool startReady() const { return startOutcome_.has_value() && !startWatcher_.isRunning(); }
     const std::optional<FitStartOutcome>& startOutcome() const { return startOutcome_; }
-    // Apply replaces the whole design by one direction, the fitted one (New Design from
-    // Measured Data), and the dialog runs the fit as soon as its start is ready.
+    // Apply ("Apply as New Design") replaces the whole design by one direction, the fitted
+    // one (New Design from Measured Data); the start is the data's. The fit waits for Fit.
     void setNewDesignMode(bool on);
+    QPushButton* applyButton() const { return apply_; }
+    // The loop tests' figures before (the start) or after the fit: test, steady loop,
+    // from rest [% of peak], one row per loop test.
+    QTableWidget* loopFiguresTable(bool after) const {
+        return after ? figuresAfter_ : figuresBefore_;
+    }
 
     // The checked inputs with the bounds in the table.
     std::vector<core::FreeInput> freeInputs() const;
@@ -160,6 +170,8 @@ class FitDialog : public QDialog {
     void showResult();
     void pollProgress();
     void fillKvAmplitudes();
+    void showLoopFigures(QTableWidget* table, const std::vector<core::LoopFitFigures>& figures);
+    QString outcomeText(const core::FitResult& r) const;
     // The direction whose inputs the fit replaces (the same_as target, if any).
     core::Direction inputsDirection(const core::Design& d) const;
 
@@ -176,6 +188,8 @@ class FitDialog : public QDialog {
     QLabel* status_;
     DeviationTableView* before_;
     DeviationTableView* after_;
+    QTableWidget* figuresBefore_;
+    QTableWidget* figuresAfter_;
     QTableWidget* changes_;
     QLabel* report_;
     QComboBox* loopTest_;
@@ -192,7 +206,6 @@ class FitDialog : public QDialog {
     std::vector<FitLoopComparison> loops_;  // shown in the loop plot
     std::vector<core::MeasuredData> data_;
     bool newDesignMode_ = false;
-    bool runWhenReady_ = false;
     std::shared_ptr<FitProgress> sink_;
     std::optional<FitOutcome> outcome_;
     core::DirectionDesign current_;  // the edited direction's inputs

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "bushing/core/direction_design.hpp"
 #include "bushing/core/issue.hpp"
 #include "bushing/ui/input_catalog.hpp"
 
@@ -29,7 +30,7 @@ void guardEditor(QWidget* editor);
 class ParameterRow : public QObject {
     Q_OBJECT
   public:
-    // Adds the row's widgets to `grid` at `row` (columns 0-3), parented to `parent`.
+    // Adds the row's widgets to `grid` at `row` (columns 0-4), parented to `parent`.
     ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QWidget* parent);
 
     const InputSpec& spec() const { return spec_; }
@@ -48,6 +49,11 @@ class ParameterRow : public QObject {
     // Marks the row with the most severe issue naming the input (nullopt: none).
     void setIssue(std::optional<core::Severity> severity, const QString& message);
     std::optional<core::Severity> issue() const { return issue_; }
+    // Where the value came from (core::InputOrigin): a tag after the spin box ("assumed",
+    // tinted, "fitted", "from data"; none when entered) and `note` in the tooltip.
+    void setOrigin(core::InputOrigin origin, const QString& note);
+    core::InputOrigin origin() const { return origin_; }
+    QLabel* originTag() const { return originTag_; }
     void focusEditor();
 
   signals:
@@ -56,6 +62,7 @@ class ParameterRow : public QObject {
 
   private:
     void updateToolTips();
+    void updateTint();
 
     InputSpec spec_;
     SliderScale scale_;
@@ -63,7 +70,10 @@ class ParameterRow : public QObject {
     QLabel* label_;
     QSlider* slider_;
     QDoubleSpinBox* spin_;
+    QLabel* originTag_;
     bool used_ = true;
+    core::InputOrigin origin_ = core::InputOrigin::Entered;
+    QString originNote_;
     QString unusedBy_;
     QString unit_;
     std::optional<core::Severity> issue_;
