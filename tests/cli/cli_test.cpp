@@ -341,7 +341,7 @@ TEST(Cli, FitOfAQuasiStaticTestWritesWhereEachInputCameFrom) {
     EXPECT_NE(field.find("! ASSUMED, not informed by the measured data: K_dyn = "),
               std::string::npos)
         << field;
-    EXPECT_NE(field.find("phi_dyn = "), std::string::npos);
+    EXPECT_NE(field.find("phi_dyn ="), std::string::npos);
 }
 
 // fit --objective kv: eq 4.9 (with friction) on the shipped table's 0.5 mm points, applied

@@ -56,8 +56,9 @@ TEST_P(OriginRoundTrip, SaveThenLoadKeepsTheOriginAndItsNote) {
         EXPECT_EQ(p->note, c.note);
     }
     // y is the same bushing as x: it reads x's origins
-    for (const auto& [dir, design] : modelledDirections(read))
+    for (const auto& [dir, design] : modelledDirections(read)) {
         if (dir == Direction::Y) EXPECT_EQ(design.originOf(c.key), c.origin);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(
