@@ -110,7 +110,8 @@ TEST(FitDialog, CancelStopsTheFitEarly) {
     ASSERT_TRUE(waitUntil([&] { return d.startReady(); }, 60000));
     d.setMaxEvaluations(20000);
     ASSERT_TRUE(d.run());
-    waitUntil([] { return false; }, 150);
+    // at once: the fit of these loops from the data start may end within a fraction of a
+    // second (the fit checks the request at every evaluation)
     d.cancel();
     // the fit stops early: cancelled after far fewer evaluations than allowed (the time it
     // takes is not asserted; the wait is a hang guard)

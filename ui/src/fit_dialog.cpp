@@ -742,8 +742,10 @@ QString FitDialog::outcomeText(const core::FitResult& r) const {
     QStringList lines;
     switch (r.outcome) {
         case core::FitOutcome::Converged:
+            // (Ceres's figures end in a full stop of their own)
             lines << QStringLiteral("Converged by the %1.")
-                         .arg(QString::fromStdString(r.stopCriterion));
+                         .arg(QString::fromStdString(r.stopCriterion)
+                                  .replace(QStringLiteral(".)"), QStringLiteral(")")));
             break;
         case core::FitOutcome::Budget:
             lines << QStringLiteral(

@@ -157,7 +157,7 @@ void ParameterRow::updateTint() {
         p.setColor(QPalette::Base, *issue_ == core::Severity::Error ? QColor(255, 228, 228)
                                                                     : QColor(255, 244, 214));
     else if (origin_ == core::InputOrigin::Assumed)
-        p.setColor(QPalette::Base, QColor(255, 236, 210));
+        p.setColor(QPalette::Base, QColor(243, 236, 255));  // not a warning's amber
     spin_->setPalette(issue_ || origin_ == core::InputOrigin::Assumed ? p : QPalette());
 }
 
@@ -181,7 +181,7 @@ void ParameterRow::setOrigin(core::InputOrigin origin, const QString& note) {
     }
     const bool assumed = origin == core::InputOrigin::Assumed;
     originTag_->setStyleSheet(
-        assumed ? QStringLiteral("color: #7a3e00; background: #ffe2b8; border-radius: 3px;")
+        assumed ? QStringLiteral("color: #4b1f7a; background: #e6d8ff; border-radius: 3px;")
                 : QStringLiteral("color: #666;"));
     originTag_->setVisible(origin != core::InputOrigin::Entered);
     updateTint();
