@@ -249,7 +249,12 @@ TEST(FitDialog, RigLoopFitsFromTheDataStart) {
     EXPECT_TRUE(status.contains(QStringLiteral("Converged by the ")) ||
                 status.contains(QStringLiteral("Stopped at the evaluation budget (not converged)")))
         << status.toStdString();
-    if (r.converged) EXPECT_TRUE(status.contains(QString::fromStdString(r.stopCriterion)));
+    // the tolerance named ("step tolerance", ...)
+    if (r.converged)
+        EXPECT_TRUE(status.contains(
+            QStringLiteral("Converged by the ") +
+            QString::fromStdString(r.stopCriterion.substr(0, r.stopCriterion.find(" (")))))
+            << status.toStdString();
     EXPECT_TRUE(status.contains(QStringLiteral("%1 of %2 starts reached the same optimum")
                                     .arg(r.startsAtOptimum)
                                     .arg(r.starts)))
