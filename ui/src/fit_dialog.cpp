@@ -666,11 +666,12 @@ QString FitDialog::reportText() const {
     }
     const bool rot = core::isRotational(direction_);
     lines << QStringLiteral(
-                 "Physical limits: friction x2 \u2264 %1 %2, Ffmax \u2264 %3 %4, friction loop "
-                 "from rest steady within %5 cycles.")
+                 "Physical limits: friction %6 %2 \u2264 x2 \u2264 %1 %2, Ffmax \u2264 %3 %4, "
+                 "friction loop from rest steady within %5 cycles at the largest test amplitude.")
                  .arg(sig(r.limits.maxFrictionX2Mm), unitText(core::UnitKind::Length, rot),
                       sig(r.limits.maxFfmaxN), unitText(core::UnitKind::Force, rot))
-                 .arg(core::kMaxFrictionRunInCycles);
+                 .arg(core::kMaxFrictionRunInCycles)
+                 .arg(sig(r.limits.minFrictionX2Mm));
     for (const std::string& l : r.familyLimits)
         lines << QStringLiteral("The model cannot follow the data here: ") +
                      QString::fromStdString(l);
