@@ -33,6 +33,8 @@ constexpr double kKmaxMargin = 1.25;
 // The elastic curve is freed when its hardening carries more than this share of the force
 // at the largest measured displacement (the test goes beyond the linear part).
 constexpr double kHardeningShare = 0.01;
+// Onsets of a hardening the data do not inform, in units of the largest test amplitude.
+constexpr double kUninformedOnset1 = 1.5, kUninformedOnset2 = 3.0;
 // A loop faster than the reference is read for hardening when it reaches this factor farther.
 constexpr double kFartherReach = 1.2;
 // Default bounds: stiffnesses from a tenth to ten times the reference loop's secant,
@@ -387,8 +389,16 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
             }
         }
     }
-    const ElasticCurve curve(d.elastic);
     const bool beyondLinear = hardening > kHardeningShare;
+    if (!beyondLinear) {
+        // the hardening is not informed: its onsets go beyond the tests (the curve is linear
+        // where the data are), not at the grid's first onsets inside them, where x0 would
+        // "reach the hardening" of a curve that has none
+        const double reach = std::max(out.largestAmplitudeMm, br.amplitudeMm);
+        d.elastic.x1Mm = std::max(d.elastic.x1Mm, kUninformedOnset1 * reach);
+        d.elastic.x2Mm = std::max(d.elastic.x2Mm, kUninformedOnset2 * reach);
+    }
+    const ElasticCurve curve(d.elastic);
 
     // the viscous law from what sine tests and table rows have beyond elastic + friction
     auto rateIndependent = [&](double a) {
