@@ -956,6 +956,45 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
         for (const std::string& k : out.heldByBound) status += " " + k;
     }
     out.status = status;
+
+    // the second stage: the optional inputs freed too, from the first stage's design
+    if (!problem.optionalFree.empty() && out.ok && out.outcome == FitOutcome::Converged) {
+        FitProblem second = problem;
+        second.start = out.design;
+        for (std::size_t i = 0; i < problem.optionalFree.size(); ++i)
+            if (i < problem.optionalStart.size())
+                *designInput(second.start, problem.optionalFree[i].key) = problem.optionalStart[i];
+        second.free = res.free;
+        for (const FreeInput& f : problem.optionalFree) second.free.push_back(f);
+        second.optionalFree.clear();
+        second.otherStarts.clear();
+        second.spaceFillingPoints = problem.spaceFillingPoints;
+        second.maxEvaluations = std::max(problem.maxEvaluations - out.evaluations, 1);
+        FitResult r2 = fitDesign(second, data, sink);
+        std::string names;
+        for (const FreeInput& f : problem.optionalFree)
+            names += (names.empty() ? "" : ", ") + f.key;
+        if (r2.ok && r2.objectiveEnd < (1.0 - kOptionalGain) * out.objectiveEnd) {
+            r2.optionalStage = "freed " + names + ": the objective fell from " +
+                               num(out.objectiveEnd) + " to " + num(r2.objectiveEnd);
+            r2.evaluations += out.evaluations;
+            r2.objectiveStart = out.objectiveStart;
+            r2.before = out.before;
+            r2.loopsBefore = out.loopsBefore;
+            r2.startNotes.insert(r2.startNotes.begin(), out.startNotes.begin(),
+                                 out.startNotes.end());
+            r2.starts = out.starts;
+            r2.startsAtOptimum = out.startsAtOptimum;
+            r2.status += "; " + r2.optionalStage;
+            out = std::move(r2);
+        } else {
+            out.evaluations += r2.evaluations;
+            out.optionalStage = "tried " + names +
+                                ": kept at the start value (the objective fell " + "by less than " +
+                                num(100.0 * kOptionalGain) + " %)";
+            out.status += "; " + out.optionalStage;
+        }
+    }
     if (sink) sink->progress(1.0, "done");
     return out;
 }

@@ -33,6 +33,10 @@ constexpr double kKmaxMargin = 1.25;
 // The elastic curve is freed when its hardening carries more than this share of the force
 // at the largest measured displacement (the test goes beyond the linear part).
 constexpr double kHardeningShare = 0.01;
+// The cap a second-stage hardening starts from, in units of the elastic K.
+constexpr double kOptionalKmax = 4.0;
+// The elastic fit's onsets stay below this share of the loop's reach.
+constexpr double kLastOnset = 0.9;
 // Onsets of a hardening the data do not inform, in units of the largest test amplitude.
 constexpr double kUninformedOnset1 = 1.5, kUninformedOnset2 = 3.0;
 // A loop faster than the reference is read for hardening when it reaches this factor farther.
@@ -183,10 +187,13 @@ ElasticParameters fitElastic(const std::vector<double>& x, const std::vector<dou
     auto cube = [](double v) { return v > 0.0 ? v * v * v : 0.0; };
     ElasticParameters best;
     double bestE = HUGE_VAL;
-    for (int i1 = 1; i1 <= 19; ++i1) {
+    // onsets up to kLastOnset of the reach: an onset in the last few percent would fit the
+    // turning points' noise with an enormous coefficient (c2 ~ 10^7 N/mm^3 seen)
+    for (int i1 = 1; i1 <= 17; ++i1) {
         const double x1 = umax * 0.05 * i1;
         for (int i2 = 1; i2 <= 20; ++i2) {
-            const double x2 = x1 + (1.3 * umax - x1) * 0.05 * i2;
+            const double x2 = x1 + (kLastOnset * umax - x1) * 0.05 * i2;
+            if (!(x2 > x1)) continue;
             Eigen::MatrixXd a(static_cast<Eigen::Index>(n), 3);
             Eigen::VectorXd y(static_cast<Eigen::Index>(n));
             for (std::size_t k = 0; k < n; ++k) {
@@ -305,6 +312,25 @@ FitProblem StartDesign::problem() const {
     p.start = design;
     p.free = free;
     p.objective = FitObjective::Combined;
+    // A hardening the loops did not show (their centre lines bend by less than 1 %) may
+    // still be in the amplitude dependence of the whole matrix: the fit tries the hardening
+    // (x1, c1, x2, c2 and the cap Kmax) in a second stage, from onsets at 0.6 and 0.9 of the
+    // largest amplitude with 2 % of the force there and the cap at kOptionalKmax K, and keeps
+    // it only when it pays (kOptionalGain).
+    const auto notFreed = [&](const char* key) {
+        return std::find(notInformed.begin(), notInformed.end(), key) != notInformed.end();
+    };
+    const double a = largestAmplitudeMm, k = design.elastic.kNPerMm;
+    if (a > 0.0 && k > 0.0 && notFreed("elastic.x1") && notFreed("elastic.c1") &&
+        notFreed("elastic.x2") && notFreed("elastic.c2")) {
+        const double q = k / (a * a), c1 = 0.02 * k * a / std::pow(0.4 * a, 3.0);
+        p.optionalFree = {{"elastic.x1", kLengthLow * a, kLengthHigh * a},
+                          {"elastic.c1", kCubicLow * q, kCubicHigh * q},
+                          {"elastic.x2", kLengthLow * a, 2.0 * kLengthHigh * a},
+                          {"elastic.c2", kCubicLow * q, kCubicHigh * q},
+                          {"elastic.kmax", k, kStiffnessSpan * kOptionalKmax * k}};
+        p.optionalStart = {0.6 * a, c1, 0.9 * a, c1, kOptionalKmax * k};
+    }
     return p;
 }
 
@@ -394,9 +420,13 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
         // the hardening is not informed: its onsets go beyond the tests (the curve is linear
         // where the data are), not at the grid's first onsets inside them, where x0 would
         // "reach the hardening" of a curve that has none
+        // (and none: its coefficients, under 1 % of the force where the data are, zero)
         const double reach = std::max(out.largestAmplitudeMm, br.amplitudeMm);
         d.elastic.x1Mm = std::max(d.elastic.x1Mm, kUninformedOnset1 * reach);
         d.elastic.x2Mm = std::max(d.elastic.x2Mm, kUninformedOnset2 * reach);
+        d.elastic.c1NPerMm3 = 0.0;
+        d.elastic.c2NPerMm3 = 0.0;
+        d.elastic.kmaxNPerMm = std::max(d.elastic.kmaxNPerMm, kKmaxMargin * d.elastic.kNPerMm);
     }
     const ElasticCurve curve(d.elastic);
 

@@ -95,7 +95,13 @@ struct FitProblem {
     // Evaluations of the objective (one residual vector each) over all starts; the fit stops
     // at this budget and says so (FitOutcome::Budget).
     int maxEvaluations = 4000;
+    // Inputs freed in a second stage, from `optionalStart` (their values, in this order),
+    // after the fit of `free` has ended: kept only when they lower the objective by more
+    // than kOptionalGain (e.g. a hardening onset the start could not see in the loops).
+    std::vector<FreeInput> optionalFree;
+    std::vector<double> optionalStart;
 };
+inline constexpr double kOptionalGain = 0.02;
 inline constexpr int kSpaceFillingStarts = 2;
 
 // How a fit ended. Converged only when a tolerance of the solver ended the best start's
@@ -150,6 +156,8 @@ struct FitResult {
     std::vector<std::string> startNotes;
     // Freed inputs that end at a bound (the optimum may lie beyond it).
     std::vector<std::string> heldByBound;
+    // The second stage (FitProblem::optionalFree): "" when there was none, else what it did.
+    std::string optionalStage;
     DeviationTable before, after;
     std::vector<LoopFitFigures> loopsBefore, loopsAfter;  // one per loop test, data order
     std::vector<FreeInput> free;                          // with the bounds used
