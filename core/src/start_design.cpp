@@ -35,8 +35,6 @@ constexpr double kKmaxMargin = 1.25;
 constexpr double kHardeningShare = 0.01;
 // The cap a second-stage hardening starts from, in units of the elastic K.
 constexpr double kOptionalKmax = 4.0;
-// The elastic fit's onsets stay below this share of the loop's reach.
-constexpr double kLastOnset = 0.9;
 // Onsets of a hardening the data do not inform, in units of the largest test amplitude.
 constexpr double kUninformedOnset1 = 1.5, kUninformedOnset2 = 3.0;
 // A loop faster than the reference is read for hardening when it reaches this factor farther.
@@ -187,13 +185,10 @@ ElasticParameters fitElastic(const std::vector<double>& x, const std::vector<dou
     auto cube = [](double v) { return v > 0.0 ? v * v * v : 0.0; };
     ElasticParameters best;
     double bestE = HUGE_VAL;
-    // onsets up to kLastOnset of the reach: an onset in the last few percent would fit the
-    // turning points' noise with an enormous coefficient (c2 ~ 10^7 N/mm^3 seen)
-    for (int i1 = 1; i1 <= 17; ++i1) {
+    for (int i1 = 1; i1 <= 19; ++i1) {
         const double x1 = umax * 0.05 * i1;
         for (int i2 = 1; i2 <= 20; ++i2) {
-            const double x2 = x1 + (kLastOnset * umax - x1) * 0.05 * i2;
-            if (!(x2 > x1)) continue;
+            const double x2 = x1 + (1.3 * umax - x1) * 0.05 * i2;
             Eigen::MatrixXd a(static_cast<Eigen::Index>(n), 3);
             Eigen::VectorXd y(static_cast<Eigen::Index>(n));
             for (std::size_t k = 0; k < n; ++k) {
