@@ -955,6 +955,25 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
         status += "; held by a bound (the optimum may lie beyond, widen it):";
         for (const std::string& k : out.heldByBound) status += " " + k;
     }
+    // a derived friction figure pressed against a physical limit (the penalty holds it)
+    if (out.ok) {
+        const FrictionParameters fr = calibrate(out.design).parameters.friction;
+        auto near = [](double v, double limit) {
+            return limit > 0.0 && std::abs(v / limit - 1.0) < 0.02;
+        };
+        if (fr.ffmaxN > 0.0 && near(fr.x2Mm, res.limits.minFrictionX2Mm))
+            out.heldByLimit.push_back("friction x2 at its lower limit " +
+                                      num(res.limits.minFrictionX2Mm) +
+                                      " mm (the data ask for a sharper friction step than a "
+                                      "solver should take)");
+        if (fr.ffmaxN > 0.0 && near(fr.x2Mm, res.limits.maxFrictionX2Mm))
+            out.heldByLimit.push_back("friction x2 at its upper limit " +
+                                      num(res.limits.maxFrictionX2Mm) + " mm");
+        if (near(fr.ffmaxN, res.limits.maxFfmaxN))
+            out.heldByLimit.push_back("friction Ffmax at its limit " + num(res.limits.maxFfmaxN) +
+                                      " N");
+        for (const std::string& h : out.heldByLimit) status += "; held by a physical limit: " + h;
+    }
     out.status = status;
 
     // the second stage: the optional inputs freed too, from the first stage's design

@@ -186,6 +186,16 @@ TEST(StartDesign, DefaultFitOfARigLoopReachesThreePercentFromRest) {
     std::printf("rig loop: RMS force error from rest %.2f %% of peak (steady %.2f %%)\n", fromRest,
                 r.after.rows.at(0).rmsForceErrorPct);
     EXPECT_LE(fromRest, 3.0);
+    // the steady loop (what the fit weighs) no worse than the start's, and within 1.6 %
+    ASSERT_EQ(r.loopsBefore.size(), 1u);
+    ASSERT_EQ(r.loopsAfter.size(), 1u);
+    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, r.loopsBefore[0].steadyRmsPct);
+    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, 1.6);
+    // a friction x2 that ends at a physical limit is named as held there
+    const double x2 = calibrate(r.design).parameters.friction.x2Mm;
+    const bool atLimit = std::abs(x2 / r.limits.minFrictionX2Mm - 1.0) < 0.02 ||
+                         std::abs(x2 / r.limits.maxFrictionX2Mm - 1.0) < 0.02;
+    EXPECT_EQ(atLimit, !r.heldByLimit.empty()) << x2 << " mm; " << r.status;
     // nothing in a quasi-static test informs the dynamic points: they stay at the start
     EXPECT_EQ(r.design.calibration.kDynNPerMm, s.design.calibration.kDynNPerMm);
     EXPECT_EQ(r.design.calibration.phaseDynDeg, s.design.calibration.phaseDynDeg);

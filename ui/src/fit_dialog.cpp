@@ -780,6 +780,10 @@ QString FitDialog::outcomeText(const core::FitResult& r) const {
         lines << QStringLiteral("Held by a bound (the optimum may lie beyond it: widen it): %1.")
                      .arg(held.join(QStringLiteral(", ")));
     }
+    for (const std::string& h : r.heldByLimit)
+        lines << QStringLiteral("Held by a physical limit: %1.").arg(QString::fromStdString(h));
+    if (!r.optionalStage.empty())
+        lines << QStringLiteral("Second stage: %1.").arg(QString::fromStdString(r.optionalStage));
     for (const std::string& n : r.startNotes)
         lines << QStringLiteral("Start: %1.").arg(QString::fromStdString(n));
     return lines.join(QStringLiteral("\n"));

@@ -156,6 +156,8 @@ struct FitResult {
     std::vector<std::string> startNotes;
     // Freed inputs that end at a bound (the optimum may lie beyond it).
     std::vector<std::string> heldByBound;
+    // Derived friction figures that end at a physical limit (within 2 %), one sentence each.
+    std::vector<std::string> heldByLimit;
     // The second stage (FitProblem::optionalFree): "" when there was none, else what it did.
     std::string optionalStage;
     DeviationTable before, after;
