@@ -40,13 +40,17 @@ exported=$(nm -D --defined-only "$lib" | awk '$2 == "T" {print $3}' | grep -v '^
 expected="FIESUB Fiesub bushing_fiesub_last_error bushing_fiesub_reset bushing_fiesub_set_host fiesub_ "
 [ "$exported" = "$expected" ] || fail "exports '$exported', expected '$expected' (and csv_*)"
 # the Adams utilities stay weak references the solver resolves
-nm -D "$lib" | grep -q ' w c_errmes$' || fail "c_errmes is not a weak reference"
+# (grep reads all of nm's output: with pipefail, grep -q leaving early makes nm's SIGPIPE
+# fail the pipeline once the symbol table outgrows the pipe's buffer)
+nm -D "$lib" | grep ' w c_errmes$' >/dev/null || fail "c_errmes is not a weak reference"
 # the library loads and needs only the C++ runtime
-if ldd "$lib" | grep -qE 'libcsv|libnlopt|libceres'; then fail "depends on a third-party library"; fi
+if ldd "$lib" | grep -E 'libcsv|libnlopt|libceres' >/dev/null; then
+  fail "depends on a third-party library"
+fi
 
 # the CMake build provides the library under the ROUTINE default's name too
 for name in bushing_fiesub.so libbushing_fiesub.so; do
-  nm -D --defined-only "$build/adams/$name" | grep -q ' T Fiesub$' ||
+  nm -D --defined-only "$build/adams/$name" | grep ' T Fiesub$' >/dev/null ||
     fail "$build/adams/$name does not export Fiesub"
 done
 echo "recipe built $(echo $exported | wc -w) exported entry points"
