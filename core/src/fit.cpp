@@ -227,6 +227,37 @@ void parallelFor(std::size_t n, Body&& body) {
     if (failure) std::rethrow_exception(failure);
 }
 
+// The Jacobian of the residuals r0 at u in the search space (m x n): central differences
+// (one-sided where one side is not admitted, zero where neither is), the 2n residual vectors
+// evaluated in parallel on the machine's cores. `everyColumn` (optional): false when some
+// input had no admitted side.
+Eigen::MatrixXd jacobianAt(const Residuals& res, const std::vector<double>& u,
+                           const std::vector<double>& r0, bool* everyColumn = nullptr) {
+    const std::size_t n = res.size(), m = r0.size();
+    std::vector<std::vector<double>> side(2 * n);
+    std::vector<char> ok(2 * n, 0);
+    parallelFor(2 * n, [&](std::size_t k) {
+        std::vector<double> v = u;
+        v[k / 2] += (k % 2 == 0 ? 1.0 : -1.0) * differenceStep(res.free[k / 2].key);
+        ok[k] = res.at(v.data(), side[k]) && side[k].size() == m;
+    });
+    Eigen::MatrixXd j(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));
+    if (everyColumn) *everyColumn = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double h = differenceStep(res.free[i].key);
+        const bool p = ok[2 * i], q = ok[2 * i + 1];
+        const auto col = static_cast<Eigen::Index>(i);
+        for (std::size_t k = 0; k < m; ++k)
+            j(static_cast<Eigen::Index>(k), col) =
+                p && q ? (side[2 * i][k] - side[2 * i + 1][k]) / (2 * h)
+                : p    ? (side[2 * i][k] - r0[k]) / h
+                : q    ? (r0[k] - side[2 * i + 1][k]) / h
+                       : 0.0;
+        if (everyColumn && !p && !q) *everyColumn = false;
+    }
+    return j;
+}
+
 // What the runs share: the evaluation count and budget, the best point, progress, cancel.
 struct Search {
     const Residuals* residuals = nullptr;
@@ -299,25 +330,13 @@ class ResidualCost final : public ceres::CostFunction {
         std::copy(r0.begin(), r0.end(), residuals);
         s_.offer(u, sumOfSquares(r0));
         if (!jacobians || !jacobians[0]) return true;
-        std::vector<std::vector<double>> side(2 * n);
-        std::vector<char> ok(2 * n, 0);
-        parallelFor(2 * n, [&](std::size_t k) {
-            const std::size_t i = k / 2;
-            std::vector<double> v = u;
-            v[i] += (k % 2 == 0 ? 1.0 : -1.0) * differenceStep(res.free[i].key);
-            ok[k] = res.at(v.data(), side[k]) && side[k].size() == m;
-        });
+        const Eigen::MatrixXd j = jacobianAt(res, u, r0);
         s_.evaluations += static_cast<int>(2 * n);
         for (std::size_t i = 0; i < n; ++i) {
-            const double h = differenceStep(res.free[i].key);
             const double chain = box_.dudz(i, parameters[0][i]);
-            const bool p = ok[2 * i], q = ok[2 * i + 1];
             for (std::size_t k = 0; k < m; ++k)
                 jacobians[0][k * n + i] =
-                    chain * (p && q ? (side[2 * i][k] - side[2 * i + 1][k]) / (2 * h)
-                             : p    ? (side[2 * i][k] - r0[k]) / h
-                             : q    ? (r0[k] - side[2 * i + 1][k]) / h
-                                    : 0.0);
+                    chain * j(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i));
         }
         return true;
     }
@@ -446,28 +465,8 @@ void determine(const Residuals& res, FitResult& out, const std::vector<double>& 
     std::vector<double> r0;
     if (!res.at(u0.data(), r0) || n == 0) return;
     const auto m = static_cast<Eigen::Index>(r0.size());
-    Eigen::MatrixXd jac(m, static_cast<Eigen::Index>(n));
-    std::vector<std::vector<double>> side(2 * n);
-    std::vector<char> ok(2 * n, 0);
-    parallelFor(2 * n, [&](std::size_t k) {
-        std::vector<double> v = u0;
-        v[k / 2] += (k % 2 == 0 ? 1.0 : -1.0) * differenceStep(res.free[k / 2].key);
-        ok[k] = res.at(v.data(), side[k]) && side[k].size() == r0.size();
-    });
     bool usable = true;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double h = differenceStep(res.free[i].key);
-        const bool p = ok[2 * i], q = ok[2 * i + 1];
-        for (Eigen::Index k = 0; k < m; ++k) {
-            const auto kk = static_cast<std::size_t>(k);
-            jac(k, static_cast<Eigen::Index>(i)) =
-                p && q ? (side[2 * i][kk] - side[2 * i + 1][kk]) / (2 * h)
-                : p    ? (side[2 * i][kk] - r0[kk]) / h
-                : q    ? (r0[kk] - side[2 * i + 1][kk]) / h
-                       : 0.0;
-        }
-        usable = usable && (p || q);
-    }
+    const Eigen::MatrixXd jac = jacobianAt(res, u0, r0, &usable);
     const double dof = std::max<double>(static_cast<double>(m) - static_cast<double>(n), 1.0);
     const double s2 = sumOfSquares(r0) / dof;
     const Eigen::MatrixXd jtj = jac.transpose() * jac;
