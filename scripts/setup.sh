@@ -36,6 +36,8 @@ packages=(
   libeigen3-dev libceres-dev nlohmann-json3-dev libcsv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev
+  libcli11-dev help2man
+  dpkg-dev fakeroot file lintian
   xvfb xauth
   clang libclang-rt-14-dev llvm clang-format
 )
