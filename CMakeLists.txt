@@ -34,6 +34,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+# Documents install to share/doc/<the Debian package's name> (cmake/packaging.cmake).
+set(CMAKE_INSTALL_DOCDIR "share/doc/bushing-designer" CACHE PATH "documentation root")
 include(GNUInstallDirs)
 
 add_subdirectory(core)
@@ -44,6 +46,7 @@ else()
   set(BUSHING_BUILD_UI OFF)
 endif()
 add_subdirectory(app)
+include(cmake/packaging.cmake)
 
 if(BUSHING_BUILD_TESTS)
   enable_testing()

@@ -27,5 +27,7 @@ if(NOT WIN32)
             ${CMAKE_CURRENT_BINARY_DIR}/bushing_fiesub${CMAKE_SHARED_LIBRARY_SUFFIX}
     VERBATIM)
 endif()
-install(TARGETS bushing_fiesub LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# A plug-in that Adams loads by its path, not a system library: its own folder, so that
+# the dynamic linker's search path and ldconfig are not involved.
+install(TARGETS bushing_fiesub LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bushing-designer)
 install(FILES fiesub.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bushing)

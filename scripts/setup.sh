@@ -37,7 +37,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev
   libcli11-dev help2man
-  dpkg-dev fakeroot file lintian
+  dpkg-dev fakeroot file lintian desktop-file-utils
   xvfb xauth
   clang libclang-rt-14-dev llvm clang-format
 )

@@ -3,44 +3,58 @@ include(GoogleTest)
 
 add_executable(core_tests
   core/test_support.hpp
-  core/elastic_test.cpp
-  core/berg_friction_test.cpp
-  core/viscous_test.cpp
-  core/spring_pot_test.cpp
-  core/harmonic_test.cpp
-  core/harmonic_recurrence_test.cpp
-  core/calibration_test.cpp
-  core/validity_test.cpp
-  core/inputs_test.cpp
-  core/design_test.cpp
-  core/csv_test.cpp
   core/structure_test.cpp
-  core/measured_test.cpp
-  core/measured_designer_support_test.cpp
-  core/measured_forms_test.cpp
-  core/measured_fast_path_test.cpp
-  core/measured_rotational_test.cpp
-  core/measured_header_corpus_test.cpp
-  core/measured_repeated_time_test.cpp
-  core/fit_test.cpp
-  core/fit_recovery_test.cpp
-  core/start_design_test.cpp
-  core/family_test.cpp
-  core/variable_frequency_test.cpp
-  core/solver_conditions_test.cpp
   core/boundary_test.cpp
-  core/runin_test.cpp
-  core/datasheet_test.cpp
-  core/input_origin_test.cpp
+  core/support/support_test.cpp
+  core/design/calibration_test.cpp
+  core/design/design_test.cpp
+  core/design/input_origin_test.cpp
+  core/design/inputs_test.cpp
+  core/design/validity_test.cpp
+  core/evaluation/runin_test.cpp
+  core/export/datasheet_test.cpp
+  core/export/family_test.cpp
+  core/export/solver_conditions_test.cpp
+  core/export/variable_frequency_test.cpp
+  core/fit/fit_recovery_test.cpp
+  core/fit/fit_test.cpp
+  core/fit/start_design_test.cpp
+  core/measured/csv_test.cpp
+  core/measured/measured_designer_support_test.cpp
+  core/measured/measured_fast_path_test.cpp
+  core/measured/measured_forms_test.cpp
+  core/measured/measured_header_corpus_test.cpp
+  core/measured/measured_repeated_time_test.cpp
+  core/measured/measured_rotational_test.cpp
+  core/measured/measured_test.cpp
+  core/model/berg_friction_test.cpp
+  core/model/elastic_test.cpp
+  core/model/harmonic_recurrence_test.cpp
+  core/model/harmonic_test.cpp
+  core/model/spring_pot_test.cpp
+  core/model/viscous_test.cpp
 )
 # bushing_field: family and variable-frequency tests run the FIESUB evaluator directly;
 # nlohmann_json: design tests read the written JSON (the core keeps its copy private).
 target_link_libraries(core_tests PRIVATE bushing_core bushing_field nlohmann_json::nlohmann_json
                                          bushing_warnings GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE BUSHING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The PDF writer is internal to the core (core/src/pdf_writer.hpp); its tests read it there.
-target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+# The PDF writer is internal to the core (core/src/export/pdf_writer.hpp); its tests read it
+# there. The tests of each core folder are in the folder of the same name under tests/core.
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src
+                                              ${CMAKE_CURRENT_SOURCE_DIR}/core)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+# The core's layering (core/CMakeLists.txt has the table; every build runs it as well).
+add_test(NAME core.layering
+         COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core ${BUSHING_CHECK_LAYERS_ARGS}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+# ... and the check refuses an upward include (a model file including the fit) and a loose file
+add_test(NAME core.layering_refuses_upward_includes
+         COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/core/layering_fixture
+                 ${BUSHING_CHECK_LAYERS_ARGS} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(core.layering PROPERTIES LABELS core)
+set_tests_properties(core.layering_refuses_upward_includes PROPERTIES LABELS core
+  PASS_REGULAR_EXPRESSION "src/model/upward[.]cpp: includes bushing/core/fit/fit[.]hpp: the model layer may use support, not fit.*include/bushing/core/loose[.]hpp: outside every folder|include/bushing/core/loose[.]hpp: outside every folder.*src/model/upward[.]cpp: includes bushing/core/fit/fit[.]hpp: the model layer may use support, not fit")
 
 add_executable(cli_tests cli/cli_test.cpp cli/cli_rig_test.cpp cli/datasheet_cli_test.cpp
                          cli/cli_import_test.cpp)
@@ -106,4 +120,12 @@ endif()
 # Hardening (fuzz targets, soak tests): its own CMakeLists.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hardening/CMakeLists.txt")
   add_subdirectory(hardening)
+endif()
+
+# The .deb: built by cpack, unpacked into a temporary root and run from there, lintian-clean.
+if(BUSHING_BUILD_UI)
+  add_test(NAME package.deb
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_VERSION})
+  set_tests_properties(package.deb PROPERTIES LABELS package TIMEOUT 600 RUN_SERIAL ON)
 endif()

@@ -70,6 +70,8 @@ add_library(bushing_ui STATIC
   src/runin_window.cpp
 )
 target_include_directories(bushing_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Help > User's Guide finds the installed guide at <bin>/../<docdir>
+target_compile_definitions(bushing_ui PRIVATE BUSHING_INSTALL_DOCDIR="${CMAKE_INSTALL_DOCDIR}")
 target_link_libraries(bushing_ui
   PUBLIC bushing_core Qt6::Widgets
   PRIVATE Qt6::PrintSupport Qt6::Svg Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6 bushing_warnings)

@@ -10,7 +10,7 @@ install(FILES "${PROJECT_SOURCE_DIR}/resources/bushing-designer.desktop"
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES "${PROJECT_SOURCE_DIR}/resources/bushing-designer.svg"
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
-# Help > User's Guide opens <prefix>/share/doc/BushingDesigner/guide.md (its figures beside it).
+# Help > User's Guide opens <prefix>/<docdir>/guide.md (its figures beside it).
 install(FILES "${PROJECT_SOURCE_DIR}/docs/guide.md" "${PROJECT_SOURCE_DIR}/docs/designer.png"
               "${PROJECT_SOURCE_DIR}/docs/designer_error.png"
               "${PROJECT_SOURCE_DIR}/docs/designer_measured.png"

@@ -1,7 +1,7 @@
 #pragma once
 // The minimal kernel one FIESUB call is measured against (issue 15), and the step patterns
 // of the calls. The kernel is the arithmetic of one call for a rubber direction written out
-// flat (core/src/model.cpp, elastic.cpp, berg_friction.cpp):
+// flat (core/src/model/model.cpp, elastic.cpp, berg_friction.cpp):
 //   F = F_e(x) + F_f(x, reference) + sum_i F_i + cv v,   F_i = F_i e^{-h/tau_i} + c_i v (1 -
 //   e^{-h/tau_i}) dF/dx = F_e'(x) + F_f'(x) + sum_i c_i (1 - e^{-h/tau_i}) / h,   dF/dv = cv
 // with what any solver library needs and nothing more: one accepted state and one pending
@@ -16,8 +16,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bushing/core/elastic.hpp"
-#include "bushing/core/model.hpp"
+#include "bushing/core/model/elastic.hpp"
+#include "bushing/core/model/model.hpp"
 
 namespace bushing::core::test {
 

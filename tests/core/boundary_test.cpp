@@ -18,14 +18,15 @@ namespace {
 
 const fs::path kPublicHeaders = fs::path(BUSHING_SOURCE_DIR) / "core/include/bushing/core";
 
-// Header file name -> the targets of its #include lines, as written.
+// Header ("folder/name.hpp") -> the targets of its #include lines, as written.
 std::map<std::string, std::vector<std::string>> publicIncludes() {
     std::map<std::string, std::vector<std::string>> out;
     const std::regex include(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
-    for (const auto& e : fs::directory_iterator(kPublicHeaders)) {
+    for (const auto& e : fs::recursive_directory_iterator(kPublicHeaders)) {
         if (!e.is_regular_file() || e.path().extension() != ".hpp") continue;
         std::ifstream in(e.path());
-        std::vector<std::string>& targets = out[e.path().filename().string()];
+        std::vector<std::string>& targets =
+            out[fs::relative(e.path(), kPublicHeaders).generic_string()];
         std::string line;
         std::smatch m;
         while (std::getline(in, line))
@@ -71,16 +72,20 @@ TEST(Boundary, PublicCoreHeadersIncludeOnlyTheStandardLibraryAndEachOther) {
 }
 
 TEST(Boundary, InternalHeadersStayInternal) {
-    for (const char* internal : {"nnls.hpp", "text.hpp", "quadrature.hpp"})
-        EXPECT_FALSE(fs::exists(kPublicHeaders / internal)) << internal;
+    const auto all = publicIncludes();
+    for (const char* internal : {"nnls.hpp", "text.hpp", "quadrature.hpp", "adams_text.hpp",
+                                 "csv_tokenizer.hpp", "column_words.hpp", "line_search.hpp"})
+        for (const auto& [header, targets] : all)
+            EXPECT_NE(fs::path(header).filename(), internal) << header;
     // the CLI and the FIESUB evaluator live with their executables, not in the core
     for (const char* moved : {"cli.hpp", "fiesub_instance.hpp"})
-        EXPECT_FALSE(fs::exists(kPublicHeaders / moved)) << moved;
+        for (const auto& [header, targets] : all)
+            EXPECT_NE(fs::path(header).filename(), moved) << header;
 }
 
 TEST(Boundary, TheDesignHeaderDoesNotPullInTheImporter) {
-    const std::set<std::string> design = closure("design.hpp");
-    EXPECT_TRUE(design.count("measured_columns.hpp"));
-    EXPECT_FALSE(design.count("measured.hpp"));
-    EXPECT_FALSE(design.count("csv.hpp"));
+    const std::set<std::string> design = closure("design/design.hpp");
+    EXPECT_TRUE(design.count("design/measured_columns.hpp"));
+    EXPECT_FALSE(design.count("measured/measured.hpp"));
+    EXPECT_FALSE(design.count("measured/csv.hpp"));
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -34,4 +35,31 @@ TEST(Structure, CoreIsQtFree) {
         }
     }
     EXPECT_GT(files, 10);
+}
+
+// The README's table of core folders names exactly the folders of core/src (and the tests
+// mirror them): a folder added or renamed without its line, or a line for a folder that is
+// gone, fails here.
+TEST(Structure, TheReadmeFolderTableMatchesCoreSrc) {
+    const fs::path root(BUSHING_SOURCE_DIR);
+    std::set<std::string> folders;
+    for (const auto& e : fs::directory_iterator(root / "core/src"))
+        if (e.is_directory()) folders.insert(e.path().filename().string());
+    ASSERT_GE(folders.size(), 5u);
+
+    std::ifstream readme(root / "README.md");
+    ASSERT_TRUE(readme) << "README.md";
+    const std::regex row(R"(^\| `core/src/([a-z_]+)/` \|)");
+    std::set<std::string> rows;
+    std::string line;
+    std::smatch m;
+    while (std::getline(readme, line))
+        if (std::regex_search(line, m, row)) rows.insert(m[1]);
+    EXPECT_EQ(rows, folders) << "README.md's table of core folders against ls core/src";
+
+    for (const std::string& f : folders) {
+        EXPECT_TRUE(fs::is_directory(root / "core/include/bushing/core" / f))
+            << "core/include/bushing/core/" << f;
+        EXPECT_TRUE(fs::is_directory(root / "tests/core" / f)) << "tests/core/" << f;
+    }
 }

@@ -22,18 +22,20 @@ if(BUSHING_FUZZ)
                   -fno-omit-frame-pointer -g)
   # The code under test is the core: coverage-instrument it and put it under the
   # sanitizers. Its consumers link the sanitizer runtimes through the interface.
-  target_compile_options(bushing_core PRIVATE -fsanitize=fuzzer-no-link ${_sanitizers})
+  foreach(_layer IN LISTS BUSHING_CORE_LAYER_TARGETS)
+    target_compile_options(${_layer} PRIVATE -fsanitize=fuzzer-no-link ${_sanitizers})
+    target_compile_definitions(${_layer} PUBLIC _GLIBCXX_ASSERTIONS)
+  endforeach()
   target_compile_options(bushing_field PRIVATE -fsanitize=fuzzer-no-link ${_sanitizers})
   # Comparison tracing guides the fuzzer through the readers; in the dense linear algebra
   # of the viscous realisation (run for every accepted par-list) it only costs: without
   # this, fuzz_parlist ran three times slower.
-  foreach(_numeric nnls.cpp viscous.cpp)
+  foreach(_numeric model/nnls.cpp model/viscous.cpp)
     if(EXISTS "${PROJECT_SOURCE_DIR}/core/src/${_numeric}")
       set_source_files_properties("${PROJECT_SOURCE_DIR}/core/src/${_numeric}" DIRECTORY "${PROJECT_SOURCE_DIR}/core"
                                   PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
     endif()
   endforeach()
-  target_compile_definitions(bushing_core PUBLIC _GLIBCXX_ASSERTIONS)
   target_link_options(bushing_core INTERFACE -fsanitize=address,undefined)
   add_custom_target(fuzz)
   foreach(t IN LISTS BUSHING_FUZZ_TARGETS)

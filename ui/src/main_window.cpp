@@ -26,7 +26,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 
-#include "bushing/core/datasheet.hpp"
+#include "bushing/core/export/datasheet.hpp"
 
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"
@@ -482,10 +482,10 @@ void MainWindow::closeDocument() {
 
 QString MainWindow::userGuidePath() {
     const QDir bin(QCoreApplication::applicationDirPath());
-    // installed: <prefix>/bin and <prefix>/share/doc/BushingDesigner; not installed: the
-    // build tree (build/app/designer, build/tests/ui, ...) inside the source tree
+    // installed: <prefix>/bin and <prefix>/<docdir> (the build's CMAKE_INSTALL_DOCDIR); not
+    // installed: the build tree (build/app/designer, build/tests/ui, ...) inside the source tree
     QStringList candidates = {
-        bin.filePath(QStringLiteral("../share/doc/BushingDesigner/guide.md"))};
+        bin.filePath(QStringLiteral("../" BUSHING_INSTALL_DOCDIR "/guide.md"))};
     QDir up = bin;
     for (int level = 0; level < 5 && up.cdUp(); ++level)
         candidates << up.filePath(QStringLiteral("docs/guide.md"));

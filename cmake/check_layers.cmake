@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.24)
+# The core's layering check (cmake -P). core/CMakeLists.txt passes the layers (LAYERS, lowest
+# first) and, per layer, the layers it may use (USES_<layer>), and runs this at every build and
+# in the ctest core.layering. A file in core/src/<layer>/ or core/include/bushing/core/<layer>/
+# may include its own folder's headers and those of the layers it uses, nothing else of the
+# core; a core header outside every folder is refused too.
+string(REPLACE "," ";" _layers "${LAYERS}")
+set(_errors "")
+file(GLOB _loose "${CORE_DIR}/src/*.cpp" "${CORE_DIR}/src/*.hpp" "${CORE_DIR}/include/bushing/core/*.hpp")
+foreach(_f IN LISTS _loose)
+  string(APPEND _errors "  ${_f}: outside every folder (core/CMakeLists.txt lists the folders)\n")
+endforeach()
+foreach(_layer IN LISTS _layers)
+  string(REPLACE "," ";" _uses "${USES_${_layer}}")
+  file(GLOB _files "${CORE_DIR}/src/${_layer}/*.cpp" "${CORE_DIR}/src/${_layer}/*.hpp"
+       "${CORE_DIR}/include/bushing/core/${_layer}/*.hpp")
+  foreach(_f IN LISTS _files)
+    file(STRINGS "${_f}" _lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+    foreach(_line IN LISTS _lines)
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]*)\".*" "\\1" _target "${_line}")
+      set(_folder "")
+      if(_target MATCHES "^bushing/core/([^/]+)/")
+        set(_folder "${CMAKE_MATCH_1}")
+      elseif(_target MATCHES "^bushing/core/")
+        string(APPEND _errors "  ${_f}: includes ${_target}, a core header outside every folder\n")
+      elseif(_target MATCHES "^([a-z_]+)/" AND CMAKE_MATCH_1 IN_LIST _layers)
+        set(_folder "${CMAKE_MATCH_1}")
+      endif()
+      if(_folder STREQUAL "" OR _folder STREQUAL _layer OR _folder IN_LIST _uses)
+        continue()
+      endif()
+      list(JOIN _uses ", " _allowed)
+      if(_allowed STREQUAL "")
+        set(_allowed "no other layer")
+      endif()
+      string(APPEND _errors
+             "  ${_f}: includes ${_target}: the ${_layer} layer may use ${_allowed}, not ${_folder}\n")
+    endforeach()
+  endforeach()
+endforeach()
+if(NOT _errors STREQUAL "")
+  message(FATAL_ERROR "The core's layering is broken (core/CMakeLists.txt has the table):\n${_errors}")
+endif()

@@ -1,0 +1,2 @@
+#pragma once
+// A core header outside every folder: the layering check must refuse it. Not compiled.
