@@ -8,7 +8,8 @@ target_link_libraries(bushing_field PUBLIC bushing_core PRIVATE bushing_warnings
 set_target_properties(bushing_field PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # libbushing_fiesub.so: the Adams FIELD user subroutine.
-add_library(bushing_fiesub SHARED fiesub.cpp fiesub.h array_parlist.cpp array_parlist.hpp)
+add_library(bushing_fiesub SHARED fiesub.cpp fiesub.h array_parlist.cpp array_parlist.hpp
+                                  adams_utilities.cpp adams_utilities.hpp)
 target_include_directories(bushing_fiesub PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bushing_fiesub PRIVATE bushing_field bushing_warnings)
 # Export the FIESUB entries only; the core linked in stays private to the library.

@@ -3,13 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "adams_utilities.hpp"
 #include "bushing/core/export/adams.hpp"
-
-// The Adams utility that returns an ARRAY's values. Weak, as the library's other Adams
-// utilities (fiesub.cpp): inside Adams the solver provides it; anywhere else it is null
-// (a harness may export its own, as the solver does).
-extern "C" __attribute__((weak, visibility("default"))) void c_gtaray(int id, double* array,
-                                                                      int* number, int* istat);
 
 namespace bushing::adams {
 
@@ -27,13 +22,15 @@ std::vector<double> resolveParList(const double* par, int npar) {
         throw std::runtime_error("USER(2): the ARRAY id must be a positive integer");
     const int id = static_cast<int>(idValue);
     const std::string array = "ARRAY/" + std::to_string(id);
-    if (!c_gtaray)
+    // (adams_utilities.hpp: the solver's, or a harness executable's export)
+    const auto gtaray = adamsUtilities().gtaray;
+    if (!gtaray)
         throw std::runtime_error("USER(0, " + std::to_string(id) + ") names " + array +
                                  ", but the Adams utility c_gtaray is not available (the "
                                  "library runs outside Adams)");
     std::vector<double> values(kMaxArrayValues, 0.0);
     int number = 0, istat = 0;
-    c_gtaray(id, values.data(), &number, &istat);
+    gtaray(id, values.data(), &number, &istat);
     if (istat != 0)
         throw std::runtime_error(array + " cannot be read (c_gtaray status " +
                                  std::to_string(istat) + "): is it in the dataset?");

@@ -13,19 +13,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "adams_utilities.hpp"
 #include "array_parlist.hpp"
 #include "field_instance.hpp"
-
-// The Adams utility subroutines (C interface, slv_c_utils.h of the Adams SDK). Weak: inside
-// Adams the solver provides them; loaded anywhere else they are null and the library writes
-// to stderr. Default visibility, so that they bind at load time to the solver's.
-#define ADAMS_UTILITY extern "C" __attribute__((weak, visibility("default")))
-ADAMS_UTILITY void c_errmes(int errflg, const char* mesage, int id, const char* endflg);
-ADAMS_UTILITY void c_usrmes(int msgflg, const char* mesage, int id, const char* msgtyp);
-ADAMS_UTILITY void c_adams_serialize_integers(const int* data, int count);
-ADAMS_UTILITY void c_adams_unserialize_integers(int* data, int count);
-ADAMS_UTILITY void c_adams_serialize_doubles(const double* data, int count);
-ADAMS_UTILITY void c_adams_unserialize_doubles(double* data, int count);
 
 namespace {
 
@@ -44,12 +34,13 @@ F pick(F installed, F adams) {
     return installed ? installed : adams;
 }
 BushingFiesubHost host() {
-    return {pick(gHost.errmes, &c_errmes),
-            pick(gHost.usrmes, &c_usrmes),
-            pick(gHost.serializeIntegers, &c_adams_serialize_integers),
-            pick(gHost.unserializeIntegers, &c_adams_unserialize_integers),
-            pick(gHost.serializeDoubles, &c_adams_serialize_doubles),
-            pick(gHost.unserializeDoubles, &c_adams_unserialize_doubles)};
+    const bushing::adams::AdamsUtilities& a = bushing::adams::adamsUtilities();
+    return {pick(gHost.errmes, a.errmes),
+            pick(gHost.usrmes, a.usrmes),
+            pick(gHost.serializeIntegers, a.serializeIntegers),
+            pick(gHost.unserializeIntegers, a.unserializeIntegers),
+            pick(gHost.serializeDoubles, a.serializeDoubles),
+            pick(gHost.unserializeDoubles, a.unserializeDoubles)};
 }
 
 // A FIELD that cannot run stops the analysis: ERRMES with endflg "STOP" in Adams (the

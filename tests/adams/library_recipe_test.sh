@@ -13,6 +13,14 @@ block=$(awk '/<!-- adams-library-recipe/{f=1; next} /<!-- end adams-library-reci
 grep -qF "BUSHING_VERSION='\"$version\"'" <<<"$block" ||
   fail "the recipe's BUSHING_VERSION is not the project's version $version"
 grep -q '^mdi -c cr-u ' <<<"$block" || fail "the recipe has no 'mdi -c cr-u' line"
+# the recipe's sources are the library's list (adams/fiesub_sources.cmake), in any order
+listed=$(awk '/^set\(BUSHING_FIESUB_SOURCES/{f=1; next} f && /^\)/{f=0} f {print $1}' \
+  "$src/adams/fiesub_sources.cmake" | sort | tr '\n' ' ')
+recipe=$(sed -n '/^SRC="/,/"$/p' <<<"$block" | tr -d '"' | sed 's/^SRC=//' | tr ' ' '\n' |
+  sed '/^$/d' | sort | tr '\n' ' ')
+[ -n "$listed" ] || fail "no BUSHING_FIESUB_SOURCES in adams/fiesub_sources.cmake"
+[ "$recipe" = "$listed" ] ||
+  fail "the recipe compiles '$recipe', adams/fiesub_sources.cmake lists '$listed'"
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -33,18 +41,16 @@ BUILD=$build OUT=$out CXX=$cxx bash -c "$(declare -f mdi); set -e; $block" ||
 lib=$out/bushing_fiesub.so
 [ -f "$lib" ] || fail "the recipe wrote no $lib"
 
-# the entry points of adams/fiesub.h are exported, and of the rest only libcsv's C functions
-# (csv_*: a static archive keeps its default visibility); no symbol of the core
-exported=$(nm -D --defined-only "$lib" | awk '$2 == "T" {print $3}' | grep -v '^csv_' | sort |
-  tr '\n' ' ')
+# the entry points of adams/fiesub.h are exported, no symbol of the core
+exported=$(nm -D --defined-only "$lib" | awk '$2 == "T" {print $3}' | sort | tr '\n' ' ')
 expected="FIESUB Fiesub bushing_fiesub_last_error bushing_fiesub_reset bushing_fiesub_set_host fiesub_ "
-[ "$exported" = "$expected" ] || fail "exports '$exported', expected '$expected' (and csv_*)"
+[ "$exported" = "$expected" ] || fail "exports '$exported', expected '$expected'"
 # the Adams utilities stay weak references the solver resolves
 # (grep reads all of nm's output: with pipefail, grep -q leaving early makes nm's SIGPIPE
 # fail the pipeline once the symbol table outgrows the pipe's buffer)
 nm -D "$lib" | grep ' w c_errmes$' >/dev/null || fail "c_errmes is not a weak reference"
 # the library loads and needs only the C++ runtime
-if ldd "$lib" | grep -E 'libcsv|libnlopt|libceres' >/dev/null; then
+if ldd "$lib" | grep -E 'libcsv|libnlopt|libceres|libnlohmann' >/dev/null; then
   fail "depends on a third-party library"
 fi
 

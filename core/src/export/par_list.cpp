@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <sstream>
 
-#include "adams_text.hpp"
 #include "bushing/core/design/inputs.hpp"
 #include "bushing/core/evaluation/evaluation.hpp"
 #include "bushing/core/measured/csv.hpp"
 #include "bushing/core/model/simulation.hpp"
 #include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/number_format.hpp"
 #include "bushing/core/support/units.hpp"
 
 namespace bushing::core {
@@ -146,7 +146,9 @@ ParList decodeParList(const double* par, int npar) {
         return static_cast<int>(v);
     };
     if (integer(1, 1, 1000) != kParListVersion)
-        fail(1, "layout version " + fortranNumber(par[0]) +
+        // (formatNumber, not the writers' fortranNumber: the decoder, which the FIESUB
+        // library links, reaches no writer, so no design file or CSV code comes with it)
+        fail(1, "layout version " + formatNumber(par[0]) +
                     " is not readable by this library (it reads 1)");
     integer(2, 1, 3);
     ParList out;
