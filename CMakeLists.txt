@@ -18,16 +18,7 @@ option(BUSHING_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(BUSHING_BUILD_UI "Build the Qt designer (needs Qt6 and QCustomPlot)" ON)
 option(BUSHING_BUILD_TESTS "Build unit tests and benchmarks" ON)
 
-add_library(bushing_warnings INTERFACE)
-target_compile_options(bushing_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                                                  -Wconversion -Wno-sign-conversion)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
-  target_compile_options(bushing_warnings INTERFACE -Wno-restrict)
-endif()
-if(BUSHING_WARNINGS_AS_ERRORS)
-  target_compile_options(bushing_warnings INTERFACE -Werror)
-endif()
+include(cmake/warnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Ceres Solver (Debian libceres-dev): the fit's bounded Levenberg-Marquardt

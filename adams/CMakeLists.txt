@@ -32,3 +32,40 @@ endif()
 # the dynamic linker's search path and ldconfig are not involved.
 install(TARGETS bushing_fiesub LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bushing-designer)
 install(FILES fiesub.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bushing)
+
+# bushing_fiesub.dll: the same sources cross-compiled for 64-bit Windows with MinGW-w64
+# (Debian g++-mingw-w64-x86-64), a project of its own (adams/windows) configured and built
+# with this build; it writes adams/win64/bushing_fiesub.dll and the Wine harness. Off, with
+# a note, where the cross compiler is missing.
+find_program(BUSHING_MINGW_CXX x86_64-w64-mingw32-g++-posix)
+if(BUSHING_MINGW_CXX)
+  set(_bushing_win64_default ON)
+else()
+  set(_bushing_win64_default OFF)
+endif()
+option(BUSHING_BUILD_WIN64 "Cross-compile the FIESUB library for Windows (MinGW-w64)"
+       ${_bushing_win64_default})
+if(BUSHING_BUILD_WIN64)
+  include(ExternalProject)
+  get_target_property(_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  list(GET _eigen_include 0 _eigen_include)
+  set(BUSHING_WIN64_DIR ${CMAKE_CURRENT_BINARY_DIR}/win64 CACHE INTERNAL "the win64 build")
+  ExternalProject_Add(bushing_fiesub_win64
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/windows
+    BINARY_DIR ${BUSHING_WIN64_DIR}
+    CMAKE_ARGS -G Ninja
+               -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/mingw-w64-x86_64.cmake
+               -DCMAKE_BUILD_TYPE=Release
+               -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+               -DBUSHING_VERSION=${PROJECT_VERSION}
+               -DBUSHING_WARNINGS_AS_ERRORS=${BUSHING_WARNINGS_AS_ERRORS}
+               -DEIGEN3_INCLUDE_DIR=${_eigen_include}
+    BUILD_ALWAYS ON  # its own Ninja decides what is out of date
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS ${BUSHING_WIN64_DIR}/bushing_fiesub.dll
+                     ${BUSHING_WIN64_DIR}/fiesub_wine_harness.exe
+    USES_TERMINAL_BUILD ON)
+else()
+  message(STATUS "x86_64-w64-mingw32-g++-posix not found (g++-mingw-w64-x86-64): the win64 "
+                 "FIESUB library is not built")
+endif()

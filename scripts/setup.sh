@@ -40,6 +40,7 @@ packages=(
   dpkg-dev fakeroot file lintian desktop-file-utils
   xvfb xauth
   clang libclang-rt-14-dev llvm clang-format
+  g++-mingw-w64-x86-64 wine64
 )
 
 missing=()

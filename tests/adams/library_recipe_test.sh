@@ -21,6 +21,12 @@ recipe=$(sed -n '/^SRC="/,/"$/p' <<<"$block" | tr -d '"' | sed 's/^SRC=//' | tr 
 [ -n "$listed" ] || fail "no BUSHING_FIESUB_SOURCES in adams/fiesub_sources.cmake"
 [ "$recipe" = "$listed" ] ||
   fail "the recipe compiles '$recipe', adams/fiesub_sources.cmake lists '$listed'"
+# ... and so does the README's MSVC recipe for Windows (for %f in (...) do cl ...)
+windows=$(awk '/for %f in \(/{f=1} f {print} f && /\) do/{exit}' "$src/README.md" |
+  sed 's/for %f in (//; s/) do.*//; s/\^//g' | tr ' ' '\n' | sed '/^$/d' | tr '\\' '/' | sort |
+  tr '\n' ' ')
+[ "$windows" = "$listed" ] ||
+  fail "the README's Windows recipe compiles '$windows', adams/fiesub_sources.cmake lists '$listed'"
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
