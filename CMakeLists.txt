@@ -31,6 +31,7 @@ include(GNUInstallDirs)
 
 add_subdirectory(core)
 add_subdirectory(adams)
+add_subdirectory(fmu)
 if(BUSHING_BUILD_UI AND EXISTS "${PROJECT_SOURCE_DIR}/ui/CMakeLists.txt")
   add_subdirectory(ui)
 else()

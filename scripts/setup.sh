@@ -8,7 +8,7 @@
 # downloaded at build or run time.
 #
 # `test` runs, in this order (each stage fails the script on any finding):
-#   0. the format check: every C++ source under core/, ui/, adams/, app/ and tests/ as the
+#   0. the format check: every C++ source under core/, ui/, adams/, fmu/, app/ and tests/ as the
 #      root .clang-format writes it (clang-format --dry-run -Werror);
 #   1. the sanitizer build: core, CLI, FIESUB library and their tests (no UI) built with
 #      AddressSanitizer + UndefinedBehaviorSanitizer in "$build-asan", and its ctest
@@ -41,6 +41,7 @@ packages=(
   xvfb xauth
   clang libclang-rt-14-dev llvm clang-format
   g++-mingw-w64-x86-64 wine64
+  libzip-dev libtinyxml2-dev
 )
 
 missing=()
@@ -183,7 +184,7 @@ format_stage() {
   echo "== format check (clang-format $(clang-format --version | sed 's/.*version //'))"
   local files=()
   while IFS= read -r -d '' f; do files+=("$f"); done < <(
-    find "$here/core" "$here/ui" "$here/adams" "$here/app" "$here/tests" \
+    find "$here/core" "$here/ui" "$here/adams" "$here/fmu" "$here/app" "$here/tests" \
       \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) -print0 | sort -z)
   if ! clang-format --style=file --dry-run -Werror "${files[@]}" 2>"$build/format.log"; then
     head -n 40 "$build/format.log"

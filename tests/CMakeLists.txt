@@ -117,6 +117,10 @@ else()
   message(STATUS "SUNDIALS IDA not found (libsundials-dev): the IDA harness is not built")
 endif()
 
+if(TARGET bushing_fmu)
+  add_subdirectory(fmu)  # the FMU export's host harness
+endif()
+
 # Hardening (fuzz targets, soak tests): its own CMakeLists.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hardening/CMakeLists.txt")
   add_subdirectory(hardening)

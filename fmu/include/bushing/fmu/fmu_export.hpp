@@ -1,0 +1,39 @@
+#pragma once
+// The FMI 2.0 FMU export: one .fmu (a zip) that runs the design's modelled directions in
+// any FMI 2.0 host. Contents: modelDescription.xml (tinyxml2), binaries/linux64/NAME.so
+// (and binaries/win64/NAME.dll when given), resources/model.txt (the directions' inputs the
+// binary reads), resources/design.json (the design it came from), documentation/index.html
+// (the design's summary). The README's "FMU export" section documents the variables.
+#include <string>
+
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/par_list.hpp"
+
+namespace bushing::fmu {
+
+struct FmuOptions {
+    // Inputs and outputs: m-N-s (SI: m, rad, m/s, rad/s, N, N.m; the default) or mm-N-s
+    // (mm, rad, mm/s, rad/s, N, N.mm). Parameters are the design's inputs in design units.
+    core::UnitSystem units = core::UnitSystem::MNS;
+    // NAME: the binaries' file name; empty: the output file's stem, made an identifier.
+    std::string modelIdentifier;
+    // The FMU binary built with the project (fmu/, target bushing_fmu_binary): the build's
+    // own by default.
+    std::string linux64Binary = defaultLinux64Binary();
+    std::string win64Binary;  // binaries/win64/NAME.dll: left out when empty
+    // generationDateAndTime (ISO 8601, UTC); empty: now.
+    std::string timestamp;
+
+    static std::string defaultLinux64Binary();
+};
+
+// modelDescription.xml of `d` (the FMI 2.0 schema's elements and attributes).
+std::string modelDescriptionXml(const core::Design& d, const FmuOptions& o,
+                                const std::string& modelIdentifier);
+
+// Writes the FMU at `path` (atomically: a temporary beside it, renamed). InputError when the
+// design has no modelled direction, a direction's calibration has errors, or a file cannot
+// be read or written.
+void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& path);
+
+}  // namespace bushing::fmu

@@ -1,0 +1,155 @@
+#include "fmu_model.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+
+#include "bushing/core/support/errors.hpp"
+
+namespace bushing::fmu {
+
+using core::Direction;
+using core::InputError;
+
+namespace {
+
+const char* const kAxis[3] = {"x", "y", "z"};
+
+std::string lengthUnit(bool rotational, core::UnitSystem u) {
+    return rotational ? "rad" : u == core::UnitSystem::MNS ? "m" : "mm";
+}
+std::string forceUnit(bool rotational, core::UnitSystem u) {
+    return rotational ? (u == core::UnitSystem::MNS ? "N.m" : "N.mm") : "N";
+}
+
+std::string number17(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+}
+
+}  // namespace
+
+std::string displacementName(int d) {
+    return (d < 3 ? "d" : "a") + std::string(kAxis[d % 3]);
+}
+std::string velocityName(int d) {
+    return (d < 3 ? "v" : "w") + std::string(kAxis[d % 3]);
+}
+std::string forceName(int d) {
+    return (d < 3 ? "F" : "T") + std::string(kAxis[d % 3]);
+}
+
+std::vector<FmuVariable> fmuVariables(const FmuModel& m) {
+    std::vector<FmuVariable> v;
+    for (std::size_t i = 0; i < m.directions.size(); ++i) {
+        const int d = core::directionIndex(m.directions[i].first);
+        const bool rot = d >= 3;
+        const std::string L = lengthUnit(rot, m.units);
+        const std::string axis = kAxis[d % 3];
+        v.push_back({kDisplacementVr + static_cast<unsigned>(d), displacementName(d),
+                     VariableKind::Displacement, false, L, 0.0,
+                     rot ? "rotation of I relative to J about J's " + axis + " axis"
+                         : "displacement of I relative to J along J's " + axis + " axis",
+                     d, i, nullptr});
+        v.push_back({kVelocityVr + static_cast<unsigned>(d), velocityName(d),
+                     VariableKind::Velocity, false, L + "/s", 0.0,
+                     "time derivative of " + displacementName(d), d, i, nullptr});
+        v.push_back({kForceVr + static_cast<unsigned>(d), forceName(d), VariableKind::Force, false,
+                     forceUnit(rot, m.units), 0.0,
+                     std::string(rot ? "torque" : "force") + " on I about/along J's " + axis +
+                         " axis (restoring: opposes " + displacementName(d) + ")",
+                     d, i, nullptr});
+    }
+    unsigned vr = kFirstParameterVr;
+    for (std::size_t i = 0; i < m.directions.size(); ++i) {
+        const auto& [dir, dd] = m.directions[i];
+        const int d = core::directionIndex(dir);
+        for (const core::InputDef& in : core::designInputs()) {
+            if (!core::inputUsed(dd, in)) continue;
+            v.push_back({vr++, std::string(core::directionName(dir)) + "." + std::string(in.key),
+                         VariableKind::Parameter, in.count != nullptr,
+                         core::unitLabel(in.unit, d >= 3), in.get(dd), in.label(), d, i, &in});
+        }
+    }
+    return v;
+}
+
+std::string modelResourceText(const FmuModel& m) {
+    std::ostringstream o;
+    o << "bushing-fmu-model 1\n";
+    o << "units " << core::unitSystemName(m.units) << "\n";
+    for (const auto& [dir, dd] : m.directions) {
+        o << "direction " << core::directionName(dir) << " " << core::bushingTypeName(dd.type)
+          << " " << core::routineName(dd.routine) << " "
+          << (dd.linear.byLossAngle ? "by-loss-angle" : "by-damping") << "\n";
+        for (const core::InputDef& in : core::designInputs())
+            o << "input " << in.key << " " << number17(in.get(dd)) << "\n";
+    }
+    o << "end\n";
+    return o.str();
+}
+
+FmuModel parseModelResource(const std::string& text) {
+    std::istringstream in(text);
+    std::string word, value;
+    int format = 0;
+    auto bad = [](const std::string& what) {
+        return InputError("resources/model.txt", 0, 0, "", what);
+    };
+    if (!(in >> word >> format) || word != "bushing-fmu-model" || format != 1)
+        throw bad("not a model resource of format 1");
+    FmuModel m;
+    core::DirectionDesign* current = nullptr;
+    while (in >> word) {
+        if (word == "end") {
+            if (m.directions.empty()) throw bad("no direction");
+            return m;
+        }
+        if (word == "units") {
+            in >> value;
+            const auto u = core::unitSystemFromName(value);
+            if (!u) throw bad("unknown units " + value);
+            m.units = *u;
+        } else if (word == "direction") {
+            std::string name, type, routine, damping;
+            in >> name >> type >> routine >> damping;
+            const auto dir = core::directionFromName(name);
+            const auto t = core::bushingTypeFromName(type);
+            const auto r = core::routineFromName(routine);
+            if (!dir || !t || !r) throw bad("bad direction line for " + name);
+            core::DirectionDesign dd;
+            dd.type = *t;
+            dd.routine = *r;
+            dd.linear.byLossAngle = damping == "by-loss-angle";
+            m.directions.emplace_back(*dir, dd);
+            current = &m.directions.back().second;
+        } else if (word == "input") {
+            std::string key;
+            in >> key >> value;
+            const core::InputDef* def = core::findInput(key);
+            if (!current || !def) throw bad("input " + key + " out of place or unknown");
+            def->set(*current, std::strtod(value.c_str(), nullptr));
+        } else {
+            throw bad("unexpected '" + word + "'");
+        }
+    }
+    throw bad("no end line");
+}
+
+std::string fmuGuid(const std::string& modelResource) {
+    // two FNV-1a 64-bit hashes (different offsets): 128 bits
+    std::uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
+    for (unsigned char c : modelResource) {
+        a = (a ^ c) * 0x100000001b3ull;
+        b = (b ^ c) * 0x100000001b3ull;
+    }
+    char s[40];
+    std::snprintf(s, sizeof s, "{%08x-%04x-%04x-%04x-%012llx}", static_cast<unsigned>(a >> 32),
+                  static_cast<unsigned>((a >> 16) & 0xffff), static_cast<unsigned>(a & 0xffff),
+                  static_cast<unsigned>(b >> 48),
+                  static_cast<unsigned long long>(b & 0xffffffffffffull));
+    return s;
+}
+
+}  // namespace bushing::fmu
