@@ -212,7 +212,8 @@ std::vector<double> cliForces(const core::Design& d, const std::string& directio
     core::saveDesign(d, (dir / "design.json").string());
     {
         std::ofstream csv(dir / "disp.csv");
-        csv << "time [s],displacement [mm]\n";
+        // mm, or for rx, ry, rz degrees
+        csv << "time [s]," << (direction[0] == 'r' ? "angle [deg]" : "displacement [mm]") << "\n";
         csv.precision(17);
         for (std::size_t i = 0; i < t.size(); ++i) csv << t[i] << "," << xMm[i] << "\n";
     }
@@ -476,4 +477,79 @@ TEST(FmuCoSimulation, TwoInstancesInOneProcessAndManyInstantiations) {
         f.binary->terminate(c);
         f.binary->freeInstance(c);
     }
+}
+
+// Six modelled directions at once (translational and rotational, every type): each output
+// follows the CLI's simulation of its own direction.
+TEST(FmuCoSimulation, SixDirectionsFollowTheCliEachOnItsOwnHistory) {
+    core::Design d = core::defaultDesign();
+    const core::DirectionDesign x = d.directions.at(core::Direction::X);
+    core::DirectionDesign y = x, z = x, rx = x, ry = x, rz = x;
+    y.routine = core::Routine::QsPhase;
+    z.type = core::BushingType::Hydro;
+    rx.routine = core::Routine::Kmax;
+    ry.type = core::BushingType::Linear;
+    ry.linear.cNsPerMm = 2.0;
+    rz.routine = core::Routine::FractionalKelvinVoigt;
+    d.directions[core::Direction::Y] = y;
+    d.directions[core::Direction::Z] = z;
+    d.directions[core::Direction::Rx] = rx;
+    d.directions[core::Direction::Ry] = ry;
+    d.directions[core::Direction::Rz] = rz;
+    const Fmu f = exportFmu(d, "six");
+    ASSERT_NE(f.binary->handle, nullptr) << dlerror();
+    const std::vector<double> t = times(true, 0.6);
+    const char* const names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    const char* const disp[6] = {"dx", "dy", "dz", "ax", "ay", "az"};
+    const char* const velo[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    const char* const outs[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
+    // direction k: a sine of its own frequency about its own offset (mm or deg)
+    auto xk = [](int k, double tt) {
+        return 0.2 * k + 0.6 * std::sin(2 * core::kPi * (3.0 + 2 * k) * tt);
+    };
+    auto vk = [](int k, double tt) {
+        return 0.6 * 2 * core::kPi * (3.0 + 2 * k) * std::cos(2 * core::kPi * (3.0 + 2 * k) * tt);
+    };
+    std::vector<std::vector<double>> ref(6);
+    for (int k = 0; k < 6; ++k) {
+        std::vector<double> xs(t.size());
+        for (std::size_t i = 0; i < t.size(); ++i) xs[i] = xk(k, t[i]);
+        ref[k] = cliForces(d, names[k], t, xs, f.dir);
+        ASSERT_EQ(ref[k].size(), t.size());
+    }
+    fmi2Component c = f.instantiate();
+    ASSERT_NE(c, nullptr);
+    f.binary->setupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0);
+    f.binary->enterInit(c);
+    ASSERT_EQ(f.binary->exitInit(c), fmi2OK);
+    std::vector<double> worst(6, 0.0), peak(6, 0.0);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (i > 0) {
+            ASSERT_EQ(f.binary->doStep(c, t[i - 1], t[i] - t[i - 1], fmi2True), fmi2OK);
+        }
+        for (int k = 0; k < 6; ++k) {
+            // SI: m and m/s; rotations in rad
+            const double scale = k < 3 ? 1e-3 : core::kPi / 180.0;
+            const fmi2ValueReference in[2] = {f.vr.at(disp[k]), f.vr.at(velo[k])};
+            const fmi2Real u[2] = {xk(k, t[i]) * scale, vk(k, t[i]) * scale};
+            ASSERT_EQ(f.binary->setReal(c, in, 2, u), fmi2OK);
+        }
+        for (int k = 0; k < 6; ++k) {
+            const fmi2ValueReference out = f.vr.at(outs[k]);
+            fmi2Real force = 0.0;
+            ASSERT_EQ(f.binary->getReal(c, &out, 1, &force), fmi2OK);
+            // torques: N.m out of the FMU, N*mm from the CLI
+            const double cli = k < 3 ? ref[k][i] : ref[k][i] * 1e-3;
+            worst[k] = std::max(worst[k], std::abs(-force - cli));
+            peak[k] = std::max(peak[k], std::abs(cli));
+        }
+    }
+    for (int k = 0; k < 6; ++k) {
+        EXPECT_LT(worst[k], 1e-3 * peak[k])
+            << names[k] << ": worst " << worst[k] << " of peak " << peak[k];
+        std::printf("%s: worst deviation %.3g of peak %.4g\n", names[k], worst[k] / peak[k],
+                    peak[k]);
+    }
+    f.binary->terminate(c);
+    f.binary->freeInstance(c);
 }
