@@ -64,6 +64,7 @@ if(BUSHING_BUILD_WIN64)
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS ${BUSHING_WIN64_DIR}/bushing_fiesub.dll
                      ${BUSHING_WIN64_DIR}/fiesub_wine_harness.exe
+                     ${BUSHING_WIN64_DIR}/bushing_fmu.dll ${BUSHING_WIN64_DIR}/fmu_wine_runner.exe
     USES_TERMINAL_BUILD ON)
 else()
   message(STATUS "x86_64-w64-mingw32-g++-posix not found (g++-mingw-w64-x86-64): the win64 "

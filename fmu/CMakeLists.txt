@@ -40,3 +40,8 @@ target_link_libraries(bushing_fmu PUBLIC bushing_core
 target_compile_definitions(bushing_fmu PRIVATE
   BUSHING_FMU_LINUX64_BINARY="$<TARGET_FILE:bushing_fmu_binary>")
 add_dependencies(bushing_fmu bushing_fmu_binary)
+if(BUSHING_BUILD_WIN64)  # adams/CMakeLists.txt: the MinGW-w64 build, bushing_fmu.dll included
+  target_compile_definitions(bushing_fmu PRIVATE
+    BUSHING_FMU_WIN64_BINARY="${BUSHING_WIN64_DIR}/bushing_fmu.dll")
+  add_dependencies(bushing_fmu bushing_fiesub_win64)
+endif()

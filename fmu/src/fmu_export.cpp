@@ -27,6 +27,14 @@ std::string FmuOptions::defaultLinux64Binary() {
     return BUSHING_FMU_LINUX64_BINARY;
 }
 
+std::string FmuOptions::defaultWin64Binary() {
+#if defined(BUSHING_FMU_WIN64_BINARY)
+    return BUSHING_FMU_WIN64_BINARY;
+#else
+    return {};
+#endif
+}
+
 namespace {
 
 FmuModel modelOf(const core::Design& d, core::UnitSystem units) {

@@ -31,6 +31,7 @@
 #include "bushing/core/support/units.hpp"
 #include "bushing/fmu/fmu_export.hpp"
 #include "fmi2_api.h"
+#include "fmu_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace bushing;
@@ -482,20 +483,7 @@ TEST(FmuCoSimulation, TwoInstancesInOneProcessAndManyInstantiations) {
 // Six modelled directions at once (translational and rotational, every type): each output
 // follows the CLI's simulation of its own direction.
 TEST(FmuCoSimulation, SixDirectionsFollowTheCliEachOnItsOwnHistory) {
-    core::Design d = core::defaultDesign();
-    const core::DirectionDesign x = d.directions.at(core::Direction::X);
-    core::DirectionDesign y = x, z = x, rx = x, ry = x, rz = x;
-    y.routine = core::Routine::QsPhase;
-    z.type = core::BushingType::Hydro;
-    rx.routine = core::Routine::Kmax;
-    ry.type = core::BushingType::Linear;
-    ry.linear.cNsPerMm = 2.0;
-    rz.routine = core::Routine::FractionalKelvinVoigt;
-    d.directions[core::Direction::Y] = y;
-    d.directions[core::Direction::Z] = z;
-    d.directions[core::Direction::Rx] = rx;
-    d.directions[core::Direction::Ry] = ry;
-    d.directions[core::Direction::Rz] = rz;
+    const core::Design d = test::sixDirectionDesign();
     const Fmu f = exportFmu(d, "six");
     ASSERT_NE(f.binary->handle, nullptr) << dlerror();
     const std::vector<double> t = times(true, 0.6);

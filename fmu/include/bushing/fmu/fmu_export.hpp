@@ -20,11 +20,14 @@ struct FmuOptions {
     // The FMU binary built with the project (fmu/, target bushing_fmu_binary): the build's
     // own by default.
     std::string linux64Binary = defaultLinux64Binary();
-    std::string win64Binary;  // binaries/win64/NAME.dll: left out when empty
+    // binaries/win64/NAME.dll (the MinGW-w64 build, adams/windows): the build's own when it
+    // made one; left out when empty.
+    std::string win64Binary = defaultWin64Binary();
     // generationDateAndTime (ISO 8601, UTC); empty: now.
     std::string timestamp;
 
     static std::string defaultLinux64Binary();
+    static std::string defaultWin64Binary();  // "" where the build has none
 };
 
 // modelDescription.xml of `d` (the FMI 2.0 schema's elements and attributes).
