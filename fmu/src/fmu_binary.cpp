@@ -11,6 +11,16 @@
 // fmi2DoStep(t, h) evaluates at t with the inputs set for t before it advances to t + h.
 // So a host that sets the inputs of each communication point gets the forces of the core's
 // simulation of the sampled history, for fixed and varying steps, without rollback.
+//
+// Model Exchange. The same model (the par-list's, in its units) as differential equations:
+// continuous states are the Maxwell branch forces, dF_i/dt = k_i v - (k_i / c_i) F_i, and a
+// hydro-bushing's fluid column, y' = yd, m yd' = k_b (x - y) - c yd; the output is the
+// model's force at (x, v, states) (Model::stepInPlace with no step: elastic curve, friction,
+// branches, fluid branch, parallel damper). Berg's friction memory changes in event mode
+// only: one event indicator per direction, its velocity; at each event the committed
+// friction state takes the displacement there (bergStep), so a reversal at an extreme of x
+// becomes the reference of the branch that follows it, and between events the force is
+// bergStep on a copy of the committed state (a pure function of x).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +35,8 @@
 
 #include "bushing/core/design/calibration.hpp"
 #include "bushing/core/export/par_list.hpp"
+#include "bushing/core/model/berg_friction.hpp"
+#include "bushing/core/model/model.hpp"
 #include "bushing/core/support/issue.hpp"
 #include "field_instance.hpp"
 #include "fmi2_api.h"
@@ -53,6 +65,18 @@ struct Instance {
     double field[6] = {};
     bool fieldValid = false;
     Phase phase = Phase::Instantiated;
+    // Model Exchange: per direction its model, states and committed friction memory
+    struct MeDirection {
+        std::optional<bushing::core::Model> model;
+        int direction = 0;
+        int firstState = 0;
+        int branches = 0;  // states laid out at export (>= the model's branch count)
+        bool hydro = false;
+        bushing::core::BergState friction;
+    };
+    std::vector<MeDirection> me;
+    std::vector<double> states;
+    std::vector<double> scratch;  // branch forces written by a step of no length
 };
 
 void log(const Instance& in, fmi2Status status, const char* category, const std::string& msg) {
@@ -143,6 +167,80 @@ Instance* instance(fmi2Component c) {
     return static_cast<Instance*>(c);
 }
 
+// Model Exchange: the force of direction k (the model's sign) at (x, v, states).
+double meForce(Instance& in, const Instance::MeDirection& k) {
+    const bushing::core::Model& m = *k.model;
+    bushing::core::BergState friction = k.friction;  // a copy: memory changes at events only
+    bushing::core::ExtraState extra;
+    if (k.hydro) {
+        extra.hydroYMm = in.states[static_cast<std::size_t>(k.firstState + k.branches)];
+        extra.hydroYdMmPerS = in.states[static_cast<std::size_t>(k.firstState + k.branches + 1)];
+    }
+    const double x = in.disp[k.direction], v = in.velo[k.direction];
+    if (in.scratch.size() < m.branchCount()) in.scratch.resize(m.branchCount());
+    return m.stepInPlace(friction, in.states.data() + k.firstState, in.scratch.data(), extra, x, x,
+                         v, nullptr, nullptr);
+}
+
+void meDerivatives(const Instance& in, double* der) {
+    for (const auto& k : in.me) {
+        const auto& p = k.model->parameters();
+        const double x = in.disp[k.direction], v = in.velo[k.direction];
+        const double* s = in.states.data() + k.firstState;
+        double* d = der + k.firstState;
+        for (int i = 0; i < k.branches; ++i) {
+            if (static_cast<std::size_t>(i) >= p.viscous.branches.size()) {
+                d[i] = 0.0;  // a state the calibration did not need
+                continue;
+            }
+            const auto& b = p.viscous.branches[static_cast<std::size_t>(i)];
+            d[i] = b.kNPerMm * v - (b.kNPerMm / b.cNsPerMm) * s[i];
+        }
+        if (k.hydro) {
+            const double y = s[k.branches], yd = s[k.branches + 1];
+            d[k.branches] = yd;
+            d[k.branches + 1] = (p.hydro.kBulgeNPerMm * (x - y) - p.hydro.dampingNsPerMm * yd) /
+                                p.hydro.massNs2PerMm;
+        }
+    }
+}
+
+// The states relaxed at the inputs' displacement (Model::relaxAt), as the FIESUB library
+// starts a FIELD: branches at zero force, the fluid column at rest at y = x, friction
+// virgin with its reference there.
+fmi2Status meInitialise(Instance& in) {
+    in.me.clear();
+    in.states.assign(static_cast<std::size_t>(in.model.stateCount()), 0.0);
+    int first = 0;
+    for (std::size_t i = 0; i < in.fields.size(); ++i) {
+        Instance::MeDirection k;
+        k.model.emplace(in.fields[i]->modelUnitParameters());
+        k.direction = in.fields[i]->direction();
+        k.firstState = first;
+        k.branches = in.model.states[i].branches;
+        k.hydro = in.model.states[i].hydro;
+        first += k.branches + (k.hydro ? 2 : 0);
+        if (k.model->branchCount() > static_cast<std::size_t>(k.branches) ||
+            k.model->hasHydro() != k.hydro)
+            return fail(in,
+                        std::string(bushing::core::directionName(in.model.directions[i].first)) +
+                            ": the parameters need " + std::to_string(k.model->branchCount()) +
+                            " Maxwell branches, the FMU was written with " +
+                            std::to_string(k.branches) + " (export it again)");
+        std::vector<double> branches(k.model->branchCount());
+        bushing::core::ExtraState extra;
+        k.model->relaxAt(in.disp[k.direction], k.friction, branches.data(), extra);
+        std::copy(branches.begin(), branches.end(), in.states.begin() + k.firstState);
+        if (k.hydro) {
+            in.states[static_cast<std::size_t>(k.firstState + k.branches)] = extra.hydroYMm;
+            in.states[static_cast<std::size_t>(k.firstState + k.branches + 1)] =
+                extra.hydroYdMmPerS;
+        }
+        in.me.push_back(std::move(k));
+    }
+    return fmi2OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -217,7 +315,8 @@ FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
 
 FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     Instance& in = *instance(c);
-    const fmi2Status s = calibrateAll(in);
+    fmi2Status s = calibrateAll(in);
+    if (s == fmi2OK && in.type == fmi2ModelExchange) s = meInitialise(in);
     in.phase = s == fmi2OK ? Phase::Running : Phase::Failed;
     return s;
 }
@@ -258,12 +357,31 @@ FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[
                     value[k] = 0.0;  // before initialisation ends there is no model yet
                     break;
                 }
+                if (in.type == fmi2ModelExchange) {
+                    value[k] = -meForce(in, in.me[v->designDirection]);  // restoring
+                    break;
+                }
                 evaluate(in);
                 value[k] = in.field[v->direction];
                 break;
             case VariableKind::Parameter:
                 value[k] = v->input->get(in.model.directions[v->designDirection].second);
                 break;
+            case VariableKind::State:
+                value[k] = static_cast<std::size_t>(v->state) < in.states.size()
+                               ? in.states[static_cast<std::size_t>(v->state)]
+                               : 0.0;
+                break;
+            case VariableKind::Derivative: {
+                if (in.states.empty()) {
+                    value[k] = 0.0;
+                    break;
+                }
+                std::vector<double> der(in.states.size());
+                meDerivatives(in, der.data());
+                value[k] = der[static_cast<std::size_t>(v->state)];
+                break;
+            }
         }
     }
     return fmi2OK;
@@ -319,6 +437,10 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
                 break;
             case VariableKind::Force:
                 return fail(in, "fmi2SetReal: " + v->name + " is an output");
+            case VariableKind::State:
+            case VariableKind::Derivative:
+                return fail(
+                    in, "fmi2SetReal: " + v->name + " is local (states: fmi2SetContinuousStates)");
             case VariableKind::Parameter:
                 if (setParameter(in, *v, value[k]) != fmi2OK) return fmi2Error;
                 break;
@@ -372,6 +494,88 @@ FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2V
                                                     size_t, const fmi2ValueReference[], size_t,
                                                     const fmi2Real[], fmi2Real[]) {
     return fail(*instance(c), "fmi2GetDirectionalDerivative is not supported");
+}
+
+// ---- Model Exchange ----
+FMI2_EXPORT fmi2Status fmi2EnterEventMode(fmi2Component) {
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo* info) {
+    Instance& in = *instance(c);
+    // the friction memory takes the displacement of the event (a velocity zero)
+    for (auto& k : in.me)
+        bushing::core::bergStep(k.model->parameters().friction, k.friction, in.disp[k.direction]);
+    info->newDiscreteStatesNeeded = fmi2False;
+    info->terminateSimulation = fmi2False;
+    info->nominalsOfContinuousStatesChanged = fmi2False;
+    info->valuesOfContinuousStatesChanged = fmi2False;
+    info->nextEventTimeDefined = fmi2False;
+    info->nextEventTime = 0.0;
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2EnterContinuousTimeMode(fmi2Component) {
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2CompletedIntegratorStep(fmi2Component, fmi2Boolean,
+                                                   fmi2Boolean* enterEventMode,
+                                                   fmi2Boolean* terminateSimulation) {
+    *enterEventMode = fmi2False;
+    *terminateSimulation = fmi2False;
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time) {
+    instance(c)->time = time;
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx) {
+    Instance& in = *instance(c);
+    if (nx != in.states.size())
+        return fail(in, "fmi2SetContinuousStates: " + std::to_string(nx) + " states, the FMU has " +
+                            std::to_string(in.states.size()));
+    std::copy(x, x + nx, in.states.begin());
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
+    Instance& in = *instance(c);
+    if (nx != in.states.size())
+        return fail(in, "fmi2GetContinuousStates: " + std::to_string(nx) + " states, the FMU has " +
+                            std::to_string(in.states.size()));
+    std::copy(in.states.begin(), in.states.end(), x);
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx) {
+    Instance& in = *instance(c);
+    if (nx != in.states.size())
+        return fail(in, "fmi2GetDerivatives: " + std::to_string(nx) + " states, the FMU has " +
+                            std::to_string(in.states.size()));
+    meDerivatives(in, derivatives);
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real z[], size_t ni) {
+    Instance& in = *instance(c);
+    if (ni != in.model.directions.size())
+        return fail(in, "fmi2GetEventIndicators: " + std::to_string(ni) +
+                            " indicators, the FMU has " +
+                            std::to_string(in.model.directions.size()));
+    for (std::size_t i = 0; i < ni; ++i)
+        z[i] = in.velo[bushing::core::directionIndex(in.model.directions[i].first)];
+    return fmi2OK;
+}
+
+FMI2_EXPORT fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real nominal[],
+                                                         size_t nx) {
+    Instance& in = *instance(c);
+    if (nx != in.states.size()) return fail(in, "fmi2GetNominalsOfContinuousStates: wrong count");
+    std::fill(nominal, nominal + nx, 1.0);
+    return fmi2OK;
 }
 
 // ---- Co-Simulation ----

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 #include <zip.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -51,6 +52,11 @@ FmuModel modelOf(const core::Design& d, core::UnitSystem units) {
                           core::directionName(dir) + ": " + core::formatIssue(issue);
     if (!errors.empty())
         throw InputError("", 0, 0, "", "the design has errors, no FMU written: " + errors);
+    for (const auto& [dir, dd] : m.directions) {
+        const core::ModelParameters p = core::calibrate(dd).parameters;
+        m.states.push_back(
+            {static_cast<int>(p.viscous.branches.size()), p.hydro.kBulgeNPerMm > 0.0});
+    }
     return m;
 }
 
@@ -172,8 +178,23 @@ std::string modelDescriptionXml(const core::Design& d, const FmuOptions& o,
     root->SetAttribute("generationDateAndTime",
                        (o.timestamp.empty() ? nowIso8601() : o.timestamp).c_str());
     root->SetAttribute("variableNamingConvention", "flat");
-    root->SetAttribute("numberOfEventIndicators", 0);
+    // Model Exchange: one event indicator per direction, its velocity (the friction element's
+    // memory changes at its zeros, in event mode)
+    const bool me = m.modelExchange();
+    root->SetAttribute("numberOfEventIndicators",
+                       me ? static_cast<unsigned>(m.directions.size()) : 0u);
 
+    if (me) {
+        XMLElement* mx = root->InsertNewChildElement("ModelExchange");
+        mx->SetAttribute("modelIdentifier", modelIdentifier.c_str());
+        mx->SetAttribute("needsExecutionTool", "false");
+        mx->SetAttribute("completedIntegratorStepNotNeeded", "true");
+        mx->SetAttribute("canBeInstantiatedOnlyOncePerProcess", "false");
+        mx->SetAttribute("canNotUseMemoryManagementFunctions", "true");
+        mx->SetAttribute("canGetAndSetFMUstate", "false");
+        mx->SetAttribute("canSerializeFMUstate", "false");
+        mx->SetAttribute("providesDirectionalDerivative", "false");
+    }
     XMLElement* cs = root->InsertNewChildElement("CoSimulation");
     cs->SetAttribute("modelIdentifier", modelIdentifier.c_str());
     cs->SetAttribute("needsExecutionTool", "false");
@@ -235,6 +256,13 @@ std::string modelDescriptionXml(const core::Design& d, const FmuOptions& o,
                 sv->SetAttribute("initial", "calculated");
                 t = sv->InsertNewChildElement("Real");
                 break;
+            case VariableKind::State:
+            case VariableKind::Derivative:
+                sv->SetAttribute("causality", "local");
+                sv->SetAttribute("variability", "continuous");
+                sv->SetAttribute("initial", "calculated");
+                t = sv->InsertNewChildElement("Real");
+                break;
             case VariableKind::Parameter:
                 sv->SetAttribute("causality", "parameter");
                 sv->SetAttribute("variability", "fixed");
@@ -244,28 +272,42 @@ std::string modelDescriptionXml(const core::Design& d, const FmuOptions& o,
                 break;
         }
         if (!v.integer && !v.unit.empty()) t->SetAttribute("unit", v.unit.c_str());
+        if (v.kind == VariableKind::Derivative)
+            t->SetAttribute(
+                "derivative",
+                static_cast<unsigned>(indexOf.at(kFirstStateVr + static_cast<unsigned>(v.state))));
     }
 
+    // ModelStructure: outputs and derivatives depend on their direction's inputs and
+    // states; at initialisation every calculated variable is an unknown.
     XMLElement* ms = root->InsertNewChildElement("ModelStructure");
-    XMLElement* outs = ms->InsertNewChildElement("Outputs");
-    XMLElement* init = ms->InsertNewChildElement("InitialUnknowns");
-    for (const FmuVariable& v : vars) {
-        if (v.kind != VariableKind::Force) continue;
+    auto knownOf = [&](const FmuVariable& v) {
         const unsigned dir = static_cast<unsigned>(v.direction);
-        const std::vector<std::size_t> inputs = {indexOf.at(kDisplacementVr + dir),
-                                                 indexOf.at(kVelocityVr + dir)};
-        XMLElement* u = outs->InsertNewChildElement("Unknown");
-        u->SetAttribute("index", static_cast<unsigned>(indexOf.at(v.valueReference)));
-        u->SetAttribute("dependencies", indexList(inputs).c_str());
-        u->SetAttribute("dependenciesKind", "dependent dependent");
-        // at initialisation also the direction's parameters
-        std::vector<std::size_t> known = inputs;
-        for (const FmuVariable& p : vars)
-            if (p.kind == VariableKind::Parameter && p.direction == v.direction)
-                known.push_back(indexOf.at(p.valueReference));
-        XMLElement* iu = init->InsertNewChildElement("Unknown");
-        iu->SetAttribute("index", static_cast<unsigned>(indexOf.at(v.valueReference)));
-        iu->SetAttribute("dependencies", indexList(known).c_str());
+        std::vector<std::size_t> k = {indexOf.at(kDisplacementVr + dir),
+                                      indexOf.at(kVelocityVr + dir)};
+        for (const FmuVariable& s : vars)
+            if (s.kind == VariableKind::State && s.direction == v.direction)
+                k.push_back(indexOf.at(s.valueReference));
+        std::sort(k.begin(), k.end());
+        return k;
+    };
+    auto unknowns = [&](XMLElement* parent, VariableKind kind, bool dependencies) {
+        for (const FmuVariable& v : vars) {
+            if (v.kind != kind) continue;
+            XMLElement* u = parent->InsertNewChildElement("Unknown");
+            u->SetAttribute("index", static_cast<unsigned>(indexOf.at(v.valueReference)));
+            if (dependencies) u->SetAttribute("dependencies", indexList(knownOf(v)).c_str());
+        }
+    };
+    unknowns(ms->InsertNewChildElement("Outputs"), VariableKind::Force, true);
+    if (me) unknowns(ms->InsertNewChildElement("Derivatives"), VariableKind::Derivative, true);
+    // (in index order: forces, then states and derivatives interleaved as declared)
+    XMLElement* init = ms->InsertNewChildElement("InitialUnknowns");
+    for (std::size_t i = 0; i < vars.size(); ++i) {
+        const VariableKind k = vars[i].kind;
+        if (k == VariableKind::Force || k == VariableKind::State || k == VariableKind::Derivative)
+            init->InsertNewChildElement("Unknown")->SetAttribute("index",
+                                                                 static_cast<unsigned>(i + 1));
     }
     return toString(doc);
 }

@@ -40,6 +40,19 @@ std::string forceName(int d) {
     return (d < 3 ? "F" : "T") + std::string(kAxis[d % 3]);
 }
 
+bool FmuModel::modelExchange() const {
+    for (const auto& [dir, dd] : directions)
+        if (dd.type == core::BushingType::Rubber && dd.routine == core::Routine::VariableFrequency)
+            return false;
+    return true;
+}
+
+int FmuModel::stateCount() const {
+    int n = 0;
+    for (const DirectionStates& s : states) n += s.branches + (s.hydro ? 2 : 0);
+    return n;
+}
+
 std::vector<FmuVariable> fmuVariables(const FmuModel& m) {
     std::vector<FmuVariable> v;
     for (std::size_t i = 0; i < m.directions.size(); ++i) {
@@ -66,10 +79,33 @@ std::vector<FmuVariable> fmuVariables(const FmuModel& m) {
         const auto& [dir, dd] = m.directions[i];
         const int d = core::directionIndex(dir);
         for (const core::InputDef& in : core::designInputs()) {
-            if (!core::inputUsed(dd, in)) continue;
+            if (!core::inputUsed(dd, in) || in.count != nullptr) continue;
             v.push_back({vr++, std::string(core::directionName(dir)) + "." + std::string(in.key),
-                         VariableKind::Parameter, in.count != nullptr,
-                         core::unitLabel(in.unit, d >= 3), in.get(dd), in.label(), d, i, &in});
+                         VariableKind::Parameter, false, core::unitLabel(in.unit, d >= 3),
+                         in.get(dd), in.label(), d, i, &in});
+        }
+    }
+    if (!m.modelExchange()) return v;
+    int k = 0;
+    for (std::size_t i = 0; i < m.directions.size() && i < m.states.size(); ++i) {
+        const int d = core::directionIndex(m.directions[i].first);
+        const bool rot = d >= 3;
+        const std::string prefix = core::directionName(m.directions[i].first);
+        auto add = [&](const std::string& name, const std::string& unit, const std::string& what) {
+            v.push_back({kFirstStateVr + static_cast<unsigned>(k), name, VariableKind::State, false,
+                         unit, 0.0, what, d, i, nullptr, k});
+            v.push_back({kFirstDerivativeVr + static_cast<unsigned>(k), "der(" + name + ")",
+                         VariableKind::Derivative, false, unit + "/s", 0.0,
+                         "time derivative of " + name, d, i, nullptr, k});
+            ++k;
+        };
+        for (int b = 0; b < m.states[i].branches; ++b)
+            add(prefix + ".branch[" + std::to_string(b + 1) + "]", forceUnit(rot, m.units),
+                "force of Maxwell branch " + std::to_string(b + 1));
+        if (m.states[i].hydro) {
+            const std::string L = lengthUnit(rot, m.units);
+            add(prefix + ".hydro.y", L, "fluid column displacement");
+            add(prefix + ".hydro.yd", L + "/s", "fluid column velocity");
         }
     }
     return v;
@@ -79,10 +115,13 @@ std::string modelResourceText(const FmuModel& m) {
     std::ostringstream o;
     o << "bushing-fmu-model 1\n";
     o << "units " << core::unitSystemName(m.units) << "\n";
-    for (const auto& [dir, dd] : m.directions) {
+    for (std::size_t i = 0; i < m.directions.size(); ++i) {
+        const auto& [dir, dd] = m.directions[i];
         o << "direction " << core::directionName(dir) << " " << core::bushingTypeName(dd.type)
           << " " << core::routineName(dd.routine) << " "
           << (dd.linear.byLossAngle ? "by-loss-angle" : "by-damping") << "\n";
+        const DirectionStates st = i < m.states.size() ? m.states[i] : DirectionStates{};
+        o << "states " << st.branches << " " << (st.hydro ? 1 : 0) << "\n";
         for (const core::InputDef& in : core::designInputs())
             o << "input " << in.key << " " << number17(in.get(dd)) << "\n";
     }
@@ -123,7 +162,14 @@ FmuModel parseModelResource(const std::string& text) {
             dd.routine = *r;
             dd.linear.byLossAngle = damping == "by-loss-angle";
             m.directions.emplace_back(*dir, dd);
+            m.states.emplace_back();
             current = &m.directions.back().second;
+        } else if (word == "states") {
+            int branches = -1, hydro = -1;
+            in >> branches >> hydro;
+            if (!current || branches < 0 || branches > 1000 || (hydro != 0 && hydro != 1))
+                throw bad("bad states line");
+            m.states.back() = {branches, hydro == 1};
         } else if (word == "input") {
             std::string key;
             in >> key >> value;

@@ -14,9 +14,22 @@ namespace bushing::fmu {
 
 // The modelled directions of a design (same_as resolved) and the unit system of the
 // FMU's inputs and outputs (SI: m-N-s; --units mm-N-s: mm, N, N.mm).
+// Model Exchange's continuous states of a direction: its Maxwell branch forces (as many
+// as the calibration at export realised; the binary's calibration at initialisation must
+// not need more) and, for a hydro-bushing, the fluid column's y and y'.
+struct DirectionStates {
+    int branches = 0;
+    bool hydro = false;
+};
+
 struct FmuModel {
     core::UnitSystem units = core::UnitSystem::MNS;
     std::vector<std::pair<core::Direction, core::DirectionDesign>> directions;
+    std::vector<DirectionStates> states;  // one per direction
+    // Model Exchange is offered unless a direction runs the variable-frequency routine
+    // (its frequency estimate is a sampled tracker, no differential equation).
+    bool modelExchange() const;
+    int stateCount() const;
 };
 
 enum class VariableKind {
@@ -24,6 +37,8 @@ enum class VariableKind {
     Velocity,      // input: vx .. wz
     Force,         // output: Fx .. Tz on I (the FIELD export's sign: restoring, -F)
     Parameter,     // a design input of a direction (design units), fixed after init
+    State,         // Model Exchange: a continuous state (local)
+    Derivative,    // Model Exchange: its time derivative (local)
 };
 
 struct FmuVariable {
@@ -37,11 +52,16 @@ struct FmuVariable {
     int direction = 0;                      // 0 .. 5 (x .. rz)
     std::size_t designDirection = 0;        // index into FmuModel::directions
     const core::InputDef* input = nullptr;  // parameters: the row of the inputs table
+    int state = -1;  // states and derivatives: the index in the continuous-state vector
 };
 
 // Value references: displacement 0 + d, velocity 6 + d, force 12 + d (d = 0 .. 5, the
 // modelled directions only), parameters from 100 on in direction and table order.
-constexpr unsigned kDisplacementVr = 0, kVelocityVr = 6, kForceVr = 12, kFirstParameterVr = 100;
+// States from 1000 and their derivatives from 2000 (in the order of the continuous-state
+// vector). Counts (the branch count) are not parameters: the states are laid out when the
+// FMU is written.
+constexpr unsigned kDisplacementVr = 0, kVelocityVr = 6, kForceVr = 12, kFirstParameterVr = 100,
+                   kFirstStateVr = 1000, kFirstDerivativeVr = 2000;
 
 // Every variable, in the order of modelDescription.xml's ModelVariables.
 std::vector<FmuVariable> fmuVariables(const FmuModel& m);

@@ -7,6 +7,18 @@ target_link_libraries(fmu_tests PRIVATE bushing_fmu bushing_core PkgConfig::LIBZ
 target_include_directories(fmu_tests PRIVATE ${PROJECT_SOURCE_DIR}/fmu/fmi2)
 target_compile_definitions(fmu_tests PRIVATE BUSHING_CLI_PATH="$<TARGET_FILE:bushing-cli>")
 add_dependencies(fmu_tests bushing-cli bushing_fmu_binary)
+# Model Exchange under SUNDIALS CVODE (libsundials-dev); without it those cases are not built
+find_path(SUNDIALS_CVODE_INCLUDE_DIR cvode/cvode.h)
+find_library(SUNDIALS_CVODE_LIBRARY sundials_cvode)
+find_library(SUNDIALS_NVECSERIAL_LIBRARY sundials_nvecserial)
+if(SUNDIALS_CVODE_INCLUDE_DIR AND SUNDIALS_CVODE_LIBRARY AND SUNDIALS_NVECSERIAL_LIBRARY)
+  target_compile_definitions(fmu_tests PRIVATE BUSHING_HAVE_CVODE)
+  target_include_directories(fmu_tests PRIVATE ${SUNDIALS_CVODE_INCLUDE_DIR})
+  target_link_libraries(fmu_tests PRIVATE ${SUNDIALS_CVODE_LIBRARY} ${SUNDIALS_NVECSERIAL_LIBRARY})
+else()
+  message(STATUS "SUNDIALS CVODE not found (libsundials-dev): the FMU's Model Exchange test is "
+                 "not built")
+endif()
 gtest_discover_tests(fmu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fmu)
 
 # The FMU's win64 binary under Wine against its linux64 binary (skipped, with the reason,

@@ -33,6 +33,13 @@
 #include "fmi2_api.h"
 #include "fmu_test_support.hpp"
 
+#if defined(BUSHING_HAVE_CVODE)
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#endif
+
 namespace fs = std::filesystem;
 using namespace bushing;
 
@@ -86,6 +93,16 @@ struct Binary {
     decltype(&fmi2GetReal) getReal = nullptr;
     decltype(&fmi2DoStep) doStep = nullptr;
     decltype(&fmi2GetVersion) version = nullptr;
+    // Model Exchange
+    decltype(&fmi2SetTime) setTime = nullptr;
+    decltype(&fmi2SetContinuousStates) setStates = nullptr;
+    decltype(&fmi2GetContinuousStates) getStates = nullptr;
+    decltype(&fmi2GetDerivatives) getDerivatives = nullptr;
+    decltype(&fmi2GetEventIndicators) getEventIndicators = nullptr;
+    decltype(&fmi2EnterEventMode) enterEventMode = nullptr;
+    decltype(&fmi2NewDiscreteStates) newDiscreteStates = nullptr;
+    decltype(&fmi2EnterContinuousTimeMode) enterContinuousTimeMode = nullptr;
+    decltype(&fmi2CompletedIntegratorStep) completedIntegratorStep = nullptr;
 
     explicit Binary(const fs::path& so) {
         handle = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -103,6 +120,15 @@ struct Binary {
         sym(getReal, "fmi2GetReal");
         sym(doStep, "fmi2DoStep");
         sym(version, "fmi2GetVersion");
+        sym(setTime, "fmi2SetTime");
+        sym(setStates, "fmi2SetContinuousStates");
+        sym(getStates, "fmi2GetContinuousStates");
+        sym(getDerivatives, "fmi2GetDerivatives");
+        sym(getEventIndicators, "fmi2GetEventIndicators");
+        sym(enterEventMode, "fmi2EnterEventMode");
+        sym(newDiscreteStates, "fmi2NewDiscreteStates");
+        sym(enterContinuousTimeMode, "fmi2EnterContinuousTimeMode");
+        sym(completedIntegratorStep, "fmi2CompletedIntegratorStep");
     }
     ~Binary() {
         if (handle) dlclose(handle);
@@ -132,9 +158,10 @@ struct Fmu {
     std::unique_ptr<Binary> binary;
 
     std::string resources() const { return "file://" + (dir / "resources").string(); }
-    fmi2Component instantiate(const std::string& name = "bushing") const {
-        return binary->instantiate(name.c_str(), fmi2CoSimulation, guid.c_str(),
-                                   resources().c_str(), &kCallbacks, fmi2False, fmi2False);
+    fmi2Component instantiate(const std::string& name = "bushing",
+                              fmi2Type type = fmi2CoSimulation) const {
+        return binary->instantiate(name.c_str(), type, guid.c_str(), resources().c_str(),
+                                   &kCallbacks, fmi2False, fmi2False);
     }
 };
 
@@ -285,6 +312,7 @@ TEST(FmuExport, ModelDescriptionFollowsTheSchemaRules) {
     std::set<unsigned> refs;
     std::vector<const tinyxml2::XMLElement*> vars;
     std::set<std::size_t> outputs, calculated;
+    std::map<std::size_t, std::size_t> derivatives;  // derivative index -> state index
     std::set<std::string> units;
     for (const auto* u = root->FirstChildElement("UnitDefinitions")->FirstChildElement("Unit"); u;
          u = u->NextSiblingElement("Unit"))
@@ -309,13 +337,20 @@ TEST(FmuExport, ModelDescriptionFollowsTheSchemaRules) {
             EXPECT_EQ(variability, "continuous");
             EXPECT_EQ(type->Attribute("start"), nullptr);  // calculated: no start
             outputs.insert(index);
-            if (initial && std::string(initial) == "calculated") calculated.insert(index);
+        } else if (causality == "local") {
+            // Model Exchange's states and derivatives: continuous, calculated
+            EXPECT_EQ(variability, "continuous");
+            EXPECT_STREQ(initial, "calculated");
+            EXPECT_EQ(type->Attribute("start"), nullptr);
+            if (type->Attribute("derivative"))
+                derivatives[index] = type->UnsignedAttribute("derivative");
         } else {
             EXPECT_EQ(causality, "parameter");
             EXPECT_TRUE(variability == "fixed" || variability == "tunable");
             EXPECT_STREQ(initial, "exact");
             EXPECT_NE(type->Attribute("start"), nullptr);
         }
+        if (initial && std::string(initial) == "calculated") calculated.insert(index);
         if (const char* unit = type->Attribute("unit")) {
             EXPECT_TRUE(units.count(unit)) << unit << " is not in UnitDefinitions";
         }
@@ -329,14 +364,32 @@ TEST(FmuExport, ModelDescriptionFollowsTheSchemaRules) {
         for (std::size_t k; deps >> k;) {
             ASSERT_GE(k, 1u);
             ASSERT_LE(k, vars.size());
-            EXPECT_STREQ(vars[k - 1]->Attribute("causality"), "input");  // no states yet
+            // an input, or a state (a variable some derivative names)
+            const std::string dep = vars[k - 1]->Attribute("causality");
+            bool isState = false;
+            for (const auto& [der, state] : derivatives) isState = isState || state == k;
+            EXPECT_TRUE(dep == "input" || isState) << "output depends on " << k;
         }
     }
     EXPECT_EQ(listed, outputs) << "every output in Outputs, nothing else";
     for (const auto* u = ms->FirstChildElement("InitialUnknowns")->FirstChildElement("Unknown"); u;
          u = u->NextSiblingElement("Unknown"))
         initialListed.insert(u->UnsignedAttribute("index"));
-    EXPECT_EQ(initialListed, calculated) << "every calculated output in InitialUnknowns";
+    EXPECT_EQ(initialListed, calculated) << "every calculated variable in InitialUnknowns";
+    // Model Exchange: every state's derivative in Derivatives, each naming a local state
+    EXPECT_NE(root->FirstChildElement("ModelExchange"), nullptr);
+    EXPECT_EQ(root->UnsignedAttribute("numberOfEventIndicators"), outputs.size());
+    std::set<std::size_t> derivativeListed, expected;
+    for (const auto& [der, state] : derivatives) {
+        expected.insert(der);
+        ASSERT_LE(state, vars.size());
+        EXPECT_STREQ(vars[state - 1]->Attribute("causality"), "local");
+    }
+    EXPECT_FALSE(derivatives.empty());
+    for (const auto* u = ms->FirstChildElement("Derivatives")->FirstChildElement("Unknown"); u;
+         u = u->NextSiblingElement("Unknown"))
+        derivativeListed.insert(u->UnsignedAttribute("index"));
+    EXPECT_EQ(derivativeListed, expected);
     // the files of the FMU
     for (const char* p :
          {"resources/design.json", "resources/model.txt", "documentation/index.html"})
@@ -541,3 +594,152 @@ TEST(FmuCoSimulation, SixDirectionsFollowTheCliEachOnItsOwnHistory) {
     f.binary->terminate(c);
     f.binary->freeInstance(c);
 }
+
+#if defined(BUSHING_HAVE_CVODE)
+// ---- Model Exchange under SUNDIALS CVODE (BDF, rtol 1e-8, dense Newton), the event
+// indicators (the velocities) as CVODE's root functions ----
+namespace {
+
+struct MeRun {
+    const Fmu* f;
+    fmi2Component c;
+    const History* h;
+    std::vector<fmi2ValueReference> in;  // dx, vx
+    int nx = 0, nz = 0;
+};
+
+// the FMU at (t, y): time, inputs (SI: m, m/s) and states set
+void setAt(MeRun& r, double t, N_Vector y) {
+    r.f->binary->setTime(r.c, t);
+    const fmi2Real u[2] = {r.h->x(t) / 1000.0, r.h->v(t) / 1000.0};
+    r.f->binary->setReal(r.c, r.in.data(), 2, u);
+    r.f->binary->setStates(r.c, N_VGetArrayPointer(y), static_cast<size_t>(r.nx));
+}
+
+int rhs(double t, N_Vector y, N_Vector ydot, void* data) {
+    MeRun& r = *static_cast<MeRun*>(data);
+    setAt(r, t, y);
+    return r.f->binary->getDerivatives(r.c, N_VGetArrayPointer(ydot), static_cast<size_t>(r.nx)) ==
+                   fmi2OK
+               ? 0
+               : -1;
+}
+
+int roots(double t, N_Vector y, double* g, void* data) {
+    MeRun& r = *static_cast<MeRun*>(data);
+    setAt(r, t, y);
+    return r.f->binary->getEventIndicators(r.c, g, static_cast<size_t>(r.nz)) == fmi2OK ? 0 : -1;
+}
+
+struct MeResult {
+    Deviation dev;
+    long steps = 0, events = 0;
+};
+
+MeResult modelExchange(const Fmu& f, const core::Design& d, const History& h, double end) {
+    // the CLI on a fine grid (its steps are exact for x linear over 50 us), compared every ms
+    const double hCli = 5e-5;
+    std::vector<double> t, x;
+    for (int k = 0; k * hCli <= end + 1e-12; ++k) {
+        t.push_back(k * hCli);
+        x.push_back(h.x(t.back()));
+    }
+    const std::vector<double> ref = cliForces(d, "x", t, x, f.dir);
+    MeResult res;
+    EXPECT_EQ(ref.size(), t.size());
+    if (ref.size() != t.size()) return res;
+
+    MeRun r{&f, f.instantiate("me", fmi2ModelExchange), &h, {f.vr.at("dx"), f.vr.at("vx")}};
+    EXPECT_NE(r.c, nullptr);
+    tinyxml2::XMLDocument doc;
+    doc.Parse(f.xml.c_str());
+    r.nz = static_cast<int>(doc.RootElement()->UnsignedAttribute("numberOfEventIndicators"));
+    // the states: one per Unknown of Derivatives
+    for (const auto* u = doc.RootElement()
+                             ->FirstChildElement("ModelStructure")
+                             ->FirstChildElement("Derivatives")
+                             ->FirstChildElement("Unknown");
+         u; u = u->NextSiblingElement("Unknown"))
+        ++r.nx;
+    f.binary->setupExperiment(r.c, fmi2False, 0.0, 0.0, fmi2False, 0.0);
+    f.binary->enterInit(r.c);
+    const fmi2Real u0[2] = {h.x(0.0) / 1000.0, h.v(0.0) / 1000.0};
+    f.binary->setReal(r.c, r.in.data(), 2, u0);
+    EXPECT_EQ(f.binary->exitInit(r.c), fmi2OK);
+    fmi2EventInfo info{};
+    f.binary->newDiscreteStates(r.c, &info);
+    f.binary->enterContinuousTimeMode(r.c);
+
+    SUNContext ctx;
+    SUNContext_Create(nullptr, &ctx);
+    N_Vector y = N_VNew_Serial(r.nx, ctx);
+    f.binary->getStates(r.c, N_VGetArrayPointer(y), static_cast<size_t>(r.nx));
+    void* mem = CVodeCreate(CV_BDF, ctx);
+    CVodeInit(mem, rhs, 0.0, y);
+    CVodeSStolerances(mem, 1e-8, 1e-8);
+    CVodeSetUserData(mem, &r);
+    CVodeSetMaxNumSteps(mem, 100000);
+    CVodeSetMaxStep(mem, 1e-3);
+    SUNMatrix a = SUNDenseMatrix(r.nx, r.nx, ctx);
+    SUNLinearSolver ls = SUNLinSol_Dense(y, a, ctx);
+    CVodeSetLinearSolver(mem, ls, a);
+    CVodeRootInit(mem, r.nz, roots);
+    const fmi2ValueReference out = f.vr.at("Fx");
+    const std::size_t every = 20;  // 1 ms
+    for (std::size_t i = 0; i < t.size(); i += every) {
+        double tr = t[i];
+        if (i > 0) {
+            int flag = CVode(mem, t[i], y, &tr, CV_NORMAL);
+            while (flag == CV_ROOT_RETURN) {
+                // an event: a velocity zero; the friction memory takes it
+                setAt(r, tr, y);
+                f.binary->enterEventMode(r.c);
+                f.binary->newDiscreteStates(r.c, &info);
+                f.binary->enterContinuousTimeMode(r.c);
+                ++res.events;
+                flag = CVode(mem, t[i], y, &tr, CV_NORMAL);
+            }
+            EXPECT_EQ(flag, CV_SUCCESS) << "at t = " << t[i];
+            if (flag != CV_SUCCESS) break;
+        }
+        setAt(r, t[i], y);
+        fmi2Boolean enter = fmi2False, stop = fmi2False;
+        f.binary->completedIntegratorStep(r.c, fmi2True, &enter, &stop);
+        fmi2Real force = 0.0;
+        f.binary->getReal(r.c, &out, 1, &force);
+        res.dev.worst = std::max(res.dev.worst, std::abs(-force - ref[i]));
+        res.dev.peak = std::max(res.dev.peak, std::abs(ref[i]));
+    }
+    CVodeGetNumSteps(mem, &res.steps);
+    CVodeFree(&mem);
+    SUNLinSolFree(ls);
+    SUNMatDestroy(a);
+    N_VDestroy(y);
+    SUNContext_Free(&ctx);
+    f.binary->terminate(r.c);
+    f.binary->freeInstance(r.c);
+    return res;
+}
+
+}  // namespace
+
+class FmuModelExchange : public ::testing::TestWithParam<int> {};
+
+TEST_P(FmuModelExchange, UnderCvodeFollowsTheCliSimulation) {
+    const int which = GetParam();
+    const History h = which == 0 ? sineAboutPreload() : which == 1 ? runInFromRest() : broadband();
+    const core::Design d = core::defaultDesign();
+    const Fmu f = exportFmu(d, "me" + std::to_string(which));
+    ASSERT_NE(f.binary->handle, nullptr) << dlerror();
+    const MeResult r = modelExchange(f, d, h, 0.5);
+    EXPECT_LT(r.dev.worst, 1e-3 * r.dev.peak)
+        << h.name << ": worst " << r.dev.worst << " N of peak " << r.dev.peak;
+    EXPECT_GT(r.events, 0);
+    std::printf(
+        "Model Exchange, %s: worst deviation %.3g of peak %.1f N (%ld CVODE steps, %ld "
+        "events)\n",
+        h.name.c_str(), r.dev.worst / r.dev.peak, r.dev.peak, r.steps, r.events);
+}
+
+INSTANTIATE_TEST_SUITE_P(Histories, FmuModelExchange, ::testing::Values(0, 1, 2));
+#endif
