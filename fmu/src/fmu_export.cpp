@@ -52,8 +52,13 @@ FmuModel modelOf(const core::Design& d, core::UnitSystem units) {
                           core::directionName(dir) + ": " + core::formatIssue(issue);
     if (!errors.empty())
         throw InputError("", 0, 0, "", "the design has errors, no FMU written: " + errors);
+    // the states of the model the binary runs: the par-list's, as the library decodes it
+    // (a fractional law becomes its Maxwell realisation there)
     for (const auto& [dir, dd] : m.directions) {
-        const core::ModelParameters p = core::calibrate(dd).parameters;
+        const std::vector<double> par =
+            core::encodeParList(core::calibrate(dd).parameters, dd.routine, dir, units, dd.type);
+        const core::ModelParameters p =
+            core::decodeParList(par.data(), static_cast<int>(par.size())).modelUnits.values;
         m.states.push_back(
             {static_cast<int>(p.viscous.branches.size()), p.hydro.kBulgeNPerMm > 0.0});
     }

@@ -600,19 +600,29 @@ TEST(FmuCoSimulation, SixDirectionsFollowTheCliEachOnItsOwnHistory) {
 // indicators (the velocities) as CVODE's root functions ----
 namespace {
 
+// One driven input pair: displacement and velocity value references, the history (mm or
+// deg) and the factor to the FMU's units (SI: m or rad).
+struct Drive {
+    fmi2ValueReference x, v;
+    History h;
+    double scale;
+};
+
 struct MeRun {
     const Fmu* f;
     fmi2Component c;
-    const History* h;
-    std::vector<fmi2ValueReference> in;  // dx, vx
+    std::vector<Drive> drives;
     int nx = 0, nz = 0;
 };
 
 // the FMU at (t, y): time, inputs (SI: m, m/s) and states set
 void setAt(MeRun& r, double t, N_Vector y) {
     r.f->binary->setTime(r.c, t);
-    const fmi2Real u[2] = {r.h->x(t) / 1000.0, r.h->v(t) / 1000.0};
-    r.f->binary->setReal(r.c, r.in.data(), 2, u);
+    for (const Drive& d : r.drives) {
+        const fmi2ValueReference vr[2] = {d.x, d.v};
+        const fmi2Real u[2] = {d.h.x(t) * d.scale, d.h.v(t) * d.scale};
+        r.f->binary->setReal(r.c, vr, 2, u);
+    }
     r.f->binary->setStates(r.c, N_VGetArrayPointer(y), static_cast<size_t>(r.nx));
 }
 
@@ -636,20 +646,29 @@ struct MeResult {
     long steps = 0, events = 0;
 };
 
-MeResult modelExchange(const Fmu& f, const core::Design& d, const History& h, double end) {
+// Model Exchange of the drives' directions under CVODE; each output against the CLI's
+// simulation of its direction (`outputs`: the output names, `directions`: the CLI's names,
+// `forceScale`: CLI units to the FMU's).
+std::vector<MeResult> modelExchange(const Fmu& f, const core::Design& d,
+                                    const std::vector<Drive>& drives,
+                                    const std::vector<std::string>& outputs,
+                                    const std::vector<std::string>& directions,
+                                    const std::vector<double>& forceScale, double end) {
     // the CLI on a fine grid (its steps are exact for x linear over 50 us), compared every ms
     const double hCli = 5e-5;
-    std::vector<double> t, x;
-    for (int k = 0; k * hCli <= end + 1e-12; ++k) {
-        t.push_back(k * hCli);
-        x.push_back(h.x(t.back()));
+    std::vector<double> t;
+    for (int k = 0; k * hCli <= end + 1e-12; ++k) t.push_back(k * hCli);
+    std::vector<std::vector<double>> ref;
+    for (std::size_t j = 0; j < drives.size(); ++j) {
+        std::vector<double> x;
+        for (double tt : t) x.push_back(drives[j].h.x(tt));
+        ref.push_back(cliForces(d, directions[j], t, x, f.dir));
+        EXPECT_EQ(ref.back().size(), t.size());
+        if (ref.back().size() != t.size()) return {};
     }
-    const std::vector<double> ref = cliForces(d, "x", t, x, f.dir);
-    MeResult res;
-    EXPECT_EQ(ref.size(), t.size());
-    if (ref.size() != t.size()) return res;
+    std::vector<MeResult> res(drives.size());
 
-    MeRun r{&f, f.instantiate("me", fmi2ModelExchange), &h, {f.vr.at("dx"), f.vr.at("vx")}};
+    MeRun r{&f, f.instantiate("me", fmi2ModelExchange), drives};
     EXPECT_NE(r.c, nullptr);
     tinyxml2::XMLDocument doc;
     doc.Parse(f.xml.c_str());
@@ -663,9 +682,14 @@ MeResult modelExchange(const Fmu& f, const core::Design& d, const History& h, do
         ++r.nx;
     f.binary->setupExperiment(r.c, fmi2False, 0.0, 0.0, fmi2False, 0.0);
     f.binary->enterInit(r.c);
-    const fmi2Real u0[2] = {h.x(0.0) / 1000.0, h.v(0.0) / 1000.0};
-    f.binary->setReal(r.c, r.in.data(), 2, u0);
-    EXPECT_EQ(f.binary->exitInit(r.c), fmi2OK);
+    for (const Drive& dr : drives) {
+        const fmi2ValueReference vr[2] = {dr.x, dr.v};
+        const fmi2Real u0[2] = {dr.h.x(0.0) * dr.scale, dr.h.v(0.0) * dr.scale};
+        f.binary->setReal(r.c, vr, 2, u0);
+    }
+    loggedErrors().clear();
+    EXPECT_EQ(f.binary->exitInit(r.c), fmi2OK)
+        << (loggedErrors().empty() ? "" : loggedErrors().back());
     fmi2EventInfo info{};
     f.binary->newDiscreteStates(r.c, &info);
     f.binary->enterContinuousTimeMode(r.c);
@@ -684,7 +708,7 @@ MeResult modelExchange(const Fmu& f, const core::Design& d, const History& h, do
     SUNLinearSolver ls = SUNLinSol_Dense(y, a, ctx);
     CVodeSetLinearSolver(mem, ls, a);
     CVodeRootInit(mem, r.nz, roots);
-    const fmi2ValueReference out = f.vr.at("Fx");
+    long events = 0;
     const std::size_t every = 20;  // 1 ms
     for (std::size_t i = 0; i < t.size(); i += every) {
         double tr = t[i];
@@ -696,7 +720,7 @@ MeResult modelExchange(const Fmu& f, const core::Design& d, const History& h, do
                 f.binary->enterEventMode(r.c);
                 f.binary->newDiscreteStates(r.c, &info);
                 f.binary->enterContinuousTimeMode(r.c);
-                ++res.events;
+                ++events;
                 flag = CVode(mem, t[i], y, &tr, CV_NORMAL);
             }
             EXPECT_EQ(flag, CV_SUCCESS) << "at t = " << t[i];
@@ -705,12 +729,21 @@ MeResult modelExchange(const Fmu& f, const core::Design& d, const History& h, do
         setAt(r, t[i], y);
         fmi2Boolean enter = fmi2False, stop = fmi2False;
         f.binary->completedIntegratorStep(r.c, fmi2True, &enter, &stop);
-        fmi2Real force = 0.0;
-        f.binary->getReal(r.c, &out, 1, &force);
-        res.dev.worst = std::max(res.dev.worst, std::abs(-force - ref[i]));
-        res.dev.peak = std::max(res.dev.peak, std::abs(ref[i]));
+        for (std::size_t j = 0; j < drives.size(); ++j) {
+            const fmi2ValueReference out = f.vr.at(outputs[j]);
+            fmi2Real force = 0.0;
+            f.binary->getReal(r.c, &out, 1, &force);
+            const double cli = ref[j][i] * forceScale[j];
+            res[j].dev.worst = std::max(res[j].dev.worst, std::abs(-force - cli));
+            res[j].dev.peak = std::max(res[j].dev.peak, std::abs(cli));
+        }
     }
-    CVodeGetNumSteps(mem, &res.steps);
+    long steps = 0;
+    CVodeGetNumSteps(mem, &steps);
+    for (MeResult& m : res) {
+        m.steps = steps;
+        m.events = events;
+    }
     CVodeFree(&mem);
     SUNLinSolFree(ls);
     SUNMatDestroy(a);
@@ -731,7 +764,10 @@ TEST_P(FmuModelExchange, UnderCvodeFollowsTheCliSimulation) {
     const core::Design d = core::defaultDesign();
     const Fmu f = exportFmu(d, "me" + std::to_string(which));
     ASSERT_NE(f.binary->handle, nullptr) << dlerror();
-    const MeResult r = modelExchange(f, d, h, 0.5);
+    const std::vector<MeResult> rs =
+        modelExchange(f, d, {{f.vr.at("dx"), f.vr.at("vx"), h, 1e-3}}, {"Fx"}, {"x"}, {1.0}, 0.5);
+    ASSERT_EQ(rs.size(), 1u);
+    const MeResult& r = rs.front();
     EXPECT_LT(r.dev.worst, 1e-3 * r.dev.peak)
         << h.name << ": worst " << r.dev.worst << " N of peak " << r.dev.peak;
     EXPECT_GT(r.events, 0);
@@ -742,4 +778,40 @@ TEST_P(FmuModelExchange, UnderCvodeFollowsTheCliSimulation) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Histories, FmuModelExchange, ::testing::Values(0, 1, 2));
+#endif
+
+#if defined(BUSHING_HAVE_CVODE)
+// Six directions under CVODE: the hydro fluid column's states, the linear damper, the
+// fractional law's branches and the rotational directions.
+TEST(FmuModelExchange, SixDirectionsUnderCvodeFollowTheCli) {
+    const core::Design d = test::sixDirectionDesign();
+    const Fmu f = exportFmu(d, "mesix");
+    ASSERT_NE(f.binary->handle, nullptr) << dlerror();
+    const char* const names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    const char* const disp[6] = {"dx", "dy", "dz", "ax", "ay", "az"};
+    const char* const velo[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    const char* const outs[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
+    std::vector<Drive> drives;
+    std::vector<std::string> outputs, directions;
+    std::vector<double> forceScale;
+    for (int k = 0; k < 6; ++k) {
+        const double hz = 3.0 + 2 * k, offset = 0.2 * k;
+        History h{
+            names[k], [=](double t) { return offset + 0.6 * std::sin(2 * core::kPi * hz * t); },
+            [=](double t) { return 0.6 * 2 * core::kPi * hz * std::cos(2 * core::kPi * hz * t); }};
+        drives.push_back({f.vr.at(disp[k]), f.vr.at(velo[k]), h, k < 3 ? 1e-3 : core::kPi / 180.0});
+        outputs.push_back(outs[k]);
+        directions.push_back(names[k]);
+        forceScale.push_back(k < 3 ? 1.0 : 1e-3);  // N*mm -> N.m
+    }
+    const std::vector<MeResult> rs =
+        modelExchange(f, d, drives, outputs, directions, forceScale, 0.4);
+    ASSERT_EQ(rs.size(), 6u);
+    for (int k = 0; k < 6; ++k) {
+        EXPECT_LT(rs[k].dev.worst, 1e-3 * rs[k].dev.peak)
+            << names[k] << ": worst " << rs[k].dev.worst << " of peak " << rs[k].dev.peak;
+        std::printf("Model Exchange, six directions, %s: worst deviation %.3g of peak %.4g\n",
+                    names[k], rs[k].dev.worst / rs[k].dev.peak, rs[k].dev.peak);
+    }
+}
 #endif
