@@ -149,8 +149,84 @@ int writeRuns(const core::Design& d, const std::string& name, const fs::path& wo
         out << "\n";
     }
     freeInstance(c);
+
+    // Model Exchange: at each point the time, the inputs and a state vector (drawn at
+    // random: the functions are checked, not a trajectory), an event iteration where a
+    // velocity changed sign since the last point; the outputs, derivatives and indicators
+    std::size_t nx = 0;
+    for (const auto* u = doc.RootElement()
+                             ->FirstChildElement("ModelStructure")
+                             ->FirstChildElement("Derivatives")
+                             ->FirstChildElement("Unknown");
+         u; u = u->NextSiblingElement("Unknown"))
+        ++nx;
+    const std::size_t nz = doc.RootElement()->UnsignedAttribute("numberOfEventIndicators");
+    const auto setTime = symbol<decltype(&fmi2SetTime)>(h, "fmi2SetTime");
+    const auto setStates = symbol<decltype(&fmi2SetContinuousStates)>(h, "fmi2SetContinuousStates");
+    const auto getDerivatives = symbol<decltype(&fmi2GetDerivatives)>(h, "fmi2GetDerivatives");
+    const auto getIndicators =
+        symbol<decltype(&fmi2GetEventIndicators)>(h, "fmi2GetEventIndicators");
+    const auto enterEvent = symbol<decltype(&fmi2EnterEventMode)>(h, "fmi2EnterEventMode");
+    const auto newDiscrete = symbol<decltype(&fmi2NewDiscreteStates)>(h, "fmi2NewDiscreteStates");
+    const auto enterContinuous =
+        symbol<decltype(&fmi2EnterContinuousTimeMode)>(h, "fmi2EnterContinuousTimeMode");
+    c = instantiate(name.c_str(), fmi2ModelExchange, guid.c_str(), uri.c_str(), &cb, fmi2False,
+                    fmi2False);
+    if (!c || nx == 0 || setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) != fmi2OK ||
+        enter(c) != fmi2OK || exitInit(c) != fmi2OK) {
+        std::fprintf(stderr, "the linux64 binary does not initialise for Model Exchange\n");
+        return 1;
+    }
+    fmi2EventInfo info{};
+    newDiscrete(c, &info);
+    enterContinuous(c);
+    out << "merun " << name << " " << t.size() << " " << vin.size() << " " << vout.size() << " "
+        << nx << " " << nz << "\n";
+    for (auto v : vin) out << v << " ";
+    for (auto v : vout) out << v << " ";
+    out << "\n";
+    std::uniform_real_distribution<double> state(-200.0, 200.0);
+    std::vector<double> lastZ(nz, 0.0);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        std::vector<double> u, x(nx), y(vout.size()), der(nx), z(nz);
+        for (int k : dirs) {
+            double xx = 0.0, v = 0.0;
+            for (const auto& [a, f, p] : tones[static_cast<std::size_t>(k)]) {
+                xx += a * std::sin(2 * core::kPi * f * t[i] + p);
+                v += a * 2 * core::kPi * f * std::cos(2 * core::kPi * f * t[i] + p);
+            }
+            u.push_back(xx);
+            u.push_back(v);
+        }
+        for (double& s : x) s = state(g);
+        setTime(c, t[i]);
+        setReal(c, vin.data(), vin.size(), u.data());
+        setStates(c, x.data(), nx);
+        getIndicators(c, z.data(), nz);
+        bool event = false;
+        for (std::size_t k = 0; k < nz; ++k) event = event || (z[k] > 0.0) != (lastZ[k] > 0.0);
+        lastZ = z;
+        if (event) {
+            enterEvent(c);
+            newDiscrete(c, &info);
+            enterContinuous(c);
+        }
+        if (getReal(c, vout.data(), vout.size(), y.data()) != fmi2OK ||
+            getDerivatives(c, der.data(), nx) != fmi2OK)
+            return 1;
+        out << t[i];
+        for (double v : u) out << " " << v;
+        for (double v : x) out << " " << v;
+        out << " " << (event ? 1 : 0);
+        for (double v : y) out << " " << v;
+        for (double v : der) out << " " << v;
+        for (double v : z) out << " " << v;
+        out << "\n";
+    }
+    freeInstance(c);
     dlclose(h);
-    std::printf("%s: %zu points of %zu directions\n", name.c_str(), t.size(), dirs.size());
+    std::printf("%s: %zu points of %zu directions, %zu states\n", name.c_str(), t.size(),
+                dirs.size(), nx);
     return out ? 0 : 1;
 }
 

@@ -10,6 +10,12 @@
 //   run NAME NPOINTS NIN NOUT
 //   vr_in1 .. vr_inNIN vr_out1 .. vr_outNOUT
 //   t u1 .. uNIN y1 .. yNOUT      NPOINTS lines: the point, its inputs, the linux64 outputs
+//   merun NAME NPOINTS NIN NOUT NX NZ      Model Exchange, function by function:
+//   vr_in1 .. vr_inNIN vr_out1 .. vr_outNOUT
+//   t u1 .. uNIN x1 .. xNX event y1 .. yNOUT der1 .. derNX z1 .. zNZ
+//                                 NPOINTS lines: time, inputs, states, whether to run an
+//                                 event iteration, and the linux64 outputs, derivatives and
+//                                 event indicators
 #include <windows.h>
 
 #include <algorithm>
@@ -73,8 +79,19 @@ int main(int argc, char** argv) {
     const auto setReal = entry<decltype(&fmi2SetReal)>(lib, "fmi2SetReal");
     const auto getReal = entry<decltype(&fmi2GetReal)>(lib, "fmi2GetReal");
     const auto doStep = entry<decltype(&fmi2DoStep)>(lib, "fmi2DoStep");
+    const auto setTime = entry<decltype(&fmi2SetTime)>(lib, "fmi2SetTime");
+    const auto setStates =
+        entry<decltype(&fmi2SetContinuousStates)>(lib, "fmi2SetContinuousStates");
+    const auto getDerivatives = entry<decltype(&fmi2GetDerivatives)>(lib, "fmi2GetDerivatives");
+    const auto getIndicators =
+        entry<decltype(&fmi2GetEventIndicators)>(lib, "fmi2GetEventIndicators");
+    const auto enterEvent = entry<decltype(&fmi2EnterEventMode)>(lib, "fmi2EnterEventMode");
+    const auto newDiscrete = entry<decltype(&fmi2NewDiscreteStates)>(lib, "fmi2NewDiscreteStates");
+    const auto enterContinuous =
+        entry<decltype(&fmi2EnterContinuousTimeMode)>(lib, "fmi2EnterContinuousTimeMode");
     if (!instantiate || !freeInstance || !setup || !enter || !exit || !terminate || !setReal ||
-        !getReal || !doStep)
+        !getReal || !doStep || !setTime || !setStates || !getDerivatives || !getIndicators ||
+        !enterEvent || !newDiscrete || !enterContinuous)
         return 1;
 
     std::ifstream in(argv[3]);
@@ -94,6 +111,63 @@ int main(int argc, char** argv) {
         std::string name;
         std::size_t points = 0, nin = 0, nout = 0;
         in >> name >> points >> nin >> nout;
+        if (word == "merun") {
+            std::size_t nx = 0, nz = 0;
+            in >> nx >> nz;
+            std::vector<fmi2ValueReference> vin(nin), vout(nout);
+            for (auto& v : vin) in >> v;
+            for (auto& v : vout) in >> v;
+            const std::size_t width = 1 + nin + nx + 1 + nout + nx + nz;
+            std::vector<double> rows(points * width);
+            for (double& r : rows) r = number(in);
+            if (!in) {
+                std::fprintf(stderr, "FAIL: %s ends inside run %s\n", argv[3], name.c_str());
+                return 2;
+            }
+            // peaks per column of the reference (outputs, derivatives, indicators)
+            const std::size_t first = 1 + nin + nx + 1, nref = nout + nx + nz;
+            std::vector<double> peak(nref, 0.0);
+            for (std::size_t i = 0; i < points; ++i)
+                for (std::size_t k = 0; k < nref; ++k)
+                    peak[k] = std::max(peak[k], std::abs(rows[i * width + first + k]));
+            fmi2Component c = instantiate(name.c_str(), fmi2ModelExchange, guid.c_str(), argv[2],
+                                          &callbacks, fmi2False, fmi2False);
+            bool ok = c != nullptr && setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK &&
+                      enter(c) == fmi2OK && exit(c) == fmi2OK;
+            fmi2EventInfo info{};
+            if (ok) {
+                newDiscrete(c, &info);
+                enterContinuous(c);
+            }
+            double w = 0.0;
+            std::vector<double> got(nref);
+            for (std::size_t i = 0; ok && i < points; ++i) {
+                const double* row = &rows[i * width];
+                setTime(c, row[0]);
+                ok = setReal(c, vin.data(), nin, row + 1) == fmi2OK &&
+                     setStates(c, row + 1 + nin, nx) == fmi2OK &&
+                     getIndicators(c, got.data() + nout + nx, nz) == fmi2OK;
+                if (ok && row[1 + nin + nx] != 0.0) {
+                    enterEvent(c);
+                    newDiscrete(c, &info);
+                    enterContinuous(c);
+                }
+                ok = ok && getReal(c, vout.data(), nout, got.data()) == fmi2OK &&
+                     getDerivatives(c, got.data() + nout, nx) == fmi2OK;
+                for (std::size_t k = 0; ok && k < nref; ++k)
+                    w = std::max(
+                        w, std::abs(got[k] - row[first + k]) / (peak[k] > 0.0 ? peak[k] : 1.0));
+            }
+            if (c) freeInstance(c);
+            std::printf(
+                "Model Exchange run %s (%zu points, %zu states, %zu indicators): %s, worst "
+                "deviation %.3g of peak\n",
+                name.c_str(), points, nx, nz, ok ? "ran" : "an FMI call failed", w);
+            failed += ok && w <= tolerance ? 0 : 1;
+            worstAll = std::max(worstAll, w);
+            ++runs;
+            continue;
+        }
         if (word != "run" || !in) {
             std::fprintf(stderr, "FAIL: bad run header in %s\n", argv[3]);
             return 2;
