@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "bushing/core/design/calibration.hpp"
+#include "bushing/core/export/datasheet.hpp"
 #include "bushing/core/support/errors.hpp"
 #include "bushing/core/support/issue.hpp"
 #include "bushing/core/support/number_format.hpp"
@@ -118,6 +119,17 @@ std::string identifierOf(const std::string& path) {
     return s;
 }
 
+// A derived-parameter line as plain text ("K<sub>qs</sub>" -> "K_qs").
+std::string plain(std::string s) {
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"<sub>", "_"},
+                                   {"</sub>", ""},
+                                   {"<sup>", "^"},
+                                   {"</sup>", ""}})
+        for (std::size_t at; (at = s.find(from)) != std::string::npos;)
+            s.replace(at, from.size(), to);
+    return s;
+}
+
 std::string documentationHtml(const core::Design& d, const FmuModel& m,
                               const std::vector<FmuVariable>& vars) {
     using namespace tinyxml2;
@@ -131,11 +143,18 @@ std::string documentationHtml(const core::Design& d, const FmuModel& m,
     XMLElement* body = html->InsertNewChildElement("body");
     body->InsertNewChildElement("h1")->SetText(("Bushing " + d.name).c_str());
     body->InsertNewChildElement("p")->SetText(
-        ("FMI 2.0 Co-Simulation FMU written by Bushing Designer " + std::string(BUSHING_VERSION) +
+        ("FMI 2.0 " +
+         std::string(m.modelExchange() ? "Model Exchange and Co-Simulation" : "Co-Simulation") +
+         " FMU written by Bushing Designer " + std::string(BUSHING_VERSION) +
          ". Inputs and outputs in " + core::unitSystemName(m.units) +
          " (rotations in rad); parameters in the design's units, fixed after "
          "initialisation: the FMU calibrates itself from them when initialisation ends.")
             .c_str());
+    XMLElement* sheet = body->InsertNewChildElement("p");
+    sheet->InsertNewText("The design's datasheet: ");
+    XMLElement* link = sheet->InsertNewChildElement("a");
+    link->SetAttribute("href", "datasheet.pdf");
+    link->SetText("datasheet.pdf");
     for (const auto& [dir, dd] : m.directions) {
         body->InsertNewChildElement("h2")->SetText(
             ("Direction " + std::string(core::directionName(dir)) + ": " +
@@ -157,8 +176,19 @@ std::string documentationHtml(const core::Design& d, const FmuModel& m,
             tr->InsertNewChildElement("td")->SetText(v.unit.c_str());
             tr->InsertNewChildElement("td")->SetText(v.description.c_str());
         }
+        // the derived model, as the datasheet and `bushing-cli calibrate` state it
+        XMLElement* ul = body->InsertNewChildElement("ul");
+        for (const std::string& line : core::derivedParameters(dir, dd).lines)
+            ul->InsertNewChildElement("li")->SetText(plain(line).c_str());
     }
     return toString(doc);
+}
+
+// The datasheet (core/export/datasheet.hpp) of the design, dated as the FMU.
+std::string datasheetOf(const core::Design& d, const FmuOptions& o) {
+    core::DatasheetOptions ds;
+    ds.issued = o.timestamp.empty() ? nowIso8601() : o.timestamp;
+    return core::datasheetPdf(d, ds);
 }
 
 }  // namespace
@@ -326,6 +356,7 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
         {"resources/model.txt", modelResourceText(m)},
         {"resources/design.json", core::designToJson(d)},
         {"documentation/index.html", documentationHtml(d, m, fmuVariables(m))},
+        {"documentation/datasheet.pdf", datasheetOf(d, o)},
     };
     std::vector<std::pair<std::string, std::string>> files = {
         {"binaries/linux64/" + id + ".so", o.linux64Binary}};
