@@ -55,20 +55,57 @@ std::pair<double, double> amplitudeSweepFrequenciesHz(const DirectionDesign& d) 
     return {kLowFrequencyHz, characteristicFrequencyHz(d)};
 }
 
+// What the measured tests of the evaluated direction put on the plots (issue 25): the
+// frequency and amplitude axes reach past each test (by kTestMargin) and the amplitude plot
+// gets a sweep at each test frequency that is not about f_qs or f_cal.
+struct TestSpans {
+    std::pair<double, double> frequencyRangeHz;
+    std::pair<double, double> amplitudeRangeMm;
+    std::vector<double> frequenciesHz;  // every test frequency (sampled exactly), increasing
+    std::vector<double> extraAmplitudeSweepHz;  // at most kMaxTestSweeps, increasing
+};
+constexpr double kTestMargin = 1.25;         // a ratio on the log axes
+constexpr double kSameFrequencyRatio = 1.1;  // within 10 %: the same frequency
+constexpr std::size_t kMaxTestSweeps = 2;
+
+bool usable(double v) {
+    return v > 0.0 && std::isfinite(v) && v > 1e-6 && v < 1e6;
+}
+
+bool nearAny(double f, const std::vector<double>& others) {
+    return std::any_of(others.begin(), others.end(), [f](double o) {
+        return o > 0.0 && std::abs(std::log(f / o)) < std::log(kSameFrequencyRatio);
+    });
+}
+
 ModelCurves modelCurves(const Model& model, const DirectionDesign& design,
-                        const PlotOptions& options) {
+                        const PlotOptions& options, const TestSpans& spans) {
     ModelCurves out;
     out.routine = design.routine;
     const double f = plotLoopFrequencyHz(options, design);
-    const std::vector<double> frequencies = sweepFrequenciesHz(design);
+    std::vector<double> frequencies = sweepFrequenciesHz(design);
+    if (spans.frequencyRangeHz != sweepRangeHz(design) || !spans.frequenciesHz.empty()) {
+        // the axis widened to the tests: sampled over it, the tests' own frequencies exactly
+        const auto [lo, hi] = spans.frequencyRangeHz;
+        for (double v : logSpace(lo, hi, kSweepPoints)) frequencies.push_back(v);
+        for (double v : spans.frequenciesHz) frequencies.push_back(v);
+        std::sort(frequencies.begin(), frequencies.end());
+        frequencies.erase(
+            std::unique(frequencies.begin(), frequencies.end(),
+                        [](double a, double b) { return std::abs(a - b) <= 1e-9 * b; }),
+            frequencies.end());
+    }
     for (double a : options.amplitudesMm) {
         if (!(a > 0.0) || !std::isfinite(a)) continue;
         out.loops.push_back(simulateSteadyLoop(model, a, f, kLoopPointsPerCycle));
         out.sweeps.push_back(frequencySweep(model, a, frequencies));
     }
-    const auto [aLo, aHi] = amplitudeRangeMm(design);
+    const auto [aLo, aHi] = spans.amplitudeRangeMm;
     const std::vector<double> amplitudes = logSpace(aLo, aHi, kAmplitudePoints);
     const auto [fQs, fDyn] = amplitudeSweepFrequenciesHz(design);
+    // the tests' frequencies first: f_qs and f_cal stay the last two
+    for (double ft : spans.extraAmplitudeSweepHz)
+        out.amplitudeSweeps.push_back(amplitudeSweep(model, ft, amplitudes));
     out.amplitudeSweeps.push_back(amplitudeSweep(model, fQs, amplitudes));
     out.amplitudeSweeps.push_back(amplitudeSweep(model, fDyn, amplitudes));
     return out;
@@ -92,6 +129,42 @@ void widen(std::pair<double, double>& range, double f) {
     if (!(f > 0.0) || !std::isfinite(f) || f < 1e-6 || f > 1e6) return;  // nonsense: ignored
     range.first = std::min(range.first, f);
     range.second = std::max(range.second, f);
+}
+
+TestSpans testSpans(const DirectionDesign& design, const PlotOptions& options) {
+    TestSpans t;
+    t.frequencyRangeHz = sweepRangeHz(design);
+    t.amplitudeRangeMm = amplitudeRangeMm(design);
+    std::vector<double> amplitudes;
+    for (const std::shared_ptr<const MeasuredData>& data : options.measured) {
+        if (!data || !measuredMotionMismatch(*data, options.direction).empty()) continue;
+        for (const MeasuredLoop& l : data->loops) {
+            if (usable(l.frequencyHz)) t.frequenciesHz.push_back(l.frequencyHz);
+            if (usable(l.amplitudeMm)) amplitudes.push_back(l.amplitudeMm);
+        }
+        for (const StiffnessPoint& p : data->table) {
+            if (usable(p.frequencyHz)) t.frequenciesHz.push_back(p.frequencyHz);
+            if (usable(p.amplitudeMm)) amplitudes.push_back(p.amplitudeMm);
+        }
+    }
+    std::sort(t.frequenciesHz.begin(), t.frequenciesHz.end());
+    for (double f : t.frequenciesHz) {
+        widen(t.frequencyRangeHz, f / kTestMargin);
+        widen(t.frequencyRangeHz, f * kTestMargin);
+    }
+    for (double a : amplitudes) {
+        t.amplitudeRangeMm.first = std::min(t.amplitudeRangeMm.first, a / kTestMargin);
+        t.amplitudeRangeMm.second = std::max(t.amplitudeRangeMm.second, a * kTestMargin);
+    }
+    const auto [fQs, fDyn] = amplitudeSweepFrequenciesHz(design);
+    std::vector<double> taken{fQs, fDyn};
+    for (double f : t.frequenciesHz) {
+        if (t.extraAmplitudeSweepHz.size() >= kMaxTestSweeps) break;
+        if (nearAny(f, taken)) continue;
+        t.extraAmplitudeSweepHz.push_back(f);
+        taken.push_back(f);
+    }
+    return t;
 }
 
 // The model at the measured tests and the deviation table (e calibrated and finite).
@@ -362,8 +435,9 @@ Evaluation evaluate(const DirectionDesign& design, const PlotOptions& options) {
     e.modelled = options.directionModelled;
     e.units = directionUnits(options.direction);
     e.titles = axisTitles(options.direction);
-    e.frequencyRangeHz = sweepRangeHz(design);
-    e.amplitudeRangeMm = amplitudeRangeMm(design);
+    const TestSpans spans = testSpans(design, options);
+    e.frequencyRangeHz = spans.frequencyRangeHz;
+    e.amplitudeRangeMm = spans.amplitudeRangeMm;
     e.referenceAmplitudeMm = referenceAmplitudeMm(design);
     if (options.otherDirections)
         e.otherDirectionIssues = otherDirectionIssues(*options.otherDirections);
@@ -388,7 +462,7 @@ Evaluation evaluate(const DirectionDesign& design, const PlotOptions& options) {
             e.loops.push_back(
                 simulateSteadyLoop(model, lp.amplitudeMm, lp.frequencyHz, kLoopPointsPerCycle));
         e.sweep = frequencySweep(model, referenceAmplitudeMm(design), sweepFrequenciesHz(design));
-        e.curves = modelCurves(model, design, options);
+        e.curves = modelCurves(model, design, options, spans);
         e.amplitudeSweeps = e.curves.amplitudeSweeps;
         StaticCurveData& sc = e.staticCurve;
         bool finite = curvesFinite(e.curves) && allFinite(sc.backboneForceN);
@@ -415,7 +489,7 @@ Evaluation evaluate(const DirectionDesign& design, const PlotOptions& options) {
         other.routine = *options.compareRoutine;
         CalibrationResult r = calibrate(other);
         if (r.ok()) {
-            ModelCurves m = modelCurves(Model(r.parameters), other, options);
+            ModelCurves m = modelCurves(Model(r.parameters), other, options, spans);
             if (curvesFinite(m)) e.compare = std::move(m);
         } else {
             e.compareIssues = std::move(r.issues);

@@ -27,6 +27,7 @@ add_executable(ui_tests
   throttle_test.cpp
   issue_units_test.cpp
   datasheet_export_test.cpp
+  data_and_habits_test.cpp
 )
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_tests PRIVATE bushing_ui bushing_warnings GTest::gtest Qt6::Test)

@@ -24,9 +24,15 @@ TEST(DatasheetExport, FileMenuWritesTheSheetOfTheDesignShown) {
     ShownWindow s;
     QAction* action = datasheetAction(s.w);
     ASSERT_NE(action, nullptr);
+    // under Export with every other export (issue 25), not under File
     QMenu* file = s.w.menuBar()->actions().front()->menu();
     ASSERT_NE(file, nullptr);
-    EXPECT_TRUE(file->actions().contains(action));
+    EXPECT_FALSE(file->actions().contains(action));
+    QMenu* exportMenu = nullptr;
+    for (QAction* m : s.w.menuBar()->actions())
+        if (m->text() == QStringLiteral("E&xport")) exportMenu = m->menu();
+    ASSERT_NE(exportMenu, nullptr);
+    EXPECT_TRUE(exportMenu->actions().contains(action));
     EXPECT_TRUE(action->isEnabled());
 
     QTemporaryDir dir;

@@ -289,13 +289,15 @@ TEST(MeasuredOverlay, VisibleFileIsOnEveryPlotAndHiddenFileOnNone) {
         EXPECT_NEAR(*fmax, *pfmax, 0.08 * std::abs(*pfmax));
     }
     // frequency plots: 6 loop tests + 65 table points; the amplitude plot shows those near
-    // f_qs and f_cal only
+    // the frequencies of its sweeps only (f_qs, f_cal and the first tests' own, issue 25)
     EXPECT_EQ(pointCount(seriesNamed(s.plot("plot:stiffness"), loops)), 6u);
     EXPECT_EQ(pointCount(seriesNamed(s.plot("plot:stiffness"), table)), 65u);
     EXPECT_EQ(pointCount(seriesNamed(s.plot("plot:loss_angle"), table)), 65u);
     EXPECT_GT(pointCount(seriesNamed(s.plot("plot:amplitude"), loops)), 0u);
-    EXPECT_EQ(pointCount(seriesNamed(s.plot("plot:amplitude"), table)),
-              0u);  // 10, 17.8 Hz: not f_cal
+    // 10 Hz is a loop test's frequency, swept; 17.8 Hz is neither f_cal nor a test's
+    const std::size_t atSweeps = pointCount(seriesNamed(s.plot("plot:amplitude"), table));
+    EXPECT_GT(atSweeps, 0u);
+    EXPECT_LT(atSweeps, 65u);
     // one legend entry per file and plot
     int legend = 0;
     for (const Series& x : s.plot("plot:stiffness")->content().series)

@@ -153,7 +153,7 @@ TEST(PlotDirections, UserZoomSurvivesASliderMoveAndDoubleClickResetsIt) {
 
     // untouched: a slider move rescales the |K*| axis to the new data
     const auto y0 = view->yRange();
-    slider->setValue(slider->value() + 150);
+    slider->setValue(slider->maximum());  // the end of the span about the value (+40 %)
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
     s.settle();
     const auto fitted = view->yRange();
@@ -167,7 +167,7 @@ TEST(PlotDirections, UserZoomSurvivesASliderMoveAndDoubleClickResetsIt) {
     const auto zoomedY = view->yRange();
     EXPECT_LT(zoomedX.second / zoomedX.first, 0.9 * fittedX.second / fittedX.first);
 
-    slider->setValue(slider->value() - 150);
+    slider->setValue(slider->minimum());  // re-centred on the new value: back
     ASSERT_TRUE(waitForEvaluation(*s.w.presenter()));
     s.settle();
     EXPECT_LT(s.w.presenter()->value(kKDyn), 1.05 * 1100.0);

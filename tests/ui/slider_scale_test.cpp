@@ -41,6 +41,23 @@ INSTANTIATE_TEST_SUITE_P(Ranges, SliderRoundTrip,
                                            std::tuple{50.0, 20000.0, true},
                                            std::tuple{4.0, 40.0, false}));
 
+// Issue 25: a span about the value, each step the same small ratio (log) or the same
+// fraction of the value (linear; of the floor near zero).
+TEST(SliderScaleAround, CentredWithEqualRelativeSteps) {
+    const SliderScale log = sliderScaleAround(900.0, true, 10.0, 1000, 0.0005);
+    EXPECT_TRUE(log.logarithmic());
+    EXPECT_EQ(log.position(900.0), 500);
+    EXPECT_NEAR(log.value(500), 900.0, 1e-9);
+    for (int p : {1, 250, 700, 1000}) EXPECT_NEAR(log.value(p) / log.value(p - 1), 1.0005, 1e-9);
+    const SliderScale lin = sliderScaleAround(-40.0, false, 1.0, 1000, 0.0005);
+    EXPECT_FALSE(lin.logarithmic());
+    EXPECT_EQ(lin.position(-40.0), 500);
+    EXPECT_NEAR(lin.value(501) - lin.value(500), 0.02, 1e-9);
+    const SliderScale zero = sliderScaleAround(0.0, true, 2.0, 1000, 0.0005);  // log needs > 0
+    EXPECT_FALSE(zero.logarithmic());
+    EXPECT_NEAR(zero.value(501) - zero.value(500), 0.001, 1e-12);
+}
+
 TEST(RoundForDisplay, KeepsFourSignificantDigitsAndTheDecimals) {
     EXPECT_DOUBLE_EQ(roundForDisplay(1096.478, 1), 1096.0);
     EXPECT_DOUBLE_EQ(roundForDisplay(9.0312, 2), 9.03);

@@ -116,6 +116,9 @@ const std::vector<EntryPoint>& solverEntryPoints() {
         {"exportFieldStatements", {"design_presenter.cpp"}},
         // File > Export Datasheet runs it in a QtConcurrent worker
         {"writeDatasheetPdf", {"main_window.cpp"}},
+        // Export > Adams test rig: its run-in count runs the solver's model, in a worker
+        {"exportAdamsRig", {"main_window.cpp"}},
+        {"rigSteadyCycles", {}},
         {"datasheetPdf", {}},
         {"derivedParameters", {}},
     };

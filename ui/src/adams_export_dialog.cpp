@@ -19,6 +19,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 
 namespace bushing::ui {
 
@@ -188,12 +189,8 @@ bool AdamsExportDialog::saveTo(const QString& path, QString* error) const {
 void AdamsExportDialog::saveDialog() {
     const bool field = format_ == Format::Field;
     const QString suffix = field ? QStringLiteral(".adm") : QStringLiteral(".bus");
-    const QFileInfo design(presenter_->filePath());
-    const QString start =
-        QDir(design.path())
-            .filePath((design.completeBaseName().isEmpty() ? QStringLiteral("bushing")
-                                                           : design.completeBaseName()) +
-                      suffix);
+    const QString start = suggestedSavePath(presenter_->filePath(),
+                                            fileStemFromName(presenter_->design().name), suffix);
     QString path = QFileDialog::getSaveFileName(
         this, windowTitle(), start,
         field ? QStringLiteral("Adams dataset fragments (*.adm);;All files (*)")

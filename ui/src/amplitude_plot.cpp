@@ -32,21 +32,31 @@ void AmplitudePlot::setSweeps(const std::vector<AmplitudeSweep>& sweeps, double 
     c.xSpan = rangeMm;
     for (std::size_t i = sweeps.size(); i-- > 0;) {  // f_cal first in the legend
         const AmplitudeSweep& s = sweeps[i];
-        const bool quasiStatic = i + 1 < sweeps.size();
+        // the last two are f_qs (dotted) and f_cal (solid); any before them are at the
+        // measured tests' own frequencies (dash-dot)
+        const LineStyle style = i + 1 == sweeps.size()   ? LineStyle::Solid
+                                : i + 2 == sweeps.size() ? LineStyle::Dotted
+                                                         : LineStyle::DashDot;
         const QString f = QString::number(s.frequencyHz, 'g', 4) + QStringLiteral(" Hz");
         Series k;
         k.name = QStringLiteral("|K*|, %1").arg(f);
         k.x = s.amplitudeMm;
         k.y = s.kDynNPerMm;
         k.color = paletteColor(0);
-        k.line = quasiStatic ? LineStyle::Dotted : LineStyle::Solid;
+        k.line = style;
         Series d;
         d.name = QStringLiteral("\u03b4, %1 (right)").arg(f);
         d.x = s.amplitudeMm;
         d.y = s.lossAngleDeg;
         d.color = paletteColor(1);
-        d.line = quasiStatic ? LineStyle::Dotted : LineStyle::Solid;
+        d.line = style;
         d.rightAxis = true;
+        if (sweeps.size() > 2) {
+            // with the tests' frequencies the legend would fill the plot: one entry says the
+            // loss angles follow the |K*| curves' dashes
+            d.inLegend = i + 1 == sweeps.size();
+            d.name = QStringLiteral("\u03b4, same dashes (right)");
+        }
         c.series.push_back(std::move(k));
         c.series.push_back(std::move(d));
     }

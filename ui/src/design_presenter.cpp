@@ -554,8 +554,53 @@ void DesignPresenter::requestEvaluation() {
     if (othersPending_ && othersFrom_ == 0) othersFrom_ = requested_;
 }
 
+DataPlotDefaults dataPlotDefaults(
+    const std::vector<std::shared_ptr<const core::MeasuredData>>& data) {
+    constexpr std::size_t kMaxAmplitudes = 8;  // as the plot bar takes
+    std::vector<double> amplitudes;
+    DataPlotDefaults out;
+    const auto add = [&](double a) {
+        if (!(a > 0.0) || !std::isfinite(a)) return;
+        for (double b : amplitudes)
+            if (std::abs(a - b) <= 0.03 * b) return;
+        if (amplitudes.size() < kMaxAmplitudes) amplitudes.push_back(a);
+    };
+    for (const std::shared_ptr<const core::MeasuredData>& d : data) {
+        if (!d) continue;
+        for (const core::MeasuredLoop& l : d->loops) {
+            add(l.amplitudeMm);
+            if (!out.loopFrequencyHz && l.frequencyHz > 0.0 && std::isfinite(l.frequencyHz))
+                out.loopFrequencyHz = l.frequencyHz;
+        }
+        for (const core::StiffnessPoint& p : d->table) add(p.amplitudeMm);
+    }
+    if (!amplitudes.empty()) {
+        std::sort(amplitudes.begin(), amplitudes.end());
+        out.amplitudesMm = std::move(amplitudes);
+    }
+    return out;
+}
+
+void DesignPresenter::applyPlotDefaults() {
+    PlotOptions o = chosen_;
+    const DataPlotDefaults data = dataPlotDefaults(measured_);
+    if (!userAmplitudes_ && data.amplitudesMm) o.amplitudesMm = *data.amplitudesMm;
+    if (!userFrequency_ && data.loopFrequencyHz) o.loopFrequencyHz = *data.loopFrequencyHz;
+    plotOptions_ = std::move(o);
+}
+
 void DesignPresenter::setPlotOptions(PlotOptions options) {
-    plotOptions_ = std::move(options);
+    // what differs from the options in use is the user's choice from now on
+    if (options.amplitudesMm != plotOptions_.amplitudesMm) {
+        userAmplitudes_ = true;
+        chosen_.amplitudesMm = options.amplitudesMm;
+    }
+    if (options.loopFrequencyHz != plotOptions_.loopFrequencyHz) {
+        userFrequency_ = true;
+        chosen_.loopFrequencyHz = options.loopFrequencyHz;
+    }
+    chosen_.compareRoutine = options.compareRoutine;
+    applyPlotDefaults();
     requestEvaluation();
     emit plotOptionsChanged();
 }
@@ -563,7 +608,12 @@ void DesignPresenter::setPlotOptions(PlotOptions options) {
 void DesignPresenter::setMeasuredData(std::vector<std::shared_ptr<const core::MeasuredData>> data) {
     if (data == measured_) return;
     measured_ = std::move(data);
+    const PlotOptions before = plotOptions_;
+    applyPlotDefaults();
     requestEvaluation();
+    if (before.amplitudesMm != plotOptions_.amplitudesMm ||
+        before.loopFrequencyHz != plotOptions_.loopFrequencyHz)
+        emit plotOptionsChanged();
 }
 
 void DesignPresenter::onEvaluated(std::shared_ptr<const Evaluation> result) {

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "bushing/ui/measured_data.hpp"
@@ -250,7 +251,7 @@ DeviationTableWindow::DeviationTableWindow(MeasuredController* controller, QWidg
     connect(controller_, &MeasuredController::filesChanged, this, [this] {
         if (isVisible()) refresh();
     });
-    resize(1000, 560);
+    resizeToFit(this, QSize(1000, 560));
 }
 
 void DeviationTableWindow::keyPressEvent(QKeyEvent* event) {

@@ -25,6 +25,7 @@
 #include "bushing/core/model.hpp"
 #include "bushing/core/start_design.hpp"
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "bushing/ui/measured_data.hpp"
@@ -349,7 +350,7 @@ FitDialog::FitDialog(MeasuredController* controller, QWidget* parent)
 
     fillKvAmplitudes();
     prepareStart();
-    resize(1500, 900);
+    resizeToFit(this, QSize(1500, 900));
 }
 
 FitDialog::~FitDialog() {
@@ -852,8 +853,10 @@ void FitDialog::showLoop() {
         s.parametric = true;
         content.series.push_back(std::move(s));
     };
-    loop(c.startF, QStringLiteral("start"), 1, LineStyle::Dashed);
-    loop(c.fittedF, QStringLiteral("fitted"), 4, LineStyle::Solid);
+    // told apart without colour vision too: Okabe-Ito blue dashed, vermillion solid, and the
+    // measured points grey discs
+    loop(c.startF, QStringLiteral("start"), 0, LineStyle::Dashed);
+    loop(c.fittedF, QStringLiteral("fitted"), 1, LineStyle::Solid);
     loopPlot_->setContent(std::move(content));
 }
 

@@ -2,7 +2,9 @@
 
 #include <QLabel>
 #include <QListWidget>
+#include <QScrollBar>
 #include <QStyle>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -121,6 +123,31 @@ void IssueList::showIssues(const std::vector<core::Issue>& issues,
                           others);
     }
     list_->setVisible(list_->count() > 0);
+    keptRows_ = errors + (warnings > 0 ? 1 : 0);
+    updateMinimumHeight();
+    QTimer::singleShot(0, this, &IssueList::updateMinimumHeight);  // once laid out at its width
+}
+
+void IssueList::updateMinimumHeight() {
+    // the errors and the first warning stay in view whatever else takes the window's height
+    // (a dock opened below): at most kMaxKeptLines lines, the rest scrolls
+    constexpr int kMaxKeptLines = 12;
+    const int rows = std::min(keptRows_, list_->count());
+    int h = 2 * list_->frameWidth();
+    // the rows as the view lays them out at its width (wrapped)
+    if (rows > 0) {
+        list_->doItemsLayout();
+        const QRect last = list_->visualItemRect(list_->item(rows - 1));
+        h += last.bottom() + 3 + list_->verticalScrollBar()->value() + 2 * list_->spacing();
+    }
+    h = std::min(h, kMaxKeptLines * fontMetrics().lineSpacing());
+    list_->setMinimumHeight(rows > 0 ? h : 0);
+}
+
+void IssueList::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    // wrapped rows are taller in a narrower list: measured once the view has its new width
+    QTimer::singleShot(0, this, &IssueList::updateMinimumHeight);
 }
 
 int IssueList::issueCount() const {

@@ -26,12 +26,14 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 
+#include "bushing/core/adams.hpp"
 #include "bushing/core/datasheet.hpp"
 
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"
 #include "bushing/ui/curve_csv.hpp"
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/fit_dialog.hpp"
 #include "bushing/ui/input_catalog.hpp"
@@ -166,7 +168,12 @@ void MainWindow::createActions() {
     undoAction_->setShortcuts(QKeySequence::Undo);
     undoAction_->setIcon(s->standardIcon(QStyle::SP_ArrowBack));
     redoAction_ = presenter_->undoStack()->createRedoAction(this, QStringLiteral("&Redo"));
-    redoAction_->setShortcuts(QKeySequence::Redo);
+    // Ctrl+Shift+Z and Ctrl+Y on every platform (the platform's own first, when it has others)
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence& k :
+         {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)})
+        if (!redoKeys.contains(k)) redoKeys << k;
+    redoAction_->setShortcuts(redoKeys);
     redoAction_->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
 
     exportAllAction_ = new QAction(s->standardIcon(QStyle::SP_DriveHDIcon),
@@ -184,6 +191,56 @@ void MainWindow::createActions() {
     busExportAction_->setToolTip(QStringLiteral(
         "TeimOrbit property file: static curves and equivalent damping, with a preview"));
     connect(busExportAction_, &QAction::triggered, this, [this] { exportAdamsDialog(false); });
+    rigExportAction_ = new QAction(QStringLiteral("Adams test rig (.adm + .acf)\u2026"), this);
+    rigExportAction_->setObjectName(QStringLiteral("action:exportRig"));
+    rigExportAction_->setToolTip(QStringLiteral(
+        "The bushing alone in Adams: a dataset and a command file that drive the shown direction "
+        "at the first plotted amplitude and the loop frequency (as bushing-cli export --format "
+        "adams-rig)"));
+    connect(rigExportAction_, &QAction::triggered, this, &MainWindow::exportRigDialog);
+}
+
+QString MainWindow::designFileStem() const {
+    return fileStemFromName(presenter_->design().name);
+}
+
+void MainWindow::exportRigDialog() {
+    QString path = QFileDialog::getSaveFileName(
+        this, QStringLiteral("Export Adams test rig"),
+        suggestedSavePath(presenter_->filePath(), designFileStem(), QStringLiteral("_rig.adm")),
+        QStringLiteral("Adams datasets (*.adm);;All files (*)"));
+    if (path.isEmpty()) return;
+    if (path.endsWith(QStringLiteral(".adm"), Qt::CaseInsensitive)) path.chop(4);
+    core::RigExportOptions o;
+    o.direction = presenter_->direction();
+    const PlotOptions& plotted = presenter_->plotOptions();
+    o.amplitudeMm = plotted.amplitudesMm.empty() ? core::referenceAmplitudeMm(presenter_->rubber())
+                                                 : plotted.amplitudesMm.front();
+    o.frequencyHz = plotLoopFrequencyHz(plotted, presenter_->rubber());
+    o.baseName = QFileInfo(path).fileName().toStdString();
+    o.field.timestamp = core::utcTimestampNow();
+    const core::Design design = presenter_->design();
+    const std::string base = QDir::toNativeSeparators(path).toStdString();
+    auto* watcher = new QFutureWatcher<QString>(this);
+    connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
+        const QString error = watcher->result();
+        watcher->deleteLater();
+        if (!error.isEmpty())
+            QMessageBox::critical(this, QStringLiteral("Test rig not written"), error);
+        else
+            statusBar()->showMessage(
+                QStringLiteral("Wrote %1.adm and .acf").arg(QDir::toNativeSeparators(path)), 6000);
+    });
+    statusBar()->showMessage(QStringLiteral("Writing the test rig\u2026"));
+    // the run-in count simulates the solver's model: off the GUI thread
+    watcher->setFuture(QtConcurrent::run([design, o, base]() -> QString {
+        try {
+            core::writeAdamsRig(base, core::exportAdamsRig(design, o));
+            return {};
+        } catch (const std::exception& e) {
+            return QString::fromUtf8(e.what());
+        }
+    }));
 }
 
 void MainWindow::createMenus() {
@@ -195,14 +252,13 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(saveAction_);
     file->addAction(saveAsAction_);
-    // File > Export Datasheet: the core writes the PDF (the same file as `bushing-cli
+    file->addSeparator();
+    // Export > Datasheet: the core writes the PDF (the same file as `bushing-cli
     // datasheet`), off the GUI thread since it calibrates every direction
-    QAction* datasheet = file->addAction(QStringLiteral("Export &Datasheet\u2026"), this, [this] {
-        const QFileInfo saved(presenter_->filePath());  // untitled: "datasheet.pdf"
-        const QString start =
-            presenter_->filePath().isEmpty()
-                ? QStringLiteral("datasheet.pdf")
-                : saved.dir().filePath(saved.completeBaseName() + QStringLiteral("_datasheet.pdf"));
+    auto* datasheet = new QAction(QStringLiteral("&Datasheet (PDF)\u2026"), this);
+    connect(datasheet, &QAction::triggered, this, [this] {
+        const QString start = suggestedSavePath(presenter_->filePath(), designFileStem(),
+                                                QStringLiteral("_datasheet.pdf"));
         QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Export datasheet"), start,
                                                     QStringLiteral("PDF files (*.pdf)"));
         if (path.isEmpty()) return;
@@ -240,7 +296,6 @@ void MainWindow::createMenus() {
         "One A4 PDF to hand on: inputs, findings, the five plots, derived parameters, the "
         "deviation table of the measured data shown and the FIELD statements"));
     exportActions_.emplace_back(datasheet, datasheet->toolTip());
-    file->addSeparator();
     // Close closes the document (asking about unsaved changes first), Quit the application.
     QAction* closeDocument =
         file->addAction(QStringLiteral("&Close"), this, &MainWindow::closeDocument);
@@ -269,6 +324,9 @@ void MainWindow::createMenus() {
     exportMenu->setToolTipsVisible(true);
     exportMenu->addAction(fieldExportAction_);
     exportMenu->addAction(busExportAction_);
+    exportMenu->addAction(rigExportAction_);
+    exportMenu->addSeparator();
+    exportMenu->addAction(datasheet);
     exportMenu->addSeparator();
     exportMenu->addAction(exportAllAction_);
     exportMenu->addSeparator();
@@ -331,7 +389,8 @@ void MainWindow::createMenus() {
     QAction* exportTool = tools->addAction(exportAllAction_->icon(), QStringLiteral("Export CSV"));
     exportTool->setToolTip(exportAllAction_->toolTip());
     connect(exportTool, &QAction::triggered, exportAllAction_, &QAction::trigger);
-    for (QAction* a : {exportAllAction_, fieldExportAction_, busExportAction_, exportTool})
+    for (QAction* a :
+         {exportAllAction_, fieldExportAction_, busExportAction_, rigExportAction_, exportTool})
         exportActions_.emplace_back(a, a->toolTip());
 }
 
@@ -456,7 +515,9 @@ bool MainWindow::save() {
 bool MainWindow::saveAs() {
     QString path = QFileDialog::getSaveFileName(
         this, QStringLiteral("Save design"),
-        presenter_->filePath().isEmpty() ? QStringLiteral("bushing.json") : presenter_->filePath(),
+        presenter_->filePath().isEmpty()
+            ? suggestedSavePath({}, designFileStem(), QStringLiteral(".json"))
+            : presenter_->filePath(),
         kDesignFilter);
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
@@ -503,9 +564,8 @@ void MainWindow::openDialog() {
 }
 
 void MainWindow::exportAllDialog() {
-    const QString start = QDir(QFileInfo(presenter_->filePath()).path())
-                              .filePath(QFileInfo(presenter_->filePath()).completeBaseName() +
-                                        QStringLiteral("_curves.csv"));
+    const QString start =
+        suggestedSavePath(presenter_->filePath(), designFileStem(), QStringLiteral("_curves.csv"));
     const QString path =
         QFileDialog::getSaveFileName(this, QStringLiteral("Export all plotted curves"), start,
                                      QStringLiteral("CSV files (*.csv)"));
@@ -526,8 +586,9 @@ void MainWindow::exportPlotDialog(int plotIndex) {
     const std::vector<PlotView*> plots = plots_->plots();
     if (plotIndex < 0 || plotIndex >= static_cast<int>(plots.size())) return;
     const PlotView* plot = plots[static_cast<std::size_t>(plotIndex)];
-    const QString start = QDir(QFileInfo(presenter_->filePath()).path())
-                              .filePath(plot->axes().exportName + QStringLiteral(".csv"));
+    const QString start =
+        suggestedSavePath(presenter_->filePath(), designFileStem(),
+                          QStringLiteral("_") + plot->axes().exportName + QStringLiteral(".csv"));
     const QString path =
         QFileDialog::getSaveFileName(this, QStringLiteral("Export %1").arg(plot->axes().title),
                                      start, QStringLiteral("CSV files (*.csv)"));

@@ -7,6 +7,7 @@
 #include <QUndoStack>
 
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 
 namespace bushing::ui {
 
@@ -56,7 +57,8 @@ QString MeasuredFile::fileName() const {
 QString MeasuredFile::summary() const {
     if (!data) return error;
     if (data->kind == core::MeasuredData::Kind::Table)
-        return QStringLiteral("%1 stiffness points").arg(data->table.size());
+        return countText(static_cast<long long>(data->table.size()),
+                         QStringLiteral("stiffness point"));
     int sine = 0, triangle = 0;
     for (const core::MeasuredLoop& l : data->loops)
         (l.shape == core::LoopShape::Sine ? sine : triangle) += 1;

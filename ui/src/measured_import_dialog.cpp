@@ -19,6 +19,8 @@
 #include "bushing/core/atomic_file.hpp"
 #include "bushing/core/evaluation.hpp"
 
+#include "bushing/ui/desktop_habits.hpp"
+
 namespace bushing::ui {
 
 namespace {
@@ -311,7 +313,7 @@ MeasuredImportDialog::MeasuredImportDialog(QWidget* parent, core::Direction dire
     buttons_->button(QDialogButtonBox::Ok)->setText(QStringLiteral("Import"));
     connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    resize(1020, 660);
+    resizeToFit(this, QSize(1020, 660));
 }
 
 bool MeasuredImportDialog::load(const QString& path) {

@@ -79,7 +79,8 @@ MarkerShape measuredMarker(int index) {
 MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
                                 const std::vector<core::MeasuredModel>& model,
                                 const std::vector<double>& amplitudesMm,
-                                const core::CalibrationInputs& c) {
+                                const core::CalibrationInputs& c,
+                                const std::vector<double>& amplitudePlotHz) {
     MeasuredOverlay o;
     bool modelInLegend = false;
     for (const MeasuredFile& f : files) {
@@ -147,9 +148,9 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         }
         addMarkerGroups(o.stiffness, k, name, shape, amplitudesMm, false, true);
         addMarkerGroups(o.lossAngle, d, name, shape, amplitudesMm, false, true);
-        // amplitude plot: points at (about) the plotted frequencies f_qs and f_cal only
+        // amplitude plot: points at (about) the frequencies of its sweeps only
         const auto nearPlotted = [&](const Point& p) {
-            for (double hz : {c.qsFrequencyHz, c.frequencyHz})
+            for (double hz : amplitudePlotHz)
                 if (hz > 0.0 && std::abs(std::log(p.key / hz)) < std::log(1.1)) return true;
             return false;
         };
@@ -159,9 +160,8 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         for (const Point& p : ampD)
             if (nearPlotted(p)) dd.push_back(p);
         const QColor kColor = paletteColor(0), dColor = paletteColor(1);
-        // no legend entry here: the amplitude plot's two-column legend is full, and the
-        // file's marker shape is named in the frequency plots' legends beside it
-        addMarkerGroups(o.amplitude, kk, name, shape, amplitudesMm, false, false, &kColor);
+        // the |K*| markers name the file in the legend (the loss angle's share its shape)
+        addMarkerGroups(o.amplitude, kk, name, shape, amplitudesMm, false, true, &kColor);
         addMarkerGroups(o.amplitude, dd, name, shape, amplitudesMm, true, false, &dColor);
     }
     return o;

@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "bushing/ui/measured_data.hpp"
 #include "bushing/ui/measured_overlay.hpp"
@@ -110,13 +111,14 @@ void MeasuredPanel::rebuild() {
         for (const core::MeasuredLoop& l : f.data->loops) {
             auto* t = new QTreeWidgetItem(item);
             t->setText(0, measuredTestLabel(l));
-            t->setText(1, QStringLiteral("%1, %2 Hz, %3 mm, %4 cycles (%5 run-in skipped)")
-                              .arg(l.shape == core::LoopShape::Sine ? QStringLiteral("sine")
-                                                                    : QStringLiteral("triangle"),
-                                   QString::number(l.frequencyHz, 'g', 4),
-                                   QString::number(l.amplitudeMm, 'g', 4))
-                              .arg(l.totalCycles - l.skippedCycles)
-                              .arg(l.skippedCycles));
+            t->setText(1,
+                       QStringLiteral("%1, %2 Hz, %3 mm, %4 (%5 run-in skipped)")
+                           .arg(l.shape == core::LoopShape::Sine ? QStringLiteral("sine")
+                                                                 : QStringLiteral("triangle"),
+                                QString::number(l.frequencyHz, 'g', 4),
+                                QString::number(l.amplitudeMm, 'g', 4))
+                           .arg(countText(l.totalCycles - l.skippedCycles, QStringLiteral("cycle")))
+                           .arg(l.skippedCycles));
         }
         item->setExpanded(f.data->loops.size() <= 2);
     }

@@ -5,15 +5,23 @@
 #include <QGridLayout>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStyle>
+#include <algorithm>
+#include <cmath>
 
 namespace bushing::ui {
 
 namespace {
 
 constexpr int kIconPx = 16;
+// Slider positions: each moves the value by kPositionStep of itself; a pixel is at most
+// kPositionsPerPixel of them (a little under ParameterRow::kMaxStepPerPixel, as the groove can
+// be a few pixels shorter than the widget's width less the handle).
+constexpr double kPositionStep = 0.0005;
+constexpr int kPositionsPerPixel = 9;
 
 QPixmap severityPixmap(core::Severity s, const QWidget* w) {
     const QStyle::StandardPixmap p =
@@ -32,7 +40,11 @@ class EditorGuard : public QObject {
         }
         if (event->type() == QEvent::ShortcutOverride) {
             const auto* key = static_cast<QKeyEvent*>(event);
-            if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) {
+            const auto mods = key->modifiers() & ~Qt::KeypadModifier;
+            const bool redoKey =  // Ctrl+Y and Ctrl+Shift+Z redo on every platform
+                (mods == Qt::ControlModifier && key->key() == Qt::Key_Y) ||
+                (mods == (Qt::ControlModifier | Qt::ShiftModifier) && key->key() == Qt::Key_Z);
+            if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo) || redoKey) {
                 event->ignore();  // not overridden: the window's Undo / Redo shortcut fires
                 return true;
             }
@@ -67,9 +79,11 @@ ParameterRow::ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QW
     label_->setFixedWidth(label_->fontMetrics().horizontalAdvance(QStringLiteral("Nbranch")) + 6);
 
     slider_->setObjectName(QStringLiteral("slider:") + key);
-    slider_->setRange(0, scale_.positions());
-    slider_->setPageStep(scale_.positions() / 20);
     slider_->setMinimumWidth(90);
+    slider_->installEventFilter(this);
+    value_ = spec_.logSlider ? std::sqrt(spec_.sliderMin * spec_.sliderMax)
+                             : 0.5 * (spec_.sliderMin + spec_.sliderMax);
+    recentre(value_);
 
     spin_->setObjectName(QStringLiteral("spin:") + key);
     spin_->setDecimals(spec_.decimals);
@@ -108,7 +122,10 @@ ParameterRow::ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QW
     connect(slider_, &QSlider::valueChanged, this, [this](int position) {
         emit edited(spec_.key, roundForDisplay(scale_.value(position), spec_.decimals));
     });
-    connect(slider_, &QSlider::sliderReleased, this, &ParameterRow::editFinished);
+    connect(slider_, &QSlider::sliderReleased, this, [this] {
+        emit editFinished();
+        recentre(value_);
+    });
     connect(spin_, &QDoubleSpinBox::valueChanged, this,
             [this](double v) { emit edited(spec_.key, v); });
     connect(spin_, &QDoubleSpinBox::editingFinished, this, &ParameterRow::editFinished);
@@ -116,10 +133,59 @@ ParameterRow::ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QW
 }
 
 void ParameterRow::setValue(double value) {
-    const QSignalBlocker blockSlider(slider_);
+    value_ = value;
+    if (!slider_->isSliderDown()) recentre(value);
     const QSignalBlocker blockSpin(spin_);
-    if (!slider_->isSliderDown()) slider_->setValue(scale_.position(value));
     if (spin_->value() != value) spin_->setValue(value);
+}
+
+int ParameterRow::sliderSpanPx() const {
+    const int handle = slider_->style()->pixelMetric(QStyle::PM_SliderLength, nullptr, slider_);
+    return std::max(20, slider_->width() - handle);
+}
+
+void ParameterRow::recentre(double value) {
+    const double linearFloor = 0.01 * (spec_.sliderMax - spec_.sliderMin);
+    scale_ = sliderScaleAround(value, spec_.logSlider, linearFloor,
+                               kPositionsPerPixel * sliderSpanPx(), kPositionStep);
+    const QSignalBlocker block(slider_);
+    slider_->setRange(0, scale_.positions());
+    slider_->setSingleStep(static_cast<int>(std::lround(kKeyStep / kPositionStep)));
+    slider_->setPageStep(static_cast<int>(std::lround(kPageStep / kPositionStep)));
+    slider_->setValue(scale_.position(value));
+}
+
+bool ParameterRow::eventFilter(QObject* watched, QEvent* event) {
+    if (watched != slider_ || synthesizing_) return QObject::eventFilter(watched, event);
+    switch (event->type()) {
+        case QEvent::Resize:
+            if (!slider_->isSliderDown()) recentre(value_);  // the span follows the width
+            break;
+        case QEvent::MouseButtonPress: {
+            const auto* m = static_cast<QMouseEvent*>(event);
+            lastMouseX_ = draggedX_ = m->position().x();
+            break;
+        }
+        case QEvent::MouseMove: {
+            const auto* m = static_cast<QMouseEvent*>(event);
+            if (!slider_->isSliderDown()) break;
+            // Shift: the pointer's moves count kFineDivisor times less from here on
+            const double dx = m->position().x() - lastMouseX_;
+            lastMouseX_ = m->position().x();
+            draggedX_ += (m->modifiers() & Qt::ShiftModifier) ? dx / kFineDivisor : dx;
+            if (std::abs(draggedX_ - lastMouseX_) < 1e-9) break;  // as the pointer is
+            QMouseEvent moved(QEvent::MouseMove, QPointF(draggedX_, m->position().y()),
+                              m->globalPosition() + QPointF(draggedX_ - lastMouseX_, 0.0),
+                              m->button(), m->buttons(), m->modifiers());
+            synthesizing_ = true;
+            QCoreApplication::sendEvent(slider_, &moved);
+            synthesizing_ = false;
+            return true;
+        }
+        default:
+            break;
+    }
+    return QObject::eventFilter(watched, event);
 }
 
 void ParameterRow::setUnit(const QString& unit) {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/loop_plot.hpp"
 #include "bushing/ui/parameter_row.hpp"
@@ -19,7 +20,8 @@ namespace {
 constexpr int kMaxAmplitudes = 8;
 const QString kAmplitudeTip = QStringLiteral(
     "Amplitudes of the plotted loops and frequency sweeps, separated by commas "
-    "(1 to 8 positive values); Enter applies.");
+    "(1 to 8 positive values); Enter applies. With measured tests shown, the tests' own "
+    "until you enter yours.");
 }  // namespace
 
 std::optional<std::vector<double>> parseAmplitudeList(const QString& text) {
@@ -46,7 +48,7 @@ PlotOptionsBar::PlotOptionsBar(DesignPresenter* presenter, QWidget* parent)
     : QWidget(parent),
       presenter_(presenter),
       amplitudes_(new QLineEdit),
-      frequency_(new QDoubleSpinBox),
+      frequency_(new SignificantSpinBox),
       compare_(new QComboBox),
       amplitudeLabel_(new QLabel) {
     auto* row = new QHBoxLayout(this);
@@ -54,15 +56,15 @@ PlotOptionsBar::PlotOptionsBar(DesignPresenter* presenter, QWidget* parent)
 
     auto* fLabel = new QLabel(QStringLiteral("Loops at f [Hz]:"));
     frequency_->setObjectName(QStringLiteral("plotOptions:frequency"));
-    frequency_->setRange(0.0, 1000.0);
-    frequency_->setDecimals(2);
-    frequency_->setSingleStep(1.0);
+    frequency_->setRange(0.0, 1000.0);  // 4 significant digits: 0.012 Hz as 15 Hz
+    frequency_->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0.00000")) + 34);
     frequency_->setSpecialValueText(QStringLiteral("f_cal"));
     frequency_->setKeyboardTracking(false);
     frequency_->setToolTip(QStringLiteral(
-        "Frequency of the plotted hysteresis loops; at the lowest value they follow the "
-        "direction's own frequency: f_cal (rubber), the loss-angle frequency (linear), the "
-        "loss-angle peak (hydro)."));
+        "Frequency of the plotted hysteresis loops; with measured loop tests shown, the first "
+        "test's until you choose one; at the lowest value the loops follow the direction's own "
+        "frequency: f_cal (rubber), the loss-angle frequency (linear), the loss-angle peak "
+        "(hydro)."));
     fLabel->setBuddy(frequency_);
 
     auto* aLabel = amplitudeLabel_;

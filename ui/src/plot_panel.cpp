@@ -79,10 +79,8 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
     // frequencies of the amplitude plot (linear, hydro: not the hidden rubber inputs)
     core::CalibrationInputs c = e.design.calibration;
     c.amplitudeMm = e.referenceAmplitudeMm;
-    if (model->amplitudeSweeps.size() == 2) {
-        c.qsFrequencyHz = model->amplitudeSweeps.front().frequencyHz;
-        c.frequencyHz = model->amplitudeSweeps.back().frequencyHz;
-    }
+    std::vector<double> amplitudePlotHz;
+    for (const AmplitudeSweep& s : model->amplitudeSweeps) amplitudePlotHz.push_back(s.frequencyHz);
     const ModelCurves* compare = model->compare ? &*model->compare : nullptr;
     const core::LoopResult* qs =
         model->loops.size() > kQsLoopIndex ? &model->loops[kQsLoopIndex] : nullptr;
@@ -91,7 +89,8 @@ void PlotPanel::showEvaluation(const Evaluation& e, const Evaluation* lastValid)
     MeasuredOverlay overlay;
     if (!measured_.empty()) {
         overlay = measuredOverlay(measured_, model->measured,
-                                  amplitudes.empty() ? e.options.amplitudesMm : amplitudes, c);
+                                  amplitudes.empty() ? e.options.amplitudesMm : amplitudes, c,
+                                  amplitudePlotHz);
         measuredComputeMs_ = model->measuredComputeMs;
         // the model's loops at the tests come from the last valid model: grey like the rest
         if (!e.ok())

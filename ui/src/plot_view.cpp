@@ -58,6 +58,8 @@ Qt::PenStyle penStyle(LineStyle s) {
             return Qt::DashLine;
         case LineStyle::Dotted:
             return Qt::DotLine;
+        case LineStyle::DashDot:
+            return Qt::DashDotLine;
         case LineStyle::None:
             return Qt::NoPen;
     }
@@ -129,7 +131,7 @@ PlotView::PlotView(PlotAxes axes, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(plot_);
-    setMinimumSize(260, 200);
+    setMinimumSize(260, 130);  // two rows beside the findings and a dock at 1280x720
 
     QFont base = font();
     QFont tickFont = base;
@@ -326,6 +328,14 @@ std::pair<double, double> PlotView::xRange() const {
 
 std::pair<double, double> PlotView::yRange() const {
     return {plot_->yAxis->range().lower, plot_->yAxis->range().upper};
+}
+
+std::pair<double, double> PlotView::y2Range() const {
+    return {plot_->yAxis2->range().lower, plot_->yAxis2->range().upper};
+}
+
+QSize PlotView::axisRectSize() const {
+    return plot_->axisRect()->rect().size();
 }
 
 void PlotView::rebuild() {

@@ -19,6 +19,7 @@
 
 #include "bushing/core/validity.hpp"
 #include "bushing/ui/design_presenter.hpp"
+#include "bushing/ui/desktop_habits.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "bushing/ui/plot_view.hpp"
 
@@ -59,7 +60,8 @@ RunInWindow::RunInWindow(DesignPresenter* presenter, QWidget* parent)
       shown_(new QSpinBox),
       simulated_(new QSpinBox),
       start_(new QComboBox),
-      amplitude_(new QComboBox),
+      amplitude_(new SignificantSpinBox),
+      frequency_(new SignificantSpinBox),
       point_(new QLabel),
       summary_(new QLabel),
       details_(new QLabel),
@@ -94,14 +96,28 @@ RunInWindow::RunInWindow(DesignPresenter* presenter, QWidget* parent)
         "Turning point: x = \u2212x\u2080 cos(2\u03c0ft) from rest held at \u2212x\u2080, the "
         "worst start (the steady loop is centred half a stroke away)."));
     amplitude_->setObjectName(QStringLiteral("runIn:amplitude"));
-    amplitude_->setToolTip(QStringLiteral(
-        "Amplitude of the run-in: the direction's reference amplitude or one of the plot bar's"));
+    amplitude_->setRange(0.0, 1e4);
+    amplitude_->setSpecialValueText(QStringLiteral("auto"));
+    amplitude_->setKeyboardTracking(false);
+    amplitude_->setToolTip(
+        QStringLiteral("Amplitude of the run-in, any value; auto: the measured loop test's "
+                       "shown with the direction, else the direction's reference amplitude"));
+    frequency_->setObjectName(QStringLiteral("runIn:frequency"));
+    frequency_->setRange(0.0, 1e4);
+    frequency_->setSpecialValueText(QStringLiteral("auto"));
+    frequency_->setKeyboardTracking(false);
+    frequency_->setSuffix(QStringLiteral(" Hz"));
+    frequency_->setToolTip(
+        QStringLiteral("Frequency of the run-in, any value; auto: the measured loop test's "
+                       "shown with the direction, else the plot bar's loop frequency"));
     auto* controls = new QHBoxLayout;
     controls->addWidget(new QLabel(QStringLiteral("Start from rest")));
     controls->addWidget(start_);
     controls->addSpacing(12);
     controls->addWidget(new QLabel(QStringLiteral("amplitude")));
     controls->addWidget(amplitude_);
+    controls->addWidget(new QLabel(QStringLiteral("at")));
+    controls->addWidget(frequency_);
     controls->addSpacing(12);
     controls->addWidget(new QLabel(QStringLiteral("Cycles drawn")));
     controls->addWidget(shown_);
@@ -156,13 +172,14 @@ RunInWindow::RunInWindow(DesignPresenter* presenter, QWidget* parent)
         refresh();
     });
     connect(start_, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
-    connect(amplitude_, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
+    connect(amplitude_, &QDoubleSpinBox::valueChanged, this, [this] { refresh(); });
+    connect(frequency_, &QDoubleSpinBox::valueChanged, this, [this] { refresh(); });
     connect(&watcher_, &QFutureWatcher<core::RunIn>::finished, this, &RunInWindow::onFinished);
     // the design, the direction or the loop frequency changed: its evaluation follows
     connect(presenter_, &DesignPresenter::evaluated, this, [this] {
         if (isVisible()) refresh();
     });
-    resize(1300, 760);
+    resizeToFit(this, QSize(1300, 760));
 }
 
 RunInWindow::~RunInWindow() {
@@ -182,36 +199,11 @@ void RunInWindow::setStart(core::RunInStart start) {
 }
 
 void RunInWindow::setAmplitude(double amplitudeMm) {
-    fillAmplitudes();
-    int best = 0;
-    for (int i = 1; i < amplitude_->count(); ++i)
-        if (std::abs(amplitude_->itemData(i).toDouble() - amplitudeMm) <
-            std::abs(amplitude_->itemData(best).toDouble() - amplitudeMm))
-            best = i;
-    amplitude_->setCurrentIndex(best);
+    amplitude_->setValue(amplitudeMm);
 }
 
-void RunInWindow::fillAmplitudes() {
-    const double reference = core::referenceAmplitudeMm(presenter_->rubber());
-    std::vector<double> values{reference};
-    for (double a : presenter_->plotOptions().amplitudesMm)
-        if (a > 0.0 && std::isfinite(a) &&
-            std::find(values.begin(), values.end(), a) == values.end())
-            values.push_back(a);
-    std::sort(values.begin() + 1, values.end());
-    const double chosen =
-        amplitude_->count() > 0 ? amplitude_->currentData().toDouble() : reference;
-    const QString unit =
-        unitText(core::UnitKind::Length, core::isRotational(presenter_->direction()));
-    const QSignalBlocker block(amplitude_);  // refilling is no new choice
-    amplitude_->clear();
-    for (std::size_t i = 0; i < values.size(); ++i)
-        amplitude_->addItem(
-            QStringLiteral("%1 %2%3").arg(QString::number(values[i], 'g', 4), unit,
-                                          i == 0 ? QStringLiteral(" (reference)") : QString()),
-            values[i]);
-    const int keep = amplitude_->findData(chosen);
-    amplitude_->setCurrentIndex(keep >= 0 ? keep : 0);
+void RunInWindow::setFrequency(double frequencyHz) {
+    frequency_->setValue(frequencyHz);
 }
 
 int RunInWindow::shownCycles() const {
@@ -221,8 +213,17 @@ int RunInWindow::shownCycles() const {
 core::RunInRequest RunInWindow::request() const {
     core::RunInRequest q;
     q.direction = presenter_->direction();
-    q.frequencyHz = presenter_->plotOptions().loopFrequencyHz;  // <= 0: the direction's own
-    q.amplitudeMm = amplitude_->count() > 0 ? amplitude_->currentData().toDouble() : 0.0;
+    // auto: the first loop test shown with the direction, else the reference amplitude and
+    // the plot's loop frequency (<= 0: the direction's own)
+    const core::MeasuredLoop* test = nullptr;
+    for (const auto& d : presenter_->measuredData())
+        if (d && !d->loops.empty() && !test) test = &d->loops.front();
+    q.amplitudeMm = amplitude_->value() > 0.0 ? amplitude_->value()
+                    : test                    ? test->amplitudeMm
+                                              : core::referenceAmplitudeMm(presenter_->rubber());
+    q.frequencyHz = frequency_->value() > 0.0 ? frequency_->value()
+                    : test                    ? test->frequencyHz
+                                              : presenter_->plotOptions().loopFrequencyHz;
     q.cycles = simulated_->value();
     q.start = static_cast<core::RunInStart>(start_->currentData().toInt());
     return q;
@@ -263,10 +264,13 @@ void RunInWindow::start() {
         drawLoops();
         return;
     }
-    fillAmplitudes();
+    amplitude_->setSuffix(
+        QStringLiteral(" ") +
+        unitText(core::UnitKind::Length, core::isRotational(presenter_->direction())));
     const core::DirectionDesign design = presenter_->rubber();
     const core::RunInRequest q = request();
-    summary_->setText(QStringLiteral("Running the first %1 cycles from rest\u2026").arg(q.cycles));
+    summary_->setText(QStringLiteral("Running the first %1 from rest\u2026")
+                          .arg(countText(q.cycles, QStringLiteral("cycle"))));
     running_ = true;
     watcher_.setFuture(QtConcurrent::run([design, q] { return core::runInFromRest(design, q); }));
 }
@@ -321,9 +325,9 @@ void RunInWindow::display(const core::RunIn& r) {
                 .arg(seconds(*r.timeToSteadyS()), f));
     else
         summary_->setText(
-            QStringLiteral("K_dyn not within 1 % of steady in %1 cycles (%2 s at %3 Hz): "
+            QStringLiteral("K_dyn not within 1 % of steady in %1 (%2 s at %3 Hz): "
                            "simulate more cycles")
-                .arg(r.cycles.size())
+                .arg(countText(static_cast<long long>(r.cycles.size()), QStringLiteral("cycle")))
                 .arg(seconds(static_cast<double>(r.cycles.size()) / r.frequencyHz), f));
     QStringList notes;
     const QString force = unitText(core::UnitKind::Force, rotational);
@@ -338,9 +342,10 @@ void RunInWindow::display(const core::RunIn& r) {
     else
         notes << QStringLiteral(
                      "The loop itself is not within 1 % of the steady peak force (%1 "
-                     "%2) in %3 cycles: it still drifts (mean force).")
+                     "%2) in %3: it still drifts (mean force).")
                      .arg(QString::number(r.steady.peakForceN, 'f', 0), force)
-                     .arg(r.cycles.size());
+                     .arg(countText(static_cast<long long>(r.cycles.size()),
+                                    QStringLiteral("cycle")));
     if (r.frictionOnlyCycles && *r.frictionOnlyCycles > 0)
         notes << QStringLiteral(
                      "The friction element alone, from rest at a turning point (the "
@@ -351,8 +356,9 @@ void RunInWindow::display(const core::RunIn& r) {
     else if (!r.frictionOnlyCycles)
         notes << QStringLiteral(
                      "The friction element alone, from rest at a turning point, is "
-                     "not within 1 % of its steady peak force in %1 cycles.")
-                     .arg(r.cycles.size());
+                     "not within 1 % of its steady peak force in %1.")
+                     .arg(countText(static_cast<long long>(r.cycles.size()),
+                                    QStringLiteral("cycle")));
     if (!r.note.empty()) notes << QStringLiteral("The %1.").arg(QString::fromStdString(r.note));
     details_->setText(notes.join(QLatin1Char(' ')));
 

@@ -21,6 +21,20 @@ double SliderScale::value(int position) const {
     return log_ ? min_ * std::pow(max_ / min_, t) : min_ + t * (max_ - min_);
 }
 
+SliderScale sliderScaleAround(double value, bool logarithmic, double linearFloor, int positions,
+                              double stepFraction) {
+    const int n = std::max(2, positions);
+    const double half = 0.5 * n;
+    if (!std::isfinite(value)) value = 0.0;
+    if (logarithmic && value > 0.0) {
+        const double ratio = std::pow(1.0 + stepFraction, half);
+        return SliderScale(value / ratio, value * ratio, true, n);
+    }
+    double step = stepFraction * std::max(std::abs(value), std::abs(linearFloor));
+    if (!(step > 0.0) || !std::isfinite(step)) step = stepFraction;
+    return SliderScale(value - half * step, value + half * step, false, n);
+}
+
 double roundForDisplay(double value, int decimals, int significant) {
     if (!std::isfinite(value) || value == 0.0) return value;
     const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(value))));

@@ -61,9 +61,14 @@ class DesignPresenter : public QObject {
     static core::DirectionDesign defaultDirection(core::Direction direction);
 
     // What the plots show besides the design (amplitudes, loop frequency, compare
-    // routine). Window state: not an undo step, not saved in the design file.
+    // routine). Window state: not an undo step, not saved in the design file. With measured
+    // tests shown (setMeasuredData) the amplitudes and the loop frequency follow them
+    // (dataPlotOptions) until the user chooses their own: a setPlotOptions that changes the
+    // amplitudes (or the frequency) makes them the user's from then on.
     const PlotOptions& plotOptions() const { return plotOptions_; }
     void setPlotOptions(PlotOptions options);
+    bool userChoseAmplitudes() const { return userAmplitudes_; }
+    bool userChoseLoopFrequency() const { return userFrequency_; }
     // The measured data shown with the direction (the visible files of it): the evaluation
     // runs the model at its tests and makes the deviation table. Window state, like the
     // plot options; a change is re-evaluated.
@@ -182,8 +187,12 @@ class DesignPresenter : public QObject {
     bool checkingDisk_ = false;
     bool viewChanged_ = true;  // the next request starts a new view (document, direction)
     QUndoStack undo_;
-    int editSession_ = 0;  // bumped by finishEdit(); merging needs equal sessions
-    PlotOptions plotOptions_;
+    int editSession_ = 0;      // bumped by finishEdit(); merging needs equal sessions
+    void applyPlotDefaults();  // plotOptions_ from chosen_ and the measured tests
+    PlotOptions plotOptions_;  // in use
+    PlotOptions chosen_;       // the user's (the defaults until chosen)
+    bool userAmplitudes_ = false;
+    bool userFrequency_ = false;
     std::vector<std::shared_ptr<const core::MeasuredData>> measured_;
     // The other directions' findings are asked of every request from the one numbered
     // othersFrom_ on until a result that carries them arrives.
@@ -195,6 +204,16 @@ class DesignPresenter : public QObject {
     std::shared_ptr<const Evaluation> latest_;
     std::shared_ptr<const Evaluation> lastValid_;
 };
+
+// The plot amplitudes and loop frequency the measured tests ask for (issue 25): each loop
+// test's amplitude and each table point's (those within 3 % of another once, increasing, at
+// most 8) and the frequency of the first loop test; nullopt where the data give none.
+struct DataPlotDefaults {
+    std::optional<std::vector<double>> amplitudesMm;
+    std::optional<double> loopFrequencyHz;
+};
+DataPlotDefaults dataPlotDefaults(
+    const std::vector<std::shared_ptr<const core::MeasuredData>>& data);
 
 // The direction the designer shows first: x if it is modelled (or same_as), else the
 // first such direction in file order; x if there is none.

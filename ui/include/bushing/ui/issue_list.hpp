@@ -29,11 +29,17 @@ class IssueList : public QWidget {
     QString issueText(int index) const;
     QString summary() const;
 
+  protected:
+    void resizeEvent(QResizeEvent* event) override;
+
   signals:
     // The main input (key path) of an activated finding.
     void inputActivated(const std::string& key);
 
   private:
+    void updateMinimumHeight();
+
+    int keptRows_ = 0;  // rows kept in view: the errors and the first warning
     QLabel* summary_;
     QListWidget* list_;
     std::vector<core::Issue> issues_;

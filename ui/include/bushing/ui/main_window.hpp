@@ -54,6 +54,11 @@ class MainWindow : public QMainWindow {
     QAction* exportAllAction() const { return exportAllAction_; }
     QAction* fieldExportAction() const { return fieldExportAction_; }
     QAction* busExportAction() const { return busExportAction_; }
+    QAction* rigExportAction() const { return rigExportAction_; }
+    QAction* redoAction() const { return redoAction_; }
+    // The stem save dialogs propose: the design's name made a file name
+    // ("front_lower_control_arm"), fileStemFromName.
+    QString designFileStem() const;
     // Every curve of the five plots as shown, for Export > All Plotted Curves.
     std::vector<core::Curve> allPlottedCurves() const;
     // File > Close: closes the document (asking to save unsaved changes) and shows a new
@@ -80,6 +85,7 @@ class MainWindow : public QMainWindow {
     void exportAllDialog();
     void exportPlotDialog(int plotIndex);
     void exportAdamsDialog(bool field);
+    void exportRigDialog();
     // Enables the export actions, or disables them with the first error as the reason.
     void updateExportActions(const std::vector<core::Issue>& issues);
     void about();
@@ -107,6 +113,7 @@ class MainWindow : public QMainWindow {
     QAction* exportAllAction_ = nullptr;
     QAction* fieldExportAction_ = nullptr;
     QAction* busExportAction_ = nullptr;
+    QAction* rigExportAction_ = nullptr;
     // Every export action with its tooltip when enabled.
     std::vector<std::pair<QAction*, QString>> exportActions_;
     MeasuredController* measured_ = nullptr;

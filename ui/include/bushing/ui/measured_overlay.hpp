@@ -25,10 +25,13 @@ MarkerShape measuredMarker(int index);
 // else its points only. Nothing is computed here: the evaluation ran the model off the GUI
 // thread. `amplitudesMm`: the plotted amplitudes; a measured point within 3 % of one takes its
 // colour (as the model curve it is compared with), others are dark grey. On the amplitude
-// plot only points within 10 % of f_qs or f_cal of `c` are shown.
+// plot only points within 10 % of one of `amplitudePlotHz` (the frequencies of its sweeps:
+// f_qs, f_cal and the tests' own, core::Evaluation::amplitudeSweeps) are shown, each file in
+// the legend. A table point without an amplitude is put at `c.amplitudeMm`.
 MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
                                 const std::vector<core::MeasuredModel>& model,
                                 const std::vector<double>& amplitudesMm,
-                                const core::CalibrationInputs& c);
+                                const core::CalibrationInputs& c,
+                                const std::vector<double>& amplitudePlotHz);
 
 }  // namespace bushing::ui

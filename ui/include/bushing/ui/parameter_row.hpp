@@ -34,7 +34,17 @@ class ParameterRow : public QObject {
     ParameterRow(const InputSpec& spec, QGridLayout* grid, int row, QWidget* parent);
 
     const InputSpec& spec() const { return spec_; }
+    // The slider spans a range around the input's value (issue 25): one pixel of a drag moves
+    // it by at most kMaxStepPerPixel of itself (log scale for inputs that are positive), Shift
+    // held kFineDivisor times finer; arrow keys kKeyStep, PgUp/PgDn kPageStep. It re-centres on
+    // the value whenever no drag is running (the drag ended, a value came in). Typed values
+    // are not limited by it.
+    static constexpr double kMaxStepPerPixel = 0.005;
+    static constexpr double kKeyStep = 0.005;
+    static constexpr double kPageStep = 0.05;
+    static constexpr int kFineDivisor = 10;
     QSlider* slider() const { return slider_; }
+    const SliderScale& sliderScale() const { return scale_; }
     QDoubleSpinBox* spinBox() const { return spin_; }
 
     // Shows a value without emitting edited().
@@ -60,12 +70,21 @@ class ParameterRow : public QObject {
     void edited(const std::string& key, double value);
     void editFinished();
 
+  protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
   private:
+    void recentre(double value);
+    int sliderSpanPx() const;
     void updateToolTips();
     void updateTint();
 
     InputSpec spec_;
     SliderScale scale_;
+    double value_ = 0.0;         // the value shown
+    double lastMouseX_ = 0.0;    // the drag: the pointer's x as the slider last saw it ...
+    double draggedX_ = 0.0;      // ... and where the slider is told it is (Shift: finer)
+    bool synthesizing_ = false;  // a move sent by eventFilter itself
     QLabel* status_;
     QLabel* label_;
     QSlider* slider_;

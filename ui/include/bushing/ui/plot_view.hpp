@@ -19,7 +19,7 @@ class QResizeEvent;
 
 namespace bushing::ui {
 
-enum class LineStyle { Solid, Dashed, Dotted, None };
+enum class LineStyle { Solid, Dashed, Dotted, DashDot, None };
 
 // Marker of a series with `markers`: Default is the calibration-target style (white
 // filled diamond on graphs, circle on parametric curves); the others are for measured
@@ -114,6 +114,9 @@ class PlotView : public QWidget {
     // Current axis ranges [lower, upper] in axis units (for tests and exports).
     std::pair<double, double> xRange() const;
     std::pair<double, double> yRange() const;
+    std::pair<double, double> y2Range() const;  // the right axis (when it has one)
+    // Size of the area the axes span, in pixels.
+    QSize axisRectSize() const;
 
     // Writes the plot as it is shown: PDF for a ".pdf" suffix, SVG for ".svg", PNG
     // (at twice the pixel size) otherwise. A plot not on screen (never shown, hidden) is

@@ -13,6 +13,7 @@
 #include "bushing/core/runin.hpp"
 
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QSpinBox;
 class QTableWidget;
@@ -36,9 +37,11 @@ class RunInWindow : public QWidget {
     int shownCycles() const;
     // Where the motion starts from rest: the centre (default) or a turning point.
     void setStart(core::RunInStart start);
-    // The amplitudes offered: the direction's reference amplitude (the default) and the
-    // plot bar's; picks the one nearest `amplitudeMm`.
+    // Any amplitude (mm, deg on rotational directions) and frequency [Hz]; 0 (the default,
+    // "auto"): the first measured loop test's shown with the direction, else the direction's
+    // reference amplitude and the plot bar's loop frequency.
     void setAmplitude(double amplitudeMm);
+    void setFrequency(double frequencyHz);
 
     // What is asked of the core for the design shown (its direction, the plot's loop
     // frequency, the reference amplitude).
@@ -65,13 +68,13 @@ class RunInWindow : public QWidget {
     void display(const core::RunIn& r);
     void showMessage(const QString& text, bool error);
     void drawLoops();
-    void fillAmplitudes();  // the reference and the plot bar's amplitudes, keeping the choice
 
     DesignPresenter* presenter_;
     QSpinBox* shown_;
     QSpinBox* simulated_;
     QComboBox* start_;
-    QComboBox* amplitude_;
+    QDoubleSpinBox* amplitude_;
+    QDoubleSpinBox* frequency_;
     QLabel* point_;
     QLabel* summary_;
     QLabel* details_;

@@ -25,6 +25,13 @@ class SliderScale {
     int positions_;
 };
 
+// A slider's span centred on `value` (issue 25): `positions` steps (>= 2), each moving the
+// value by `stepFraction` of itself: on a log scale (a positive value, `logarithmic`) a ratio
+// of 1 + stepFraction a step; otherwise by stepFraction * max(|value|, linearFloor), so a
+// value at or near zero still moves. position(value) is positions / 2.
+SliderScale sliderScaleAround(double value, bool logarithmic, double linearFloor, int positions,
+                              double stepFraction);
+
 // Rounds a slider value to what a designer would type: `decimals` places, and no more
 // than `significant` significant digits (1096.48 -> 1096 at 4 digits).
 double roundForDisplay(double value, int decimals, int significant = 4);
