@@ -88,7 +88,7 @@ const core::MeasuredLoop& loadRig(ShownWindow& s) {
 
 bool hasMeasuredLegend(const PlotView& view) {
     for (const Series& s : view.content().series)
-        if (s.markers && s.inLegend && s.name.startsWith(QStringLiteral("measured:"))) return true;
+        if (s.markers && s.inLegend && s.name.startsWith(QStringLiteral("measured"))) return true;
     return false;
 }
 

@@ -160,8 +160,10 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         for (const Point& p : ampD)
             if (nearPlotted(p)) dd.push_back(p);
         const QColor kColor = paletteColor(0), dColor = paletteColor(1);
-        // the |K*| markers name the file in the legend (the loss angle's share its shape)
-        addMarkerGroups(o.amplitude, kk, name, shape, amplitudesMm, false, true, &kColor);
+        // the |K*| markers in the legend (the loss angle's share their shape), short: the
+        // amplitude plot is small and its legend has two columns
+        const QString shortName = files.size() == 1 ? QStringLiteral("measured") : name;
+        addMarkerGroups(o.amplitude, kk, shortName, shape, amplitudesMm, false, true, &kColor);
         addMarkerGroups(o.amplitude, dd, name, shape, amplitudesMm, true, false, &dColor);
     }
     return o;
