@@ -83,6 +83,9 @@ void AmplitudePlot::setSweeps(const std::vector<AmplitudeSweep>& sweeps, double 
     for (Series& s : overlay) c.series.push_back(std::move(s));
     Series tk;
     tk.name = QStringLiteral("calibration inputs");
+    // beside sweeps at the tests' frequencies the legend is long: the diamonds are named in
+    // the frequency plots' legends next to this one
+    tk.inLegend = sweeps.size() <= 2;
     Series td;
     td.name = QStringLiteral("calibration input \u03b4");
     td.rightAxis = true;

@@ -17,10 +17,11 @@ PlotAxes sweepAxes(SweepPlot::Quantity q) {
             .yLabel = k ? QStringLiteral("|K*| [N/mm]") : QStringLiteral("Loss angle \u03b4 [deg]"),
             .xLog = true,
             .yFromZero = true,
-            // |K*| rises from well above zero: the legend goes below the curves; the loss
-            // angle starts low at low frequency: above them, top left.
-            .legendCorner = k ? Qt::AlignBottom | Qt::AlignRight : Qt::AlignTop | Qt::AlignLeft,
-            .headroom = k ? 0.0 : 0.55};
+            // the legend above the data (the headroom grows with it), so that no marker is
+            // under it at any plot size: |K*| rises to the right, the legend is top left
+            // there; the loss angle starts low at low frequency: top left as well
+            .legendCorner = Qt::AlignTop | Qt::AlignLeft,
+            .headroom = 0.55};
 }
 
 }  // namespace
