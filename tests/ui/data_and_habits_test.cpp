@@ -102,20 +102,20 @@ TEST(PlotsFollowTheData, RigRecordSetsTheLoopsAndWidensTheAxes) {
     // the plot bar follows the test, without a change by hand
     const PlotOptions& o = s.w.presenter()->plotOptions();
     ASSERT_EQ(o.amplitudesMm.size(), 1u);
-    EXPECT_DOUBLE_EQ(o.amplitudesMm.front(), test.amplitudeMm);
-    EXPECT_DOUBLE_EQ(o.loopFrequencyHz, test.frequencyHz);
+    EXPECT_NEAR(o.amplitudesMm.front(), test.amplitudeMm, 5e-4 * test.amplitudeMm);
+    EXPECT_NEAR(o.loopFrequencyHz, test.frequencyHz, 5e-4 * test.frequencyHz);
     auto* bar = s.w.findChild<PlotOptionsBar*>();
     ASSERT_NE(bar, nullptr);
     const auto shownAmplitudes = parseAmplitudeList(bar->amplitudeEdit()->text());
     ASSERT_TRUE(shownAmplitudes && shownAmplitudes->size() == 1u);
-    EXPECT_NEAR(shownAmplitudes->front(), test.amplitudeMm, 1e-5);
-    EXPECT_EQ(bar->frequencySpin()->text(), QString::number(test.frequencyHz, 'g', 4))
+    EXPECT_EQ(shownAmplitudes->front(), o.amplitudesMm.front());
+    EXPECT_EQ(bar->frequencySpin()->text(), QString::number(o.loopFrequencyHz, 'g', 4))
         << bar->frequencySpin()->text().toStdString();
     // the loop plot draws the model's loop at the test's amplitude beside its points
     const std::shared_ptr<const Evaluation> e = s.w.presenter()->latest();
     ASSERT_TRUE(e && e->ok());
     ASSERT_EQ(e->curves.loops.size(), 1u);
-    EXPECT_DOUBLE_EQ(e->curves.loops.front().amplitudeMm, test.amplitudeMm);
+    EXPECT_DOUBLE_EQ(e->curves.loops.front().amplitudeMm, o.amplitudesMm.front());
     // the frequency and amplitude axes include the test
     for (const char* name : {"plot:stiffness", "plot:loss_angle"}) {
         const auto [lo, hi] = s.plot(name)->xRange();
@@ -125,7 +125,7 @@ TEST(PlotsFollowTheData, RigRecordSetsTheLoopsAndWidensTheAxes) {
     EXPECT_GT(s.plot("plot:amplitude")->xRange().second, test.amplitudeMm);
     // a sweep at the test's own frequency in the amplitude plot, f_qs and f_cal the last two
     ASSERT_EQ(e->amplitudeSweeps.size(), 3u);
-    EXPECT_DOUBLE_EQ(e->amplitudeSweeps.front().frequencyHz, test.frequencyHz);
+    EXPECT_NEAR(e->amplitudeSweeps.front().frequencyHz, test.frequencyHz, 1e-9);
     // markers: none clipped, each plot's in its legend
     for (const char* name : {"plot:loops", "plot:stiffness", "plot:loss_angle", "plot:amplitude"}) {
         EXPECT_TRUE(noMarkerClipped(*s.plot(name))) << name;

@@ -559,8 +559,14 @@ DataPlotDefaults dataPlotDefaults(
     constexpr std::size_t kMaxAmplitudes = 8;  // as the plot bar takes
     std::vector<double> amplitudes;
     DataPlotDefaults out;
-    const auto add = [&](double a) {
-        if (!(a > 0.0) || !std::isfinite(a)) return;
+    // 4 significant digits, as the plot bar shows them (3.483 mm, not 3.48318)
+    const auto rounded = [](double v) {
+        const double scale = std::pow(10.0, 3 - std::floor(std::log10(v)));
+        return std::round(v * scale) / scale;
+    };
+    const auto add = [&](double measured) {
+        if (!(measured > 0.0) || !std::isfinite(measured)) return;
+        const double a = rounded(measured);
         for (double b : amplitudes)
             if (std::abs(a - b) <= 0.03 * b) return;
         if (amplitudes.size() < kMaxAmplitudes) amplitudes.push_back(a);
@@ -570,7 +576,7 @@ DataPlotDefaults dataPlotDefaults(
         for (const core::MeasuredLoop& l : d->loops) {
             add(l.amplitudeMm);
             if (!out.loopFrequencyHz && l.frequencyHz > 0.0 && std::isfinite(l.frequencyHz))
-                out.loopFrequencyHz = l.frequencyHz;
+                out.loopFrequencyHz = rounded(l.frequencyHz);
         }
         for (const core::StiffnessPoint& p : d->table) add(p.amplitudeMm);
     }

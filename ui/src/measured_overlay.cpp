@@ -162,8 +162,9 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         const QColor kColor = paletteColor(0), dColor = paletteColor(1);
         // the |K*| markers in the legend (the loss angle's share their shape), short: the
         // amplitude plot is small and its legend has two columns
-        const QString shortName = files.size() == 1 ? QStringLiteral("measured") : name;
-        addMarkerGroups(o.amplitude, kk, shortName, shape, amplitudesMm, false, true, &kColor);
+        // one entry for all files (the frequency plots beside name each file by its shape)
+        addMarkerGroups(o.amplitude, kk, QStringLiteral("measured"), shape, amplitudesMm, false,
+                        &f == &files.front(), &kColor);
         addMarkerGroups(o.amplitude, dd, name, shape, amplitudesMm, true, false, &dColor);
     }
     return o;

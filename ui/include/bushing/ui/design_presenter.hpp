@@ -207,7 +207,8 @@ class DesignPresenter : public QObject {
 
 // The plot amplitudes and loop frequency the measured tests ask for (issue 25): each loop
 // test's amplitude and each table point's (those within 3 % of another once, increasing, at
-// most 8) and the frequency of the first loop test; nullopt where the data give none.
+// most 8) and the frequency of the first loop test, to 4 significant digits; nullopt where
+// the data give none.
 struct DataPlotDefaults {
     std::optional<std::vector<double>> amplitudesMm;
     std::optional<double> loopFrequencyHz;
