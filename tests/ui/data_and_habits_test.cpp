@@ -324,6 +324,9 @@ TEST(DesktopHabits25, WindowsOpenNoLargerThanTheMainWindow) {
         EXPECT_LE(w->height(), main.height()) << name;
         EXPECT_LE(w->width(), std::max(screen.width(), w->minimumSizeHint().width())) << name;
         EXPECT_LE(w->height(), std::max(screen.height(), w->minimumSizeHint().height())) << name;
+        // and it can be that small: the designer opens at 95 % of a 1280x720 screen
+        EXPECT_LE(w->minimumSizeHint().width(), 1216) << name;
+        EXPECT_LE(w->minimumSizeHint().height(), 684) << name;
     };
     {
         FitDialog d(s.w.measuredController(), &s.w);
