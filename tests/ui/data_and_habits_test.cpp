@@ -8,6 +8,8 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QListWidget>
@@ -16,7 +18,9 @@
 #include <QScreen>
 #include <QSlider>
 #include <QStyle>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <cmath>
@@ -293,6 +297,50 @@ TEST(DesktopHabits25, EveryExportIsUnderExport) {
         EXPECT_TRUE(exportMenu->actions().contains(a)) << a->text().toStdString();
         EXPECT_FALSE(file->actions().contains(a)) << a->text().toStdString();
     }
+}
+
+// Export > Adams test rig: the save dialog proposes <design>_rig.adm; BASE.adm and BASE.acf are
+// written off the GUI thread for the shown direction at the plotted amplitude.
+TEST(DesktopHabits25, RigExportWritesTheDatasetAndCommandFile) {
+    ShownWindow s;
+    s.w.presenter()->setName(QStringLiteral("Front lower control arm"));
+    QTemporaryDir dir;
+    const QString base = dir.filePath(QStringLiteral("arm_rig"));
+    QString proposed;
+    QTimer answer;
+    answer.setInterval(20);
+    int tries = 0;
+    QObject::connect(&answer, &QTimer::timeout, [&] {
+        for (QWidget* w : QApplication::topLevelWidgets()) {
+            auto* d = qobject_cast<QFileDialog*>(w);
+            if (!d || !d->isVisible() ||
+                d->windowTitle() != QStringLiteral("Export Adams test rig"))
+                continue;
+            auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+            if (++tries > 200 || !name) {
+                static_cast<QDialog*>(d)->reject();
+                continue;
+            }
+            proposed = name->text();
+            name->setText(base + QStringLiteral(".adm"));
+            static_cast<QDialog*>(d)->accept();
+        }
+    });
+    answer.start();
+    s.w.rigExportAction()->trigger();
+    answer.stop();
+    ASSERT_LE(tries, 200) << "the save dialog was not answered";
+    EXPECT_EQ(proposed, QStringLiteral("front_lower_control_arm_rig.adm"))
+        << proposed.toStdString();
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            return QFile::exists(base + QStringLiteral(".adm")) &&
+                   QFile::exists(base + QStringLiteral(".acf"));
+        },
+        60000));
+    QFile acf(base + QStringLiteral(".acf"));
+    ASSERT_TRUE(acf.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(acf.readAll().contains("arm_rig"));
 }
 
 TEST(DesktopHabits25, SaveDialogsAreNamedAfterTheDesign) {
