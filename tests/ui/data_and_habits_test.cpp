@@ -105,21 +105,22 @@ TEST(PlotsFollowTheData, RigRecordSetsTheLoopsAndWidensTheAxes) {
     EXPECT_NEAR(test.frequencyHz, 0.012, 0.002);
     // the plot bar follows the test, without a change by hand
     const PlotOptions& o = s.w.presenter()->plotOptions();
-    ASSERT_EQ(o.amplitudesMm.size(), 1u);
-    EXPECT_NEAR(o.amplitudesMm.front(), test.amplitudeMm, 5e-4 * test.amplitudeMm);
+    // the test's amplitude, and the design's x0 at which its calibration points are marked
+    ASSERT_EQ(o.amplitudesMm.size(), 2u);
+    EXPECT_EQ(o.amplitudesMm.front(), 0.5);
+    EXPECT_NEAR(o.amplitudesMm.back(), test.amplitudeMm, 5e-4 * test.amplitudeMm);
     EXPECT_NEAR(o.loopFrequencyHz, test.frequencyHz, 5e-4 * test.frequencyHz);
     auto* bar = s.w.findChild<PlotOptionsBar*>();
     ASSERT_NE(bar, nullptr);
-    const auto shownAmplitudes = parseAmplitudeList(bar->amplitudeEdit()->text());
-    ASSERT_TRUE(shownAmplitudes && shownAmplitudes->size() == 1u);
-    EXPECT_EQ(shownAmplitudes->front(), o.amplitudesMm.front());
+    EXPECT_EQ(parseAmplitudeList(bar->amplitudeEdit()->text()), o.amplitudesMm);
     EXPECT_EQ(bar->frequencySpin()->text(), QString::number(o.loopFrequencyHz, 'g', 4))
         << bar->frequencySpin()->text().toStdString();
     // the loop plot draws the model's loop at the test's amplitude beside its points
     const std::shared_ptr<const Evaluation> e = s.w.presenter()->latest();
     ASSERT_TRUE(e && e->ok());
-    ASSERT_EQ(e->curves.loops.size(), 1u);
-    EXPECT_DOUBLE_EQ(e->curves.loops.front().amplitudeMm, o.amplitudesMm.front());
+    ASSERT_EQ(e->curves.loops.size(), 2u);
+    EXPECT_DOUBLE_EQ(e->curves.loops.back().amplitudeMm, o.amplitudesMm.back());
+    EXPECT_DOUBLE_EQ(e->curves.loops.back().frequencyHz, o.loopFrequencyHz);
     // the frequency and amplitude axes include the test
     for (const char* name : {"plot:stiffness", "plot:loss_angle"}) {
         const auto [lo, hi] = s.plot(name)->xRange();

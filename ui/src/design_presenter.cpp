@@ -527,6 +527,11 @@ void DesignPresenter::changed() {
 }
 
 void DesignPresenter::requestEvaluation() {
+    if (!userAmplitudes_ && !measured_.empty()) {  // the design's x0 may have changed
+        const std::vector<double> before = plotOptions_.amplitudesMm;
+        applyPlotDefaults();
+        if (plotOptions_.amplitudesMm != before) emit plotOptionsChanged();
+    }
     PlotOptions o = plotOptions_;
     o.direction = direction_;
     o.directionModelled = directionState() != DirectionState::NotModelled;
@@ -590,7 +595,18 @@ DataPlotDefaults dataPlotDefaults(
 void DesignPresenter::applyPlotDefaults() {
     PlotOptions o = chosen_;
     const DataPlotDefaults data = dataPlotDefaults(measured_);
-    if (!userAmplitudes_ && data.amplitudesMm) o.amplitudesMm = *data.amplitudesMm;
+    if (!userAmplitudes_ && data.amplitudesMm) {
+        o.amplitudesMm = *data.amplitudesMm;
+        // and the direction's own x0, at which its calibration points are marked, so that
+        // they sit on a curve too
+        const double x0 = core::referenceAmplitudeMm(rubber());
+        const bool listed = std::any_of(o.amplitudesMm.begin(), o.amplitudesMm.end(),
+                                        [x0](double a) { return std::abs(a - x0) <= 0.03 * x0; });
+        if (!listed && x0 > 0.0 && std::isfinite(x0) && o.amplitudesMm.size() < 8) {
+            o.amplitudesMm.push_back(x0);
+            std::sort(o.amplitudesMm.begin(), o.amplitudesMm.end());
+        }
+    }
     if (!userFrequency_ && data.loopFrequencyHz) o.loopFrequencyHz = *data.loopFrequencyHz;
     plotOptions_ = std::move(o);
 }
