@@ -109,7 +109,9 @@ struct ModelCurves {
     Routine routine = Routine::Exact;
     std::vector<LoopResult> loops;                // one per amplitude, at the loop frequency
     std::vector<std::vector<SweepPoint>> sweeps;  // one per amplitude, at sweepFrequenciesHz
-    std::vector<AmplitudeSweep> amplitudeSweeps;  // at f_qs, then f_cal
+    // at the measured tests' own frequencies that are not within 10 % of f_qs or f_cal (at
+    // most two, PlotOptions::measured), then f_qs, then f_cal: f_cal is always the last
+    std::vector<AmplitudeSweep> amplitudeSweeps;
 };
 
 // A calibration point the routine fits, for the sweep plots: the inputs at one frequency.
@@ -139,7 +141,7 @@ struct Evaluation {
     std::vector<LoopResult> loops;  // one per loopPoints(design); empty unless ok()
     std::vector<SweepPoint> sweep;  // at the reference amplitude; empty unless ok()
     StaticCurveData staticCurve;
-    std::vector<AmplitudeSweep> amplitudeSweeps;  // at f_qs, then f_cal; empty unless ok()
+    std::vector<AmplitudeSweep> amplitudeSweeps;  // curves.amplitudeSweeps; empty unless ok()
     PlotOptions options;                          // what the curves below follow
     ModelCurves curves;  // the design's routine at options' amplitudes; empty unless ok()
     // The compare routine's curves; null without one, and when it does not calibrate
@@ -153,7 +155,9 @@ struct Evaluation {
     DirectionUnits units;
     AxisTitles titles;  // axisTitles(direction)
     // Axis spans of the frequency and amplitude plots (sweepRangeHz(design),
-    // amplitudeRangeMm(design)) and the amplitude at which the targets are marked.
+    // amplitudeRangeMm(design), widened to 1.25 times past every measured test of
+    // options.measured, over which the curves are sampled) and the amplitude at which the
+    // targets are marked.
     std::pair<double, double> frequencyRangeHz{0.1, 100.0};
     std::pair<double, double> amplitudeRangeMm{0.02, 3.0};
     double referenceAmplitudeMm = 0.5;

@@ -14,7 +14,8 @@ class AmplitudePlot : public PlotView {
     explicit AmplitudePlot(QWidget* parent = nullptr);
     // Axis titles of the shown direction (amplitude, |K*|; the loss angle stays).
     void setTitles(const AxisTitles& titles);
-    // Sweeps at f_qs then f_cal (Evaluation::amplitudeSweeps) and the targets at the
+    // Sweeps (Evaluation::amplitudeSweeps: any at the tests' frequencies dash-dot, then f_qs
+    // dotted, then f_cal solid) and the targets at the
     // calibration amplitude x0 [mm], over at least `rangeMm`. A non-empty
     // `invalidMessage` means the sweeps are the last valid model's: drawn grey under it,
     // targets in colour.
