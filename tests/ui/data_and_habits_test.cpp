@@ -381,6 +381,13 @@ TEST(DesktopHabits25, WindowsOpenNoLargerThanTheMainWindow) {
         FitDialog d(s.w.measuredController(), &s.w);
         fits(&d, "fit");
         EXPECT_EQ(d.start(), FitStart::Current);  // Fit to Measured Data: the open design
+        // as it opens beside a designer at 95 % of a 1280x720 screen (the offscreen screen
+        // is smaller): a picture to look at
+        d.resize(1216, 684);
+        d.show();
+        waitUntil([&] { return d.startReady(); }, 60000);
+        waitUntil([] { return false; }, 200);
+        savedAndReadBack(d.grab().toImage(), QStringLiteral("fit_dialog_1216x684.png"));
     }
     {
         RunInWindow w(s.w.presenter(), &s.w);
