@@ -351,8 +351,8 @@ TEST(MeasuredOverlay, InvalidDesignGreysTheModelLoopsNotTheData) {
     s.w.presenter()->setValue("calibration.phase_dyn_deg", 3.0);  // below phi_qs: error
     s.settle();
     ASSERT_FALSE(s.w.presenter()->latest()->ok());
-    const auto points =
-        seriesNamed(s.plot("plot:loops"), QStringLiteral("measured: synthetic_loops"));
+    // one file: its loop points are "measured" (the frequency plots name the file)
+    const auto points = seriesNamed(s.plot("plot:loops"), QStringLiteral("measured"));
     const auto model =
         seriesNamed(s.plot("plot:loops"), QStringLiteral("model at the measured tests"));
     ASSERT_EQ(points.size(), 6u);
@@ -403,7 +403,8 @@ TEST(MeasuredPersistence, SavedByRelativePathAndReReadOnOpen) {
     ASSERT_TRUE(s.measured()->files()[0].ok()) << s.measured()->files()[0].error.toStdString();
     EXPECT_EQ(s.measured()->files()[0].data->loops.size(), 6u);
     EXPECT_EQ(s.measured()->files()[0].reference.units.force, "N");
-    EXPECT_EQ(seriesNamed(s.plot("plot:loops"), QStringLiteral("measured: rig")).size(), 6u);
+    EXPECT_EQ(seriesNamed(s.plot("plot:loops"), QStringLiteral("measured")).size(), 6u);
+    EXPECT_FALSE(seriesNamed(s.plot("plot:stiffness"), QStringLiteral("measured: rig")).empty());
 }
 
 // Save As into another folder: the reference is rewritten relative to the new folder (or

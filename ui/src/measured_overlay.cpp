@@ -100,7 +100,9 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         for (std::size_t li = 0; li < f.data->loops.size(); ++li) {
             const core::MeasuredLoop& l = f.data->loops[li];
             Series pts;
-            pts.name = name;
+            // one file: "measured" keeps the legend clear of the loop's corners (the
+            // frequency plots name the file)
+            pts.name = files.size() == 1 ? QStringLiteral("measured") : name;
             pts.color = withAlpha(pointColor(amplitudesMm, l.amplitudeMm), 140);
             pts.line = LineStyle::None;
             pts.markers = true;
