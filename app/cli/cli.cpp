@@ -8,22 +8,22 @@
 #include <optional>
 #include <sstream>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/csv.hpp"
-#include "bushing/core/curves.hpp"
-#include "bushing/core/datasheet.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/direction_text.hpp"
-#include "bushing/core/fit.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/runin.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/start_design.hpp"
-#include "bushing/core/synthetic.hpp"
-#include "bushing/core/units.hpp"
-#include "bushing/core/validity.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/design/validity.hpp"
+#include "bushing/core/evaluation/curves.hpp"
+#include "bushing/core/evaluation/direction_text.hpp"
+#include "bushing/core/evaluation/runin.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/export/datasheet.hpp"
+#include "bushing/core/fit/fit.hpp"
+#include "bushing/core/fit/start_design.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/measured/synthetic.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/units.hpp"
 
 namespace bushing::cli {
 

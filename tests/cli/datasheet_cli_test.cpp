@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "bushing/core/datasheet.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/datasheet.hpp"
+#include "bushing/core/measured/measured.hpp"
 #include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;

@@ -26,8 +26,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/datasheet.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/export/datasheet.hpp"
 
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"
