@@ -32,6 +32,7 @@ add_library(bushing_core
   src/runin.cpp
   src/pdf_writer.cpp
   src/datasheet.cpp
+  src/display_number.cpp
   src/direction_text.cpp
 )
 target_include_directories(bushing_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -21,12 +21,4 @@ double SliderScale::value(int position) const {
     return log_ ? min_ * std::pow(max_ / min_, t) : min_ + t * (max_ - min_);
 }
 
-double roundForDisplay(double value, int decimals, int significant) {
-    if (!std::isfinite(value) || value == 0.0) return value;
-    const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(value))));
-    const int places = std::min(decimals, significant - 1 - magnitude);
-    const double scale = std::pow(10.0, places);
-    return std::round(value * scale) / scale;
-}
-
 }  // namespace bushing::ui

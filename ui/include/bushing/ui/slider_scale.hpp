@@ -1,6 +1,8 @@
 #pragma once
 // Maps an input's typical range onto the integer positions of a QSlider, linearly or
 // logarithmically, so one slider step is a similar relative change across the range.
+#include "bushing/core/display_number.hpp"
+
 namespace bushing::ui {
 
 class SliderScale {
@@ -25,8 +27,8 @@ class SliderScale {
     int positions_;
 };
 
-// Rounds a slider value to what a designer would type: `decimals` places, and no more
-// than `significant` significant digits (1096.48 -> 1096 at 4 digits).
-double roundForDisplay(double value, int decimals, int significant = 4);
+// Rounds a slider value to what a designer would type (core/display_number.hpp: the
+// datasheet prints its numbers with the same rule).
+using core::roundForDisplay;
 
 }  // namespace bushing::ui
