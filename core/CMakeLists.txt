@@ -30,7 +30,6 @@ add_library(bushing_core
   src/synthetic.cpp
   src/hydro.cpp
   src/runin.cpp
-  src/pdf_writer.cpp
   src/datasheet.cpp
   src/display_number.cpp
   src/direction_text.cpp

@@ -39,6 +39,7 @@ packages=(
   libcli11-dev help2man
   dpkg-dev fakeroot file lintian
   xvfb xauth
+  poppler-utils
   clang libclang-rt-14-dev llvm clang-format
 )
 

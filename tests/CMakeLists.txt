@@ -38,18 +38,24 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE bushing_core bushing_field nlohmann_json::nlohmann_json
                                          bushing_warnings GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE BUSHING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The PDF writer is internal to the core (core/src/pdf_writer.hpp); its tests read it there.
+# Some tests read the core's internal headers (core/src: the decimal parser, the tokenizer).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
-add_executable(cli_tests cli/cli_test.cpp cli/cli_rig_test.cpp cli/datasheet_cli_test.cpp
-                         cli/cli_import_test.cpp)
+add_executable(cli_tests cli/cli_test.cpp cli/cli_rig_test.cpp cli/cli_import_test.cpp)
+# `datasheet` is drawn by the UI library: a build without it has no datasheet to test
+if(TARGET bushing_ui)
+  target_sources(cli_tests PRIVATE cli/datasheet_cli_test.cpp)
+  target_compile_definitions(cli_tests PRIVATE BUSHING_CLI_DATASHEET=1)
+endif()
 target_link_libraries(cli_tests PRIVATE bushing_core nlohmann_json::nlohmann_json bushing_warnings
                                         GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   BUSHING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BUSHING_CLI_PATH="$<TARGET_FILE:bushing-cli>")
 add_dependencies(cli_tests bushing-cli)
+# the datasheet read back with poppler's pdftotext (tests/pdf_text.hpp)
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 add_subdirectory(bench)

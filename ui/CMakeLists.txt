@@ -10,6 +10,7 @@ add_library(bushing_ui STATIC
   include/bushing/ui/amplitude_plot.hpp
   include/bushing/ui/application.hpp
   include/bushing/ui/curve_csv.hpp
+  include/bushing/ui/datasheet.hpp
   include/bushing/ui/design_presenter.hpp
   include/bushing/ui/direction_selector.hpp
   include/bushing/ui/evaluation.hpp
@@ -40,6 +41,7 @@ add_library(bushing_ui STATIC
   src/amplitude_plot.cpp
   src/application.cpp
   src/curve_csv.cpp
+  src/datasheet.cpp
   src/design_presenter.cpp
   src/direction_selector.cpp
   src/edit_commands.cpp

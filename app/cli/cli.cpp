@@ -24,6 +24,9 @@
 #include "bushing/core/synthetic.hpp"
 #include "bushing/core/units.hpp"
 #include "bushing/core/validity.hpp"
+#ifdef BUSHING_CLI_DATASHEET
+#include "bushing/ui/datasheet.hpp"
+#endif
 
 namespace bushing::cli {
 
@@ -1526,7 +1529,12 @@ int cmdDatasheet(const Args& a, std::ostream& out) {
             std::make_shared<const MeasuredData>(importMeasuredFile(a.positional[i], imports)));
     o.issued = a.opt("date").value_or(utcTimestampNow());
     o.source = designPath;
-    writeDatasheetPdf(design, o, *outPath);
+#ifdef BUSHING_CLI_DATASHEET
+    const bushing::ui::OffscreenApplication qt;  // the sheet is drawn by the designer's plots
+    bushing::ui::writeDatasheetPdf(design, o, *outPath);
+#else
+    throw UsageError("this bushing-cli was built without the Qt UI library: no datasheet");
+#endif
     const std::vector<Issue> issues = validateDesign(design);
     out << "wrote " << *outPath << " (datasheet of '" << design.name << "', plots of direction "
         << directionName(o.plot.direction) << ")\n";

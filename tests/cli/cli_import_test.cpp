@@ -218,11 +218,13 @@ TEST(CliImport, SimulateAndDatasheetTakeTheOptions) {
     r = cli("simulate " + design() + " --input " + in);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--columns time="), std::string::npos) << r.err;
+#ifdef BUSHING_CLI_DATASHEET  // drawn by the UI library (a build without it has none)
     const std::string file = rigFile("sheet_channels.csv", "Ch1,Ch2,Ch3", {0, 2, 1});
     const std::string pdf = (dir() / "import_sheet.pdf").string();
     r = cli("datasheet " + design() + " --measured " + file + " --out " + pdf +
             " --date 2026-01-01 --columns time=1,displacement=3,force=2");
     EXPECT_EQ(r.code, 0) << r.err;
+#endif
     for (const char* command : {"compare", "fit", "simulate", "datasheet"}) {
         r = cli(std::string(command) + " --help");
         EXPECT_NE(r.out.find("--columns"), std::string::npos) << command;

@@ -1,6 +1,7 @@
-// bushing-cli datasheet: the PDF the core writes (byte for byte, so the designer's File >
-// Export Datasheet and the command line hand on the same sheet), measured files, usage
-// errors with exit 2, and no file left behind where the output cannot be written.
+// bushing-cli datasheet: the sheet the designer's File > Export Datasheet writes (drawn by
+// the UI library offscreen; tests/ui/datasheet_test.cpp reads its pages), read back with
+// pdftotext: the same bytes for the same date, measured files, usage errors with exit 2,
+// and no file left behind where the output cannot be written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,13 +9,12 @@
 #include <memory>
 #include <string>
 
-#include "bushing/core/datasheet.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/measured.hpp"
 #include "cli_test_support.hpp"
+#include "pdf_text.hpp"
 
 namespace fs = std::filesystem;
 using namespace bushing::test::cli_support;
+namespace pdf = bushing::test::pdf;
 
 namespace {
 
@@ -39,22 +39,25 @@ bool has(const std::string& s, const std::string& part) {
     return s.find(part) != std::string::npos;
 }
 
-TEST(CliDatasheet, WritesThePdfTheCoreWrites) {
+TEST(CliDatasheet, WritesTheSheetOfTheDesign) {
     const std::string design = defaultDesignFile();
     const fs::path out = dir() / "sheet.pdf";
     fs::remove(out);
     const CliRun r = cli("datasheet " + design + " --out " + out.string() + " --date " + kDate);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(has(r.out, "wrote " + out.string())) << r.out;
-    const std::string pdf = slurp(out);
-    EXPECT_EQ(pdf.rfind("%PDF-1.4\n", 0), 0u);
-    bushing::core::DatasheetOptions o;
-    o.issued = kDate;
-    o.source = design;
-    EXPECT_EQ(pdf, bushing::core::datasheetPdf(bushing::core::loadDesign(design), o));
+    const std::string bytes = slurp(out);
+    EXPECT_EQ(bytes.rfind("%PDF-1.4", 0), 0u);
+    EXPECT_EQ(pdf::pageCount(out.string()), 2);
+    const std::vector<std::string> lines = pdf::lines(pdf::text(out.string()));
+    EXPECT_TRUE(pdf::hasLine(lines, "Front lower control arm bushing (default)"));
+    EXPECT_TRUE(has(pdf::text(out.string()), "design file " + design));
+    EXPECT_TRUE(pdf::hasLine(lines, "Plots of direction x = y, rubber, routine exact"));
+    EXPECT_TRUE(pdf::hasLine(
+        lines, "! exported " + kDate + "; units mm-N-s (length mm, force N, torque N*mm,"));
     // the same date: the same file
     ASSERT_EQ(cli("datasheet " + design + " --out " + out.string() + " --date " + kDate).code, 0);
-    EXPECT_EQ(slurp(out), pdf);
+    EXPECT_EQ(slurp(out), bytes);
 }
 
 TEST(CliDatasheet, MeasuredFilesGiveTheDeviationTableOfTheDirection) {
@@ -63,14 +66,10 @@ TEST(CliDatasheet, MeasuredFilesGiveTheDeviationTableOfTheDirection) {
     const CliRun r = cli("datasheet " + defaultDesignFile() + " --measured " + loops + " --out " +
                          out.string() + " --date " + kDate);
     ASSERT_EQ(r.code, 0) << r.err;
-    const std::string pdf = slurp(out);
-    EXPECT_TRUE(has(pdf, "(Measured data: deviation of the model, direction x) Tj"));
-    bushing::core::DatasheetOptions o;
-    o.issued = kDate;
-    o.source = defaultDesignFile();
-    o.plot.measured.push_back(std::make_shared<const bushing::core::MeasuredData>(
-        bushing::core::importMeasuredFile(loops)));
-    EXPECT_EQ(pdf, bushing::core::datasheetPdf(bushing::core::loadDesign(defaultDesignFile()), o));
+    const std::vector<std::string> lines = pdf::lines(pdf::text(out.string()));
+    EXPECT_TRUE(pdf::hasLine(lines, "Measured data: deviation of the model, direction x"));
+    EXPECT_TRUE(pdf::hasLine(lines, "Files: " + loops));
+    EXPECT_TRUE(pdf::hasLine(lines, "average per amplitude (thesis Table 6.1 style):"));
 }
 
 TEST(CliDatasheet, PlotsTheDirectionAsked) {
@@ -79,7 +78,7 @@ TEST(CliDatasheet, PlotsTheDirectionAsked) {
                          out.string() + " --date " + kDate);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(has(r.out, "plots of direction z"));
-    EXPECT_TRUE(has(slurp(out), "(Plots of direction z, rubber, routine exact) Tj"));
+    EXPECT_TRUE(has(pdf::text(out.string()), "Plots of direction z, rubber, routine exact"));
 }
 
 struct UsageCase {
@@ -151,7 +150,7 @@ TEST(CliDatasheet, DesignWithErrorsIsWrittenWithExit1) {
     const CliRun r = cli("datasheet " + design + " --out " + out.string() + " --date " + kDate);
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_TRUE(has(r.out, "the design has errors")) << r.out;
-    EXPECT_TRUE(has(slurp(out), "(Not exported: the design has errors"));
+    EXPECT_TRUE(has(pdf::text(out.string()), "Not exported: the design has errors"));
 }
 
 TEST(CliDatasheet, HasItsOwnHelp) {

@@ -1,16 +1,11 @@
-// The datasheet PDF (issue 14 item 7), read back as a PDF reader reads it: the header, the
-// xref table's byte offsets (each points at "N 0 obj"), the trailer, the page tree's count
-// and A4 media boxes, and the text the content streams draw (the name, input values, the
-// findings, the deviation table, every line of the FIELD statements). Plus the PDF
-// writer's own rules: round tick values, text widths from the fonts' metrics, characters
-// outside WinAnsi drawn from Symbol.
+// What the datasheet says (core/datasheet.hpp), before the UI lays it out: the inputs of
+// every direction with the digits their quantity deserves (the sliders' rounding), the
+// findings in their direction's units, the plotted direction, the deviation table, the
+// derived parameters as `bushing-cli calibrate` prints them and the FIELD statements as
+// the adams-field export writes them. The pages themselves: tests/ui/datasheet_test.cpp.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <filesystem>
-#include <map>
 #include <memory>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -18,103 +13,16 @@
 #include "bushing/core/datasheet.hpp"
 #include "bushing/core/design.hpp"
 #include "bushing/core/direction_text.hpp"
+#include "bushing/core/display_number.hpp"
 #include "bushing/core/errors.hpp"
 #include "bushing/core/measured.hpp"
-#include "pdf_writer.hpp"
 #include "test_support.hpp"
 
-namespace fs = std::filesystem;
 using namespace bushing::core;
 
 namespace {
 
 const char* kIssued = "2026-12-18T22:50:00Z";
-
-// A PDF file as far as the tests read it.
-struct ParsedPdf {
-    std::vector<std::size_t> offsets;  // of objects 1..n (xref)
-    std::string trailer;
-    int pageCount = 0;                   // /Count of the page tree
-    int pageObjects = 0;                 // /Type /Page objects
-    int a4MediaBoxes = 0;                // /MediaBox [0 0 595 842]
-    std::vector<std::string> textLines;  // the strings of each BT..ET block, joined
-};
-
-// Reads the structure; a gtest failure for every rule broken.
-ParsedPdf parsePdf(const std::string& pdf) {
-    ParsedPdf p;
-    EXPECT_EQ(pdf.rfind("%PDF-1.4\n", 0), 0u) << "header";
-    const auto sx = pdf.rfind("startxref\n");
-    EXPECT_NE(sx, std::string::npos);
-    if (sx == std::string::npos) return p;
-    EXPECT_EQ(pdf.substr(pdf.size() - 6), "%%EOF\n");
-    const std::size_t xref = std::stoul(pdf.substr(sx + 10));
-    EXPECT_EQ(pdf.compare(xref, 7, "xref\n0 "), 0) << "startxref points at the xref table";
-    const std::size_t countEnd = pdf.find('\n', xref + 7);
-    const int count = std::stoi(pdf.substr(xref + 7, countEnd - xref - 7));
-    std::size_t at = countEnd + 1;
-    EXPECT_EQ(pdf.substr(at, 20), "0000000000 65535 f \n");
-    for (int i = 1; i < count; ++i) {
-        const std::string entry = pdf.substr(at + 20 * static_cast<std::size_t>(i), 20);
-        EXPECT_TRUE(std::regex_match(entry, std::regex("[0-9]{10} 00000 n \n"))) << entry;
-        const std::size_t off = std::stoul(entry.substr(0, 10));
-        p.offsets.push_back(off);
-        const std::string head = std::to_string(i) + " 0 obj";
-        EXPECT_EQ(pdf.compare(off, head.size(), head), 0) << "xref entry " << i;
-    }
-    at += 20 * static_cast<std::size_t>(count);
-    p.trailer = pdf.substr(at, sx - at);
-    EXPECT_EQ(p.trailer.rfind("trailer\n", 0), 0u);
-    EXPECT_NE(p.trailer.find("/Size " + std::to_string(count)), std::string::npos);
-    EXPECT_NE(p.trailer.find("/Root 1 0 R"), std::string::npos);
-
-    std::smatch m;
-    if (std::regex_search(pdf, m, std::regex(R"(/Type /Pages /Kids \[[^\]]*\] /Count ([0-9]+))")))
-        p.pageCount = std::stoi(m[1]);
-    const std::regex page(R"(/Type /Page /)");
-    p.pageObjects = static_cast<int>(
-        std::distance(std::sregex_iterator(pdf.begin(), pdf.end(), page), std::sregex_iterator()));
-    const std::regex a4(R"(/MediaBox \[0 0 595 842\])");
-    p.a4MediaBoxes = static_cast<int>(
-        std::distance(std::sregex_iterator(pdf.begin(), pdf.end(), a4), std::sregex_iterator()));
-
-    // text: the (...) Tj strings of each BT..ET block, unescaped (WinAnsi bytes)
-    for (std::size_t bt = pdf.find("BT\n"); bt != std::string::npos;
-         bt = pdf.find("BT\n", bt + 3)) {
-        const std::size_t et = pdf.find("ET\n", bt);
-        std::string line;
-        for (std::size_t i = bt; i < et; ++i) {
-            if (pdf[i] != '(') continue;
-            for (++i; i < et && pdf[i] != ')'; ++i) {
-                if (pdf[i] == '\\') {
-                    ++i;
-                    if (pdf[i] >= '0' && pdf[i] <= '7') {
-                        line += static_cast<char>(std::stoi(pdf.substr(i, 3), nullptr, 8));
-                        i += 2;
-                    } else {
-                        line += pdf[i];
-                    }
-                } else {
-                    line += pdf[i];
-                }
-            }
-        }
-        p.textLines.push_back(line);
-    }
-    return p;
-}
-
-bool hasLine(const ParsedPdf& p, const std::string& text) {
-    for (const std::string& l : p.textLines)
-        if (l == text) return true;
-    return false;
-}
-
-bool containsText(const ParsedPdf& p, const std::string& text) {
-    for (const std::string& l : p.textLines)
-        if (l.find(text) != std::string::npos) return true;
-    return false;
-}
 
 DatasheetOptions dated() {
     DatasheetOptions o;
@@ -122,75 +30,87 @@ DatasheetOptions dated() {
     return o;
 }
 
-// Every line of the FIELD statements, as the adams-field export writes them, is a line
-// of the sheet.
-void expectFieldStatements(const ParsedPdf& p, const Design& d, const DatasheetOptions& o) {
-    FieldExportOptions fo = o.field;
-    fo.timestamp = o.issued;
-    const std::string field = exportFieldStatements(d, fo);
-    std::size_t lines = 0;
-    for (std::size_t b = 0; b < field.size();) {
-        const std::size_t e = field.find('\n', b);
-        const std::string line = field.substr(b, e - b);
-        b = e + 1;
-        ++lines;
-        EXPECT_TRUE(hasLine(p, line)) << "FIELD line missing: " << line;
-    }
-    EXPECT_GT(lines, 10u);
+const DatasheetDirection* directionOf(const DatasheetContent& c, Direction d) {
+    for (const DatasheetDirection& x : c.directions)
+        if (x.direction == d) return &x;
+    return nullptr;
 }
 
-TEST(Datasheet, DefaultDesignIsAWellFormedA4PdfWithTheFacts) {
+std::string valueOf(const DatasheetDirection& d, const std::string& symbolHtml) {
+    for (const DatasheetInput& in : d.inputs)
+        if (in.symbolHtml == symbolHtml) return in.value;
+    return "(none)";
+}
+
+TEST(Datasheet, DefaultDesignSaysTheFacts) {
     const Design d = defaultDesign();
     const DatasheetOptions o = dated();
-    const std::string pdf = datasheetPdf(d, o);
-    const ParsedPdf p = parsePdf(pdf);
-    EXPECT_GE(p.pageCount, 1);
-    EXPECT_LE(p.pageCount, 2);  // one page if it fits legibly, two allowed
-    EXPECT_EQ(p.pageObjects, p.pageCount);
-    EXPECT_EQ(p.a4MediaBoxes, p.pageCount);
-    EXPECT_TRUE(hasLine(p, d.name));
-    EXPECT_NE(pdf.find("/CreationDate (D:20261218225000Z)"), std::string::npos);
-    // inputs: K_qs = 900 N/mm of x, K_qs of z, the rotational stiffness of rx in N*mm/deg
-    EXPECT_TRUE(hasLine(p, "900"));
-    EXPECT_TRUE(hasLine(p, "380"));
-    EXPECT_TRUE(hasLine(p, "12000"));
-    EXPECT_TRUE(hasLine(p, "N\xB7mm/deg"));  // WinAnsi middle dot
-    EXPECT_TRUE(hasLine(p, "x = y"));        // y is the same bushing as x
-    // findings, plots, derived parameters, FIELD statements
-    EXPECT_TRUE(hasLine(p, "No findings: every modelled direction passes every check."));
-    for (const char* title : {"Hysteresis loops (steady state)", "Static curve",
-                              "Dynamic stiffness", "Loss angle", "Amplitude dependence"})
-        EXPECT_TRUE(hasLine(p, title)) << title;
-    EXPECT_TRUE(containsText(p, "friction: F"));
-    EXPECT_TRUE(containsText(p, "Maxwell branches"));
-    expectFieldStatements(p, d, o);
-    // nothing was drawn as '?': every character had a glyph
-    EXPECT_FALSE(containsText(p, "?"));
+    const DatasheetContent c = datasheetContent(d, o);
+    EXPECT_EQ(c.title, d.name);
+    EXPECT_NE(c.subtitle.find(kIssued), std::string::npos);
+    // x = y, z, rx = ry, rz: the directions with inputs of their own
+    ASSERT_EQ(c.directions.size(), 4u);
+    EXPECT_EQ(c.directions[0].members, "x = y");
+    EXPECT_EQ(c.directions[0].type, "rubber, routine exact");
+    EXPECT_EQ(valueOf(c.directions[0], "K<sub>qs</sub>"), "900");
+    EXPECT_EQ(valueOf(*directionOf(c, Direction::Z), "K<sub>qs</sub>"), "380");
+    const DatasheetDirection* rx = directionOf(c, Direction::Rx);
+    ASSERT_NE(rx, nullptr);
+    EXPECT_EQ(valueOf(*rx, "k"), "12000");
+    EXPECT_EQ(rx->inputs.front().unit, "N\u00b7mm/deg");
+    EXPECT_TRUE(c.findings.empty());
+    EXPECT_EQ(c.plotsHeading, "Plots of direction x = y, rubber, routine exact");
+    EXPECT_TRUE(c.evaluation.ok());
+    EXPECT_TRUE(c.deviationHeading.empty());
+    FieldExportOptions fo = o.field;
+    fo.timestamp = kIssued;
+    EXPECT_EQ(c.fieldText, exportFieldStatements(d, fo));
+    EXPECT_TRUE(c.fieldMessage.empty());
+    EXPECT_NE(c.footer.find(d.name), std::string::npos);
 }
 
-TEST(Datasheet, IsDeterministicAndUndatedWithoutADate) {
-    const Design d = defaultDesign();
-    EXPECT_EQ(datasheetPdf(d, dated()), datasheetPdf(d, dated()));
-    const std::string undated = datasheetPdf(d, {});
-    EXPECT_EQ(undated.find("/CreationDate"), std::string::npos);
-    EXPECT_EQ(undated, datasheetPdf(d, {}));
+// Issue 25 item 3: a fitted design's inputs read as the designer's sliders round them,
+// never with 17 digits.
+TEST(Datasheet, InputsHaveTheDigitsTheirQuantityDeserves) {
+    DirectionDesign x = test::defaultRubber();
+    x.calibration.qsFrequencyHz = 0.011993139923963492;
+    x.calibration.kQsNPerMm = 4008.7753105309307;
+    x.calibration.kDynNPerMm = 4608.123456789;
+    x.elastic.x1Mm = 1.23456789;
+    const DatasheetContent c = datasheetContent(test::designWith(x), dated());
+    const DatasheetDirection& d = c.directions.front();
+    EXPECT_EQ(valueOf(d, "f<sub>qs</sub>"), "0.01199");
+    EXPECT_EQ(valueOf(d, "K<sub>qs</sub>"), "4009");
+    EXPECT_EQ(valueOf(d, "K<sub>dyn</sub>"), "4608");
+    EXPECT_EQ(valueOf(d, "x<sub>1</sub>"), "1.235");
+    for (const DatasheetInput& in : d.inputs) EXPECT_LE(in.value.size(), 7u) << in.value;
 }
 
-TEST(Datasheet, RotationalDirectionIsPlottedInDegreesAndNewtonMillimetres) {
+TEST(DisplayNumber, RoundsAsTheSlidersDo) {
+    EXPECT_EQ(displayNumber(0.011993139923963492, 6), "0.01199");
+    EXPECT_EQ(displayNumber(4008.7753105309307, 6), "4009");
+    EXPECT_EQ(displayNumber(12000.0, 6), "12000");
+    EXPECT_EQ(displayNumber(123456.7, 6), "123500");
+    EXPECT_EQ(displayNumber(2.5, 6), "2.5");
+    EXPECT_EQ(displayNumber(-0.5, 6), "-0.5");
+    EXPECT_EQ(displayNumber(0.0, 6), "0");
+    EXPECT_EQ(displayNumber(0.031234, 4), "0.0312");  // the decimals limit
+    EXPECT_EQ(displayNumber(1096.478, 1), "1096");
+    EXPECT_EQ(displayNumber(-0.00001, 2), "0");
+    EXPECT_DOUBLE_EQ(roundForDisplay(1096.478, 1), 1096.0);
+    EXPECT_DOUBLE_EQ(roundForDisplay(0.031234, 6), 0.03123);
+}
+
+TEST(Datasheet, RotationalDirectionIsPlottedInItsUnits) {
     Design d = test::designWith(test::defaultRubber());
     d.name = "Strut mount (torsion)";
     d.directions[Direction::Rz] = test::defaultRubber();
     DatasheetOptions o = dated();
     o.plot.direction = Direction::Rz;
-    const ParsedPdf p = parsePdf(datasheetPdf(d, o));
-    EXPECT_TRUE(hasLine(p, "Strut mount (torsion)"));
-    EXPECT_TRUE(containsText(p, "Plots of direction rz"));
-    // axis titles: "Rotation theta [deg]" (theta from Symbol: 'q') and "Torque T [N*mm]"
-    EXPECT_TRUE(hasLine(p, "Rotation q [deg]"));
-    EXPECT_TRUE(hasLine(p, "Torque T [N\xB7mm]"));
-    EXPECT_TRUE(hasLine(p, "|K*| [N\xB7mm/deg]"));
-    expectFieldStatements(p, d, o);
-    EXPECT_FALSE(containsText(p, "?"));
+    const DatasheetContent c = datasheetContent(d, o);
+    EXPECT_EQ(c.plotsHeading.rfind("Plots of direction rz", 0), 0u);
+    EXPECT_EQ(c.evaluation.direction, Direction::Rz);
+    EXPECT_EQ(c.evaluation.titles.force, "Torque T [N\u00b7mm]");
 }
 
 TEST(Datasheet, MeasuredDataGivesTheDeviationTable) {
@@ -201,29 +121,24 @@ TEST(Datasheet, MeasuredDataGivesTheDeviationTable) {
     auto data = std::make_shared<const MeasuredData>(importMeasuredFile(file));
     ASSERT_FALSE(data->loops.empty());
     o.plot.measured.push_back(data);
-    const ParsedPdf p = parsePdf(datasheetPdf(d, o));
-    EXPECT_LE(p.pageCount, 2);
-    EXPECT_TRUE(containsText(p, "Measured data: deviation of the model, direction x"));
-    // the table as formatDeviationTable writes it: its header and one row per test
+    const DatasheetContent c = datasheetContent(d, o);
+    EXPECT_EQ(c.deviationHeading, "Measured data: deviation of the model, direction x");
+    EXPECT_TRUE(c.deviationIsTable);
     const std::string table =
         formatDeviationTable(compareWithMeasured(d.directions.at(Direction::X), {*data}));
-    EXPECT_TRUE(hasLine(p, table.substr(0, table.find('\n'))));
-    int rows = 0;
-    for (const std::string& l : p.textLines) rows += l.find("  sine ") != std::string::npos;
-    EXPECT_EQ(rows, static_cast<int>(data->loops.size()));
-    EXPECT_TRUE(hasLine(p, "average per amplitude (thesis Table 6.1 style):"));
-    expectFieldStatements(p, d, o);
+    EXPECT_EQ(c.deviation.substr(0, c.deviation.find('\n')), table.substr(0, table.find('\n')));
+    EXPECT_NE(c.deviationFiles.find(data->source), std::string::npos);
 }
 
 TEST(Datasheet, DesignWithErrorsListsThemAndExportsNoField) {
     DirectionDesign bad = test::defaultRubber();
     bad.calibration.kDynNPerMm = 800.0;  // below K_qs: the dynamic point adds no stiffness
-    const Design d = test::designWith(bad);
-    const ParsedPdf p = parsePdf(datasheetPdf(d, dated()));
-    EXPECT_TRUE(hasLine(p, "Error"));
-    EXPECT_TRUE(containsText(p, "Not exported: the design has errors"));
-    EXPECT_TRUE(containsText(p, "no model: see the validity findings"));
-    EXPECT_FALSE(containsText(p, "FIELD/1"));
+    const DatasheetContent c = datasheetContent(test::designWith(bad), dated());
+    ASSERT_FALSE(c.findings.empty());
+    EXPECT_TRUE(c.findings.front().error);
+    EXPECT_TRUE(c.fieldText.empty());
+    EXPECT_EQ(c.fieldMessage.rfind("Not exported: the design has errors", 0), 0u);
+    EXPECT_FALSE(c.evaluation.ok());
 }
 
 TEST(Datasheet, FindingsOfARotationalDirectionReadItsUnits) {
@@ -231,10 +146,12 @@ TEST(Datasheet, FindingsOfARotationalDirectionReadItsUnits) {
     bad.calibration.kDynNPerMm = 800.0;
     Design d = test::designWith(test::defaultRubber());
     d.directions[Direction::Rz] = bad;
-    const ParsedPdf p = parsePdf(datasheetPdf(d, dated()));
-    EXPECT_TRUE(containsText(p, "[directions.rz.calibration.k_dyn]"));
-    EXPECT_TRUE(containsText(p, "(800 N*mm/deg)"));
-    EXPECT_FALSE(containsText(p, "(800 N/mm)"));
+    const DatasheetContent c = datasheetContent(d, dated());
+    std::string all;
+    for (const DatasheetFinding& f : c.findings) all += f.text + "\n";
+    EXPECT_NE(all.find("[directions.rz.calibration.k_dyn]"), std::string::npos) << all;
+    EXPECT_NE(all.find("(800 N*mm/deg)"), std::string::npos) << all;
+    EXPECT_EQ(all.find("(800 N/mm)"), std::string::npos) << all;
 }
 
 struct UnitCase {
@@ -281,15 +198,7 @@ TEST(DirectionText, DeviationTableHeadsAmplitudesInTheDirectionsUnit) {
 
 TEST(Datasheet, NoModelledDirectionIsRefused) {
     Design d;
-    EXPECT_THROW(datasheetPdf(d, dated()), InputError);
-}
-
-TEST(Datasheet, UnwritablePathLeavesNoFile) {
-    const fs::path dir = fs::temp_directory_path() / "bushing-datasheet-test-missing-folder";
-    fs::remove_all(dir);
-    const fs::path out = dir / "sheet.pdf";
-    EXPECT_THROW(writeDatasheetPdf(defaultDesign(), dated(), out.string()), InputError);
-    EXPECT_FALSE(fs::exists(out));
+    EXPECT_THROW(datasheetContent(d, dated()), InputError);
 }
 
 TEST(Datasheet, DerivedParametersAreCalibrateSummary) {
@@ -309,78 +218,6 @@ TEST(Datasheet, DerivedParametersAreCalibrateSummary) {
     EXPECT_EQ(rot.lines.front().rfind("linear: k = 2500 N\u00b7mm/deg", 0), 0u)
         << rot.lines.front();
     EXPECT_TRUE(rot.branches.empty());
-}
-
-// ---- the writer ----
-
-struct TickCase {
-    double lo, hi;
-};
-class LinearTicks : public ::testing::TestWithParam<TickCase> {};
-
-TEST_P(LinearTicks, AreRoundAndCoverTheRange) {
-    const auto [lo, hi] = GetParam();
-    const std::vector<double> t = pdf::linearTicks(lo, hi, 5);
-    ASSERT_GE(t.size(), 3u);
-    ASSERT_LE(t.size(), 11u);
-    const double step = t[1] - t[0];
-    const double mantissa = step / std::pow(10.0, std::floor(std::log10(step) + 1e-12));
-    EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
-                std::abs(mantissa - 2.5) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
-        << "step " << step;
-    for (double v : t) {
-        EXPECT_GE(v, lo - step * 1e-9);
-        EXPECT_LE(v, hi + step * 1e-9);
-        EXPECT_NEAR(v / step, std::round(v / step), 1e-6) << v;
-    }
-    EXPECT_LT(t.front() - lo, step * (1 + 1e-9));
-    EXPECT_LT(hi - t.back(), step * (1 + 1e-9));
-}
-
-INSTANTIATE_TEST_SUITE_P(Ranges, LinearTicks,
-                         ::testing::Values(TickCase{0, 1}, TickCase{-1.56, 1.56}, TickCase{0, 1234},
-                                           TickCase{-10400, 10400}, TickCase{0.0, 0.0173},
-                                           TickCase{2.4, 17.9}, TickCase{898, 1203}));
-
-TEST(PdfWriter, LogTicksAreDecadesWithTwoAndFiveWhenFew) {
-    EXPECT_EQ(pdf::logTicks(0.1, 100.0), (std::vector<double>{0.1, 1, 10, 100}));
-    const std::vector<double> few = pdf::logTicks(0.02, 3.0);
-    const std::vector<double> expected{0.02, 0.05, 0.1, 0.2, 0.5, 1, 2};
-    ASSERT_EQ(few.size(), expected.size());
-    for (std::size_t i = 0; i < few.size(); ++i) EXPECT_NEAR(few[i], expected[i], 1e-12);
-}
-
-TEST(PdfWriter, TickLabelsArePlainNumbers) {
-    EXPECT_EQ(pdf::tickLabel(1000, 500), "1000");
-    EXPECT_EQ(pdf::tickLabel(-10000, 5000), "-10000");
-    EXPECT_EQ(pdf::tickLabel(0.25, 0.25), "0.25");
-    EXPECT_EQ(pdf::tickLabel(0.1, 0.1), "0.1");
-    EXPECT_EQ(pdf::tickLabel(2.5, 2.5), "2.5");
-    EXPECT_EQ(pdf::tickLabel(0.0, 1.0), "0");
-}
-
-TEST(PdfWriter, TextWidthFollowsTheFontMetrics) {
-    // Helvetica: H 722, e 556, l 222, o 556 (Adobe AFM); Courier: 600 each
-    EXPECT_NEAR(pdf::textWidth("Hello", {pdf::Font::Helvetica, 10.0, {}}), 22.78, 1e-9);
-    EXPECT_NEAR(pdf::textWidth("Hello", {pdf::Font::Courier, 10.0, {}}), 30.0, 1e-9);
-    // a subscript is smaller than the same text on the line
-    EXPECT_LT(pdf::textWidth("K<sub>qs</sub>", {pdf::Font::Helvetica, 10.0, {}}),
-              pdf::textWidth("Kqs", {pdf::Font::Helvetica, 10.0, {}}));
-}
-
-TEST(PdfWriter, GreekAndUnitSignsHaveGlyphsOthersAreCounted) {
-    pdf::Page page;
-    page.text(10, 10,
-              "\u03c6 \u03b4 \u03b1 \u03c9 \u03b8 \u00b0 \u00b7 \u00b2 \u00b3 \u00b5 x\u2080 "
-              "\u2264 \u2013",
-              {});
-    EXPECT_EQ(page.unencodable(), 0);
-    EXPECT_NE(page.content().find("/F4"), std::string::npos);  // Symbol
-    page.text(10, 20, "\u4e2d", {});
-    EXPECT_EQ(page.unencodable(), 1);
-    // parentheses and backslashes are escaped in the string
-    page.text(10, 30, "(a\\b)", {});
-    EXPECT_NE(page.content().find("(\\(a\\\\b\\)) Tj"), std::string::npos);
 }
 
 }  // namespace

@@ -163,12 +163,19 @@ TEST(InputOrigins, FieldCommentAndDatasheetNameTheAssumedInputs) {
 
     DatasheetOptions o;
     o.issued = "2026-12-18T22:50:00Z";
-    const std::string pdf = datasheetPdf(d, o);
-    EXPECT_NE(pdf.find("x = y: assumed, not informed by the measured data: K_dyn = 1100 N/mm"),
-              std::string::npos);
-    EXPECT_NE(pdf.find("(assumed)"), std::string::npos);  // the tag beside the value
-    EXPECT_EQ(datasheetPdf(defaultDesign(), o).find("not informed by the measured data"),
-              std::string::npos);
+    const DatasheetContent sheet = datasheetContent(d, o);
+    std::string notes;
+    for (const std::string& n : sheet.notes) notes += n + "\n";
+    EXPECT_NE(notes.find("x = y: assumed, not informed by the measured data: K_dyn = 1100 N/mm"),
+              std::string::npos)
+        << notes;
+    // the tag beside the value
+    bool tagged = false;
+    for (const DatasheetInput& in : sheet.directions.front().inputs)
+        tagged |= in.symbolHtml == "K<sub>dyn</sub>" && in.assumed;
+    EXPECT_TRUE(tagged);
+    for (const std::string& n : datasheetContent(defaultDesign(), o).notes)
+        EXPECT_EQ(n.find("not informed by the measured data"), std::string::npos) << n;
 }
 
 }  // namespace

@@ -35,3 +35,24 @@ TEST(Structure, CoreIsQtFree) {
     }
     EXPECT_GT(files, 10);
 }
+
+// Issue 27 item 3: the datasheet is drawn by Qt with the designer's plots
+// (ui/src/datasheet.cpp); no PDF writer of the project's own, no font tables remain.
+TEST(Structure, NoHandWrittenPdfWriter) {
+    const std::regex pdfSyntax(R"(%PDF-|/Type /Font|Helvetica|startxref|BT\\n|\) Tj)");
+    int files = 0;
+    for (const char* folder : {"core", "ui", "app", "adams"}) {
+        const fs::path root = fs::path(BUSHING_SOURCE_DIR) / folder;
+        for (const auto& e : fs::recursive_directory_iterator(root)) {
+            const auto ext = e.path().extension().string();
+            if (!e.is_regular_file() || (ext != ".cpp" && ext != ".hpp")) continue;
+            ++files;
+            EXPECT_EQ(e.path().filename().string().find("pdf_writer"), std::string::npos)
+                << e.path();
+            std::ifstream in(e.path());
+            const std::string text{std::istreambuf_iterator<char>(in), {}};
+            EXPECT_FALSE(std::regex_search(text, pdfSyntax)) << e.path() << " writes PDF syntax";
+        }
+    }
+    EXPECT_GT(files, 40);
+}

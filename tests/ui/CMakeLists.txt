@@ -27,9 +27,12 @@ add_executable(ui_tests
   throttle_test.cpp
   issue_units_test.cpp
   datasheet_export_test.cpp
+  datasheet_test.cpp
 )
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_tests PRIVATE bushing_ui bushing_warnings GTest::gtest Qt6::Test)
+# the datasheet read back with poppler's pdftotext (tests/pdf_text.hpp)
+target_include_directories(ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(ui_tests PRIVATE
   BUSHING_UI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BUSHING_UI_SHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots"

@@ -1,6 +1,6 @@
-// File > Export Datasheet: the action sits in the File menu, writes the core's PDF of the
-// design shown (off the GUI thread) to the file chosen, and is disabled while the design has
-// errors, like the other exports.
+// File > Export Datasheet: the action sits in the File menu, writes the sheet of the design
+// shown (its content computed off the GUI thread, its pages drawn by the designer's plots) to
+// the file chosen, and is disabled while the design has errors, like the other exports.
 #include <QAction>
 #include <QApplication>
 #include <QFile>
@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 
+#include "pdf_text.hpp"
 #include "ui_test_support.hpp"
 
 namespace bushing::ui::test {
@@ -59,13 +60,13 @@ TEST(DatasheetExport, FileMenuWritesTheSheetOfTheDesignShown) {
     QFile pdf(path);
     ASSERT_TRUE(pdf.open(QIODevice::ReadOnly));
     const QByteArray bytes = pdf.readAll();
-    EXPECT_TRUE(bytes.startsWith("%PDF-1.4\n"));
-    // the name as a PDF string: parentheses escaped
-    QByteArray name = QByteArray::fromStdString(s.w.presenter()->design().name);
-    name.replace("(", "\\(").replace(")", "\\)");
-    EXPECT_TRUE(bytes.contains("(" + name + ") Tj")) << name.toStdString();
-    EXPECT_TRUE(bytes.contains("(Plots of direction x = y, rubber, routine exact) Tj"));
-    EXPECT_TRUE(bytes.endsWith("%%EOF\n"));
+    EXPECT_TRUE(bytes.startsWith("%PDF-1.4"));
+    const std::vector<std::string> lines =
+        bushing::test::pdf::lines(bushing::test::pdf::text(path.toStdString()));
+    EXPECT_TRUE(bushing::test::pdf::hasLine(lines, s.w.presenter()->design().name));
+    EXPECT_TRUE(
+        bushing::test::pdf::hasLine(lines, "Plots of direction x = y, rubber, routine exact"));
+    EXPECT_EQ(bushing::test::pdf::pageCount(path.toStdString()), 2);
 }
 
 TEST(DatasheetExport, IsDisabledWhileTheDesignHasErrors) {

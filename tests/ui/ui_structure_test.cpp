@@ -114,9 +114,9 @@ const std::vector<EntryPoint>& solverEntryPoints() {
         {"synthesizeStiffnessTableCsv", {}},
         {"exportBusFile", {"design_presenter.cpp"}},
         {"exportFieldStatements", {"design_presenter.cpp"}},
-        // File > Export Datasheet runs it in a QtConcurrent worker
-        {"writeDatasheetPdf", {"main_window.cpp"}},
-        {"datasheetPdf", {}},
+        // File > Export Datasheet computes the content in a QtConcurrent worker; the
+        // datasheet's renderer computes it for the CLI's one-call writeDatasheetPdf
+        {"datasheetContent", {"main_window.cpp", "datasheet.cpp"}},
         {"derivedParameters", {}},
     };
     return points;
@@ -130,7 +130,7 @@ const std::vector<EntryPoint>& fileReaders() {
         {"loadDesign", {}},
         {"defaultDesign", {"design_presenter.cpp"}},
         {"defaultDesignJson", {}},
-        {"writeFileAtomically", {}},
+        {"writeFileAtomically", {"datasheet.cpp"}},  // the datasheet's PDF
         {"parseDesign", {"design_presenter.cpp"}},
         {"readTextFile", {"measured_import_dialog.cpp"}},
         {"importMeasured", {"measured_import_dialog.cpp"}},

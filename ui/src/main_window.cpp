@@ -25,12 +25,15 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <filesystem>
+#include <memory>
 
 #include "bushing/core/datasheet.hpp"
 
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"
 #include "bushing/ui/curve_csv.hpp"
+#include "bushing/ui/datasheet.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/fit_dialog.hpp"
@@ -195,8 +198,8 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(saveAction_);
     file->addAction(saveAsAction_);
-    // File > Export Datasheet: the core writes the PDF (the same file as `bushing-cli
-    // datasheet`), off the GUI thread since it calibrates every direction
+    // File > Export Datasheet: the same sheet as `bushing-cli datasheet` (ui/datasheet.hpp),
+    // its content off the GUI thread since it calibrates every direction
     QAction* datasheet = file->addAction(QStringLiteral("Export &Datasheet\u2026"), this, [this] {
         const QFileInfo saved(presenter_->filePath());  // untitled: "datasheet.pdf"
         const QString start =
@@ -214,11 +217,20 @@ void MainWindow::createMenus() {
         o.issued = core::utcTimestampNow();
         o.source = QFileInfo(presenter_->filePath()).fileName().toStdString();
         const core::Design design = presenter_->design();
-        const std::string target = QDir::toNativeSeparators(path).toStdString();
-        auto* watcher = new QFutureWatcher<QString>(this);
-        connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
-            const QString error = watcher->result();
+        const std::filesystem::path target = QDir::toNativeSeparators(path).toStdString();
+        // the content (every direction calibrated) in a worker; the pages, drawn by the
+        // designer's plot classes, and the file on the GUI thread
+        using Content = std::pair<std::shared_ptr<core::DatasheetContent>, QString>;
+        auto* watcher = new QFutureWatcher<Content>(this);
+        connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, path, target] {
+            const auto [content, failed] = watcher->result();
             watcher->deleteLater();
+            QString error = failed;
+            try {
+                if (content) writeDatasheetPdf(renderDatasheet(*content), target);
+            } catch (const std::exception& e) {
+                error = QString::fromUtf8(e.what());
+            }
             if (!error.isEmpty())
                 QMessageBox::critical(this, QStringLiteral("Datasheet not written"), error);
             else
@@ -226,12 +238,12 @@ void MainWindow::createMenus() {
                     QStringLiteral("Wrote datasheet %1").arg(QDir::toNativeSeparators(path)), 6000);
         });
         statusBar()->showMessage(QStringLiteral("Writing the datasheet\u2026"));
-        watcher->setFuture(QtConcurrent::run([design, o, target]() -> QString {
+        watcher->setFuture(QtConcurrent::run([design, o]() -> Content {
             try {
-                core::writeDatasheetPdf(design, o, target);
-                return {};
+                return {std::make_shared<core::DatasheetContent>(core::datasheetContent(design, o)),
+                        {}};
             } catch (const std::exception& e) {
-                return QString::fromUtf8(e.what());
+                return {nullptr, QString::fromUtf8(e.what())};
             }
         }));
     });

@@ -473,6 +473,33 @@ bool PlotView::saveImage(const QString& path) {
     return ok;
 }
 
+QPicture PlotView::picture(const QSize& size) {
+    exporting_ = true;
+    const bool draft = draft_;
+    draft_ = false;
+    if (draft) applyQuality();
+    updateDrawnData(true);
+    const auto record = [&] {
+        QPicture picture;
+        QCPPainter painter;
+        if (painter.begin(&picture)) {
+            painter.setMode(QCPPainter::pmVectorized);
+            plot_->toPainter(&painter, size.width(), size.height());
+            painter.end();
+        }
+        return picture;
+    };
+    // the first drawing lays the plot out at `size` (the legend fits it), the ranges follow
+    record();
+    if (!userView_) applyRanges();
+    updateDrawnData(true);
+    QPicture picture = record();
+    draft_ = draft;
+    if (draft) applyQuality();
+    exporting_ = false;
+    return picture;
+}
+
 bool PlotView::writeImage(const QString& path) {
     const QSize size = imageSize();
     if (path.endsWith(QStringLiteral(".pdf"), Qt::CaseInsensitive))

@@ -3,6 +3,7 @@
 // with a style) under fixed axes; the typed plots (LoopPlot, SweepPlot, ...) turn core
 // results into Series and nothing else in the window touches QCustomPlot.
 #include <QColor>
+#include <QPicture>
 #include <QSize>
 #include <QString>
 #include <QWidget>
@@ -120,6 +121,10 @@ class PlotView : public QWidget {
     // drawn at kDefaultImageSize.
     bool saveImage(const QString& path);
     static constexpr QSize kDefaultImageSize{800, 560};
+    // The plot as saveImage() draws it (every sample, full quality), laid out at `size`
+    // logical pixels and recorded as vector commands (searchable text): the datasheet
+    // places the designer's plots on its pages with this.
+    QPicture picture(const QSize& size);
     // The size saveImage() draws at: the widget's while it is shown, else the default.
     QSize imageSize() const;
     // The drawn curves as curve CSV text (curve_csv.hpp), put on the clipboard by the
