@@ -7,6 +7,8 @@
 // measured data and with errors.
 #include <gtest/gtest.h>
 
+#include <QPainter>
+#include <QPdfWriter>
 #include <QTemporaryDir>
 #include <filesystem>
 #include <memory>
@@ -276,6 +278,35 @@ TEST_P(DatasheetLayout, NoTextOverlapsOrLeavesThePage) {
     }
 }
 
+// A word's box is its font's full line height: the glyphs are in the middle of it.
+QRectF glyphs(const pdf::Word& w) {
+    const double h = w.yMax - w.yMin;
+    return QRectF(w.xMin + 0.2, w.yMin + 0.22 * h, w.xMax - w.xMin - 0.4, 0.56 * h);
+}
+
+// The check below sees text drawn over text (a 17-digit value over its label, as the old
+// sheet had it): two strings drawn 3 pt apart on one line read back as overlapping words.
+TEST(DatasheetLayoutCheck, SeesTextOnText) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("overlap.pdf"));
+    {
+        QPdfWriter writer(path);
+        writer.setResolution(72);
+        QPainter p(&writer);
+        QFont f(QStringLiteral("DejaVu Sans"));
+        f.setPointSizeF(7.0);
+        p.setFont(f);
+        p.drawText(QPointF(100, 100), QStringLiteral("K_qs"));
+        p.drawText(QPointF(103, 100), QStringLiteral("4008.7753105309307"));
+        p.drawText(QPointF(100, 200), QStringLiteral("apart"));
+        p.drawText(QPointF(200, 200), QStringLiteral("apart"));
+    }
+    const std::vector<pdf::Word> words = pdf::words(path.toStdString());
+    ASSERT_EQ(words.size(), 4u);
+    EXPECT_TRUE(overlap(glyphs(words[0]), glyphs(words[1])));
+    EXPECT_FALSE(overlap(glyphs(words[2]), glyphs(words[3])));
+}
+
 // The PDF read back: every word (the plots' tick labels, legends and titles too) inside
 // the page with a margin, and no two words on top of each other.
 TEST_P(DatasheetLayout, WordsReadBackApartAndOnThePage) {
@@ -286,11 +317,6 @@ TEST_P(DatasheetLayout, WordsReadBackApartAndOnThePage) {
     const std::vector<pdf::Word> words = pdf::words(path, &pages);
     ASSERT_EQ(static_cast<int>(pages.size()), GetParam().pages);
     ASSERT_GT(words.size(), 200u);
-    // a word's box is its font's full line height: the glyphs are in the middle of it
-    const auto glyphs = [](const pdf::Word& w) {
-        const double h = w.yMax - w.yMin;
-        return QRectF(w.xMin + 0.2, w.yMin + 0.22 * h, w.xMax - w.xMin - 0.4, 0.56 * h);
-    };
     for (std::size_t i = 0; i < words.size(); ++i) {
         const pdf::Word& w = words[i];
         const pdf::Page& page = pages[static_cast<std::size_t>(w.page - 1)];
