@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bushing/core/adams.hpp"
+#include "bushing/core/export/adams.hpp"
 
 // The Adams utility that returns an ARRAY's values. Weak, as the library's other Adams
 // utilities (fiesub.cpp): inside Adams the solver provides it; anywhere else it is null

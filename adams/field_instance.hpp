@@ -21,8 +21,8 @@
 #include <array>
 #include <string>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/model.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/model/model.hpp"
 
 namespace bushing::adams {
 

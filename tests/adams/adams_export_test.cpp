@@ -10,11 +10,11 @@
 #include <sstream>
 
 #include "adams_test_support.hpp"
-#include "bushing/core/adams.hpp"
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/csv.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/units.hpp"
 
 using namespace bushing::core;
 

@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "adams_test_support.hpp"
-#include "bushing/core/adams.hpp"
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/units.hpp"
 #include "fiesub.h"
 
 using namespace bushing::core;

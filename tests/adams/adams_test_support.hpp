@@ -4,7 +4,7 @@
 // the exports and the library are driven with.
 #include <dlfcn.h>
 
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
 #include "fiesub.h"
 
 namespace bushing::core::test {

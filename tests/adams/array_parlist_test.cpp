@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "adams_test_support.hpp"
-#include "bushing/core/adams.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/support/units.hpp"
 #include "fiesub.h"
 
 using namespace bushing::core;

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "adams_test_support.hpp"
-#include "bushing/core/adams.hpp"
-#include "bushing/core/model.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/model/model.hpp"
+#include "bushing/core/support/units.hpp"
 #include "fiesub.h"
 
 using namespace bushing::core;

@@ -16,8 +16,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bushing/core/elastic.hpp"
-#include "bushing/core/model.hpp"
+#include "bushing/core/model/elastic.hpp"
+#include "bushing/core/model/model.hpp"
 
 namespace bushing::core::test {
 

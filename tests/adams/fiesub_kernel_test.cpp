@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "adams_test_support.hpp"
-#include "bushing/core/adams.hpp"
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
 #include "fiesub.h"
 #include "fiesub_kernel.hpp"
 

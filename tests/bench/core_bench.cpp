@@ -1,9 +1,9 @@
 // Benchmarks of the core (figures are reported, never asserted).
 #include <benchmark/benchmark.h>
 
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/simulation.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/model/simulation.hpp"
 
 using namespace bushing::core;
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "../adams/fiesub_kernel.hpp"
-#include "bushing/core/adams.hpp"
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
 #include "fiesub.h"
 
 using namespace bushing::core;

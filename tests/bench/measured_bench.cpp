@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/fit.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/start_design.hpp"
-#include "bushing/core/synthetic.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/fit/fit.hpp"
+#include "bushing/core/fit/start_design.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/measured/synthetic.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
 
 using namespace bushing::core;
 

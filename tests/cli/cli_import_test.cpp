@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/design.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/measured/measured.hpp"
 #include "cli_test_support.hpp"
 
 using namespace bushing::test::cli_support;

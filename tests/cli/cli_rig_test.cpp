@@ -7,9 +7,9 @@
 #include <regex>
 #include <string>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/csv.hpp"
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/measured/csv.hpp"
 #include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;

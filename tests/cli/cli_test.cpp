@@ -13,13 +13,13 @@
 #include <utility>
 #include <vector>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/hydro.hpp"
-#include "bushing/core/inputs.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/runin.hpp"
-#include "bushing/core/start_design.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/design/inputs.hpp"
+#include "bushing/core/evaluation/runin.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/fit/start_design.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/model/hydro.hpp"
 #include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;

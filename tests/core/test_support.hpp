@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/design/design.hpp"
 
 namespace bushing::core::test {
 

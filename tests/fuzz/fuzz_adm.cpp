@@ -6,7 +6,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "bushing/core/adams.hpp"
+#include "bushing/core/export/adams.hpp"
 #include "fuzz_support.hpp"
 
 using namespace bushing::core;

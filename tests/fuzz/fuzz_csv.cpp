@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "bushing/core/csv.hpp"
-#include "bushing/core/errors.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/support/errors.hpp"
 #include "fuzz_support.hpp"
 
 using namespace bushing::core;

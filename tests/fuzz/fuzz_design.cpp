@@ -6,7 +6,7 @@
 #include <cstring>
 #include <vector>
 
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
 #include "fuzz_support.hpp"
 
 using namespace bushing::core;

@@ -6,7 +6,7 @@
 // positive frequency; column scales are finite and positive.
 #include <cmath>
 
-#include "bushing/core/measured.hpp"
+#include "bushing/core/measured/measured.hpp"
 #include "fuzz_support.hpp"
 
 using namespace bushing::core;

@@ -17,8 +17,8 @@
 #include <optional>
 #include <vector>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
 #include "field_instance.hpp"
 #include "fuzz_support.hpp"
 

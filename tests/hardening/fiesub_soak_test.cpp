@@ -43,10 +43,10 @@
 #include <vector>
 
 #include "../adams/adams_test_support.hpp"
-#include "bushing/core/adams.hpp"
-#include "bushing/core/evaluation.hpp"
-#include "bushing/core/model.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/evaluation/evaluation.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/model/model.hpp"
+#include "bushing/core/support/units.hpp"
 #include "fiesub.h"
 
 using namespace bushing::core;

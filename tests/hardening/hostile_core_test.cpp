@@ -2,9 +2,9 @@
 // a short message naming the file once, a line and the reason.
 #include <gtest/gtest.h>
 
-#include "bushing/core/csv.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/measured/measured.hpp"
 #include "hostile_files.hpp"
 
 using namespace bushing::core;

@@ -17,16 +17,16 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/csv.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/errors.hpp"
-#include "bushing/core/fit.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/model.hpp"
-#include "bushing/core/simulation.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/fit/fit.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/model/model.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/errors.hpp"
 
 using namespace bushing::core;
 namespace fs = std::filesystem;

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/elastic.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/model/elastic.hpp"
 #include "field_instance.hpp"
 
 using namespace bushing::core;

@@ -8,7 +8,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 
-#include "bushing/core/adams.hpp"
+#include "bushing/core/export/adams.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "ui_test_support.hpp"
 

@@ -12,7 +12,7 @@
 #include <tuple>
 #include <vector>
 
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
 #include "bushing/ui/main_window.hpp"
 #include "ui_test_support.hpp"
 

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/datasheet.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/errors.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/export/datasheet.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/support/errors.hpp"
 #include "bushing/ui/datasheet.hpp"
 #include "pdf_text.hpp"
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <memory>
 
-#include "bushing/core/measured.hpp"
-#include "bushing/core/synthetic.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/measured/synthetic.hpp"
 
 #include "ui_test_support.hpp"
 

@@ -16,7 +16,7 @@
 #include <QTest>
 #include <cmath>
 
-#include "bushing/core/units.hpp"
+#include "bushing/core/support/units.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/direction_selector.hpp"
 #include "bushing/ui/input_panel.hpp"

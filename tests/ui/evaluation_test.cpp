@@ -9,12 +9,12 @@
 #include <optional>
 #include <string>
 
-#include "bushing/core/units.hpp"
+#include "bushing/core/support/units.hpp"
 #include "bushing/ui/input_catalog.hpp"
 
-#include "bushing/core/design.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/synthetic.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/measured/synthetic.hpp"
 #include "ui_test_support.hpp"
 
 namespace bushing::ui {

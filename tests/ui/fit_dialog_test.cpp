@@ -18,9 +18,9 @@
 #include <complex>
 #include <cstdio>
 
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/model.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/model/model.hpp"
+#include "bushing/core/support/units.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/input_panel.hpp"

@@ -10,7 +10,7 @@
 #include <set>
 #include <utility>
 
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
 
 namespace bushing::ui {
 namespace {

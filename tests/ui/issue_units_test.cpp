@@ -2,7 +2,7 @@
 // direction's message reads deg and N*mm, as the CLI and the datasheet write it.
 #include <gtest/gtest.h>
 
-#include "bushing/core/issue.hpp"
+#include "bushing/core/support/issue.hpp"
 #include "bushing/ui/issue_list.hpp"
 
 using namespace bushing;

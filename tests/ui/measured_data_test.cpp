@@ -25,10 +25,10 @@
 #include <string>
 #include <utility>
 
-#include "bushing/core/fit.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/fit/fit.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/units.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/main_window.hpp"

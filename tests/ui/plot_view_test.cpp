@@ -13,7 +13,7 @@
 #include <map>
 #include <numbers>
 
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/loop_plot.hpp"
 #include "bushing/ui/plot_panel.hpp"

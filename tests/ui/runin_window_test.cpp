@@ -6,7 +6,7 @@
 #include <QSpinBox>
 #include <QTableWidget>
 
-#include "bushing/core/runin.hpp"
+#include "bushing/core/evaluation/runin.hpp"
 #include "bushing/ui/runin_window.hpp"
 #include "ui_test_support.hpp"
 

@@ -17,8 +17,8 @@
 #include <memory>
 #include <string>
 
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/errors.hpp"
+#include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/errors.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/measured_data.hpp"
 #include "bushing/ui/plot_panel.hpp"

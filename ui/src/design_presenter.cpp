@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bushing/core/errors.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/support/errors.hpp"
+#include "bushing/core/support/units.hpp"
 #include "bushing/ui/evaluation_runner.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "edit_commands.hpp"

@@ -10,7 +10,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "bushing/ui/parameter_row.hpp"

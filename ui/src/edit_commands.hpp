@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/design/design.hpp"
 
 namespace bushing::ui {
 

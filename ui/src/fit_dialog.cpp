@@ -21,9 +21,9 @@
 #include <set>
 #include <tuple>
 
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/model.hpp"
-#include "bushing/core/start_design.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/fit/start_design.hpp"
+#include "bushing/core/model/model.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
 #include "bushing/ui/input_catalog.hpp"

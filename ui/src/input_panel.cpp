@@ -9,8 +9,8 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
-#include "bushing/core/design.hpp"
-#include "bushing/core/direction_text.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/evaluation/direction_text.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/direction_selector.hpp"
 #include "bushing/ui/input_catalog.hpp"

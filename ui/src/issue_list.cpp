@@ -6,7 +6,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "bushing/core/direction_text.hpp"
+#include "bushing/core/evaluation/direction_text.hpp"
 #include "bushing/ui/input_catalog.hpp"
 
 namespace bushing::ui {

@@ -28,7 +28,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "bushing/core/datasheet.hpp"
+#include "bushing/core/export/datasheet.hpp"
 
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"

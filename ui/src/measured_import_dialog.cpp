@@ -16,8 +16,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/evaluation.hpp"
+#include "bushing/core/evaluation/evaluation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
 
 namespace bushing::ui {
 

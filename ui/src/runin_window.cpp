@@ -17,7 +17,7 @@
 #include <cmath>
 #include <vector>
 
-#include "bushing/core/validity.hpp"
+#include "bushing/core/design/validity.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/input_catalog.hpp"
 #include "bushing/ui/plot_view.hpp"

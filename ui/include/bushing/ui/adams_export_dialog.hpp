@@ -8,7 +8,7 @@
 #include <QFutureWatcher>
 #include <QString>
 
-#include "bushing/core/adams.hpp"
+#include "bushing/core/export/adams.hpp"
 #include "bushing/ui/design_presenter.hpp"
 
 class QComboBox;

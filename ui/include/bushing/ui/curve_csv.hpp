@@ -9,7 +9,7 @@
 #include <QString>
 #include <vector>
 
-#include "bushing/core/curves.hpp"
+#include "bushing/core/evaluation/curves.hpp"
 #include "bushing/ui/plot_view.hpp"
 
 namespace bushing::ui {

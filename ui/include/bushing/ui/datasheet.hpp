@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "bushing/core/datasheet.hpp"
+#include "bushing/core/export/datasheet.hpp"
 
 namespace bushing::ui {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/design.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/export/adams.hpp"
 #include "bushing/ui/evaluation.hpp"
 
 class QFileSystemWatcher;

@@ -6,8 +6,8 @@
 #include <QString>
 #include <QWidget>
 
-#include "bushing/core/direction.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/model/direction.hpp"
 
 class QLabel;
 class QTableWidget;

@@ -7,7 +7,7 @@
 #include <QWidget>
 #include <string>
 
-#include "bushing/core/direction.hpp"
+#include "bushing/core/model/direction.hpp"
 
 class QComboBox;
 class QLabel;

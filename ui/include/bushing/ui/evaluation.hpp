@@ -5,7 +5,7 @@
 // the time it took. Computed off the GUI thread (EvaluationRunner); widgets only display it.
 #include <cstdint>
 
-#include "bushing/core/evaluation.hpp"
+#include "bushing/core/evaluation/evaluation.hpp"
 
 namespace bushing::ui {
 

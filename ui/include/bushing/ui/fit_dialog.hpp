@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/design.hpp"
-#include "bushing/core/fit.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/fit/fit.hpp"
 
 class QCheckBox;
 class QComboBox;

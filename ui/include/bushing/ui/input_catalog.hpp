@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "bushing/core/inputs.hpp"
+#include "bushing/core/design/inputs.hpp"
 #include "bushing/ui/slider_scale.hpp"
 
 namespace bushing::ui {

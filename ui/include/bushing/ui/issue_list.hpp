@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/direction.hpp"
-#include "bushing/core/issue.hpp"
+#include "bushing/core/model/direction.hpp"
+#include "bushing/core/support/issue.hpp"
 
 class QLabel;
 class QListWidget;

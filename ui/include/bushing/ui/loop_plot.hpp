@@ -3,7 +3,7 @@
 // (Evaluation::curves), measured loops beneath them.
 #include <vector>
 
-#include "bushing/core/simulation.hpp"
+#include "bushing/core/model/simulation.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/plot_view.hpp"
 

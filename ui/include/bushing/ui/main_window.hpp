@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "bushing/core/curves.hpp"
+#include "bushing/core/evaluation/curves.hpp"
 
 #include "bushing/ui/evaluation.hpp"
 

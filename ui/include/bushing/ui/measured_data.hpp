@@ -13,8 +13,8 @@ class QTimer;
 #include <memory>
 #include <vector>
 
-#include "bushing/core/design.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/measured/measured.hpp"
 
 namespace bushing::ui {
 

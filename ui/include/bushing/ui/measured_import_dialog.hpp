@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "bushing/core/measured.hpp"
-#include "bushing/core/measured_columns.hpp"
+#include "bushing/core/design/measured_columns.hpp"
+#include "bushing/core/measured/measured.hpp"
 
 class QComboBox;
 class QLabel;

@@ -4,7 +4,7 @@
 // loss angle as markers on the frequency and amplitude plots. One legend entry per file.
 #include <vector>
 
-#include "bushing/core/evaluation.hpp"
+#include "bushing/core/evaluation/evaluation.hpp"
 #include "bushing/ui/measured_data.hpp"
 #include "bushing/ui/plot_view.hpp"
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "bushing/core/direction_design.hpp"
-#include "bushing/core/issue.hpp"
+#include "bushing/core/design/direction_design.hpp"
+#include "bushing/core/support/issue.hpp"
 #include "bushing/ui/input_catalog.hpp"
 
 class QDoubleSpinBox;

@@ -10,7 +10,7 @@
 #include <QWidget>
 #include <optional>
 
-#include "bushing/core/runin.hpp"
+#include "bushing/core/evaluation/runin.hpp"
 
 class QComboBox;
 class QLabel;

@@ -1,7 +1,7 @@
 #pragma once
 // Maps an input's typical range onto the integer positions of a QSlider, linearly or
 // logarithmically, so one slider step is a similar relative change across the range.
-#include "bushing/core/display_number.hpp"
+#include "bushing/core/support/display_number.hpp"
 
 namespace bushing::ui {
 

@@ -2,7 +2,7 @@
 // The static force-deflection curve: the elastic element (always current: it needs no
 // calibration) and the elastic element plus the friction backbone, with x1, x2 and the
 // start of the Kmax cap marked.
-#include "bushing/core/elastic.hpp"
+#include "bushing/core/model/elastic.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/plot_view.hpp"
 

@@ -4,7 +4,7 @@
 // and measured points as markers.
 #include <vector>
 
-#include "bushing/core/simulation.hpp"
+#include "bushing/core/model/simulation.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/plot_view.hpp"
 
