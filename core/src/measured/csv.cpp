@@ -22,12 +22,6 @@ std::string unitList(ColumnRole r) {
 }
 }  // namespace
 
-std::string formatNumber(double v) {
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
 DisplacementHistory parseDisplacementCsv(const std::string& text, const std::string& src,
                                          const ColumnMapping& mapping, int headerLine) {
     const std::size_t start = detail::checkTextEncoding(text, src);

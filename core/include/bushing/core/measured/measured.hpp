@@ -15,6 +15,10 @@
 
 namespace bushing::core {
 
+// The unit spellings (measured_columns.hpp has the roles) the importer reads for a role, the core
+// unit first (s, mm, N, Hz, N/mm, deg); none for the test id.
+std::vector<std::string_view> columnRoleUnits(ColumnRole r);
+
 struct ImportOptions {
     ColumnMapping mapping;
     ColumnUnits units;
