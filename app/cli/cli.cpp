@@ -16,6 +16,7 @@
 #include "bushing/core/datasheet.hpp"
 #include "bushing/core/design.hpp"
 #include "bushing/core/direction_text.hpp"
+#include "bushing/core/evaluation.hpp"
 #include "bushing/core/fit.hpp"
 #include "bushing/core/measured.hpp"
 #include "bushing/core/runin.hpp"
@@ -68,7 +69,7 @@ const CommandUsage kCommands[] = {
      "  export DESIGN --format adams-field|adams-bus|adams-rig|csv --out FILE|-\n"
      "              [--field-id N] [--i-marker N] [--j-marker N] [--library NAME]\n"
      "              [--routine NAME] [--units mm-N-s|m-N-s] [--direction D]\n"
-     "              [--travel MM[,DEG]] [--amplitude X0 --frequency HZ [--cycles N]]\n"
+     "              [--travel MM[,DEG]] [--amplitude X0] [--frequency HZ] [--cycles N]\n"
      "              [--layout user|array]\n"
      "              (--routine here is the Adams routine name, default Fiesub; --units\n"
      "              applies to adams-field and adams-rig, adams-bus is written in mm-N-s;\n"
@@ -76,7 +77,8 @@ const CommandUsage kCommands[] = {
      "              default 10 mm and 30 deg; adams-rig writes the test rig BASE.adm and\n"
      "              BASE.acf (--out BASE) driving --direction (default: the first\n"
      "              modelled) at X0 (mm or deg) and HZ for N cycles, default the run-in\n"
-     "              to the steady loop plus one; --layout array puts each par-list in an\n"
+     "              to the steady loop plus one; X0 and HZ default to the direction's\n"
+     "              reference loop, as runin's; --layout array puts each par-list in an\n"
      "              ARRAY the FIELD's USER(0, id) names)\n"},
     {"compare",
      "  compare DESIGN MEASURED.csv... [--direction D] [--routine R] [--json] [--out FILE|-]\n"
@@ -765,6 +767,19 @@ int cmdSimulate(const Args& a, std::ostream& out) {
     return 0;
 }
 
+// The loop `runin` drives when --amplitude and --frequency are left out (RunInRequest):
+// the direction's reference amplitude and characteristic frequency; zeros for a direction
+// the design does not model (exportAdamsRig then names it).
+struct ReferenceLoop {
+    double amplitudeMm = 0.0;  // mm, or deg for a rotational direction
+    double frequencyHz = 0.0;
+};
+ReferenceLoop referenceLoopOf(const Design& d, Direction dir) {
+    for (const auto& [direction, r] : modelledDirections(d))
+        if (direction == dir) return {referenceAmplitudeMm(r), characteristicFrequencyHz(r)};
+    return {};
+}
+
 int cmdExport(const Args& a, std::ostream& out) {
     if (a.positional.size() != 1) throw UsageError("expected one DESIGN file");
     const auto format = a.opt("format");
@@ -802,6 +817,7 @@ int cmdExport(const Args& a, std::ostream& out) {
     std::optional<AdamsRig> rig;  // adams-rig: the pair, written after the checks below
     std::string rigBase;
     Direction rigDirection = Direction::X;
+    ReferenceLoop rigDefaults;  // the values taken for a left-out --amplitude, --frequency
     try {
         if (*format == "adams-rig") {
             if (*outPath == "-")
@@ -817,8 +833,12 @@ int cmdExport(const Args& a, std::ostream& out) {
             } else {
                 o.direction = modelledDirections(d).front().first;
             }
-            o.amplitudeMm = a.number("amplitude", std::nullopt);
-            o.frequencyHz = a.number("frequency", std::nullopt);
+            // left out: the direction's reference loop, as runin takes it (RunInRequest)
+            rigDefaults = referenceLoopOf(d, o.direction);
+            o.amplitudeMm = a.number("amplitude", rigDefaults.amplitudeMm);
+            o.frequencyHz = a.number("frequency", rigDefaults.frequencyHz);
+            rigDefaults.amplitudeMm = a.opt("amplitude") ? 0.0 : o.amplitudeMm;
+            rigDefaults.frequencyHz = a.opt("frequency") ? 0.0 : o.frequencyHz;
             o.cycles = a.integer("cycles", 0, 1, 100000);
             // BASE, or BASE.adm / BASE.acf naming one of the pair
             rigBase = *outPath;
@@ -877,6 +897,16 @@ int cmdExport(const Args& a, std::ostream& out) {
         writeAdamsRig(rigBase, *rig);
         out << "wrote " << rigBase << ".adm and " << rigBase << ".acf (adams-rig, "
             << directionName(rigDirection) << ", " << rig->cycles << " cycles)\n";
+        const std::string unit = unitLabel(UnitKind::Length, isRotational(rigDirection));
+        if (rigDefaults.amplitudeMm > 0.0 || rigDefaults.frequencyHz > 0.0)
+            out << "the direction's reference loop (as runin): "
+                << (rigDefaults.amplitudeMm > 0.0
+                        ? "x0 = " + n(rigDefaults.amplitudeMm) + " " + unit
+                        : std::string())
+                << (rigDefaults.amplitudeMm > 0.0 && rigDefaults.frequencyHz > 0.0 ? ", " : "")
+                << (rigDefaults.frequencyHz > 0.0 ? "f = " + n(rigDefaults.frequencyHz) + " Hz"
+                                                  : std::string())
+                << "\n";
         return 0;
     }
     if (*outPath == "-") {

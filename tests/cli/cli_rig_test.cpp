@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 
@@ -72,7 +73,7 @@ TEST(CliRig, RefusalsExitTwoAndKeepThePreviousFiles) {
     const std::string out = " --out " + (dir() / "never").string();
     for (const Bad& b : {
              Bad{"--amplitude 1 --frequency 10 --out -", "writes two files"},
-             Bad{"--frequency 10" + out, "missing --amplitude"},
+             Bad{"--amplitude 0 --frequency 10" + out, "--amplitude: must be positive"},
              Bad{"--amplitude 1 --frequency 10 --cycles 0" + out, "--cycles"},
              Bad{"--amplitude 1 --frequency 10 --direction q" + out, "unknown direction 'q'"},
              Bad{"--amplitude 1 --frequency 10 --i-marker 3 --j-marker 3" + out, "markers"},
@@ -97,6 +98,60 @@ TEST(CliRig, RefusalsExitTwoAndKeepThePreviousFiles) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("kept.acf"), std::string::npos) << r.err;
     EXPECT_EQ(slurp(base.string() + ".adm"), "previous\n");
+}
+
+// Without --amplitude and --frequency the rig drives the loop runin takes by default: the
+// direction's reference loop (its amplitude and characteristic frequency), either left out
+// on its own.
+TEST(CliRig, LeftOutAmplitudeAndFrequencyAreTheReferenceLoopOfRunIn) {
+    for (const std::string name : {"x", "rz"}) {
+        const CliRun runin = cli("runin " + rigDesign() + " --direction " + name + " --json");
+        ASSERT_EQ(runin.code, 0) << runin.err;
+        const auto j = nlohmann::json::parse(runin.out);
+        const double x0 = j["amplitude"].get<double>(), f = j["frequency_hz"].get<double>();
+        ASSERT_GT(x0, 0.0);
+        ASSERT_GT(f, 0.0);
+        const fs::path base = dir() / ("rig-default-" + name);
+        CliRun r = cli("export " + rigDesign() + " --format adams-rig --direction " + name +
+                       " --out " + base.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        const bushing::core::Design d = bushing::core::loadDesign(rigDesign());
+        const auto direction = *bushing::core::directionFromName(name);
+        const int cycles = bushing::core::rigSteadyCycles(d, direction, x0, f);
+        EXPECT_NE(r.out.find("(adams-rig, " + name + ", " + std::to_string(cycles) + " cycles)"),
+                  std::string::npos)
+            << r.out;
+        EXPECT_NE(r.out.find("reference loop"), std::string::npos) << r.out;
+        // the same pair as with the reference loop written out
+        const fs::path given = dir() / ("rig-given-" + name);
+        r = cli("export " + rigDesign() + " --format adams-rig --direction " + name +
+                " --amplitude " + bushing::core::formatNumber(x0) + " --frequency " +
+                bushing::core::formatNumber(f) + " --out " + given.string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        EXPECT_EQ(r.out.find("reference loop"), std::string::npos) << r.out;
+        const auto body = [](const std::string& text, const std::string& file) {
+            std::string s = text;  // the names of the pair differ
+            for (auto p = s.find(file); p != std::string::npos; p = s.find(file))
+                s.erase(p, file.size());
+            return s;
+        };
+        // the motion statement: FUNCTION = X0*SIN(2*PI*F*TIME) (rotational: X0*DTOR*...)
+        const auto motion = [](const std::string& adm) {
+            const auto p = adm.find("*SIN(2*PI*");
+            return p == std::string::npos ? std::string() : adm.substr(adm.rfind('=', p), 40);
+        };
+        EXPECT_EQ(body(slurp(base.string() + ".acf"), base.filename().string()),
+                  body(slurp(given.string() + ".acf"), given.filename().string()));
+        EXPECT_FALSE(motion(slurp(base.string() + ".adm")).empty());
+        EXPECT_EQ(motion(slurp(base.string() + ".adm")), motion(slurp(given.string() + ".adm")));
+        // one left out: the given one kept, the other the reference loop's
+        r = cli("export " + rigDesign() + " --format adams-rig --direction " + name +
+                " --frequency 4 --cycles 2 --out " + (dir() / "rig-half").string());
+        ASSERT_EQ(r.code, 0) << r.err;
+        EXPECT_NE(r.out.find("x0 = " + bushing::core::formatNumber(x0)), std::string::npos)
+            << r.out;
+        EXPECT_EQ(r.out.find("f = "), std::string::npos) << r.out;
+    }
 }
 
 TEST(CliRig, HelpNamesTheRig) {
