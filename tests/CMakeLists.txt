@@ -52,6 +52,18 @@ target_compile_definitions(cli_tests PRIVATE
 add_dependencies(cli_tests bushing-cli)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
+# Every CSV the CLI writes, read by Python's csv module (and pandas where installed): the
+# header's names and units, no comment line.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli_csv.OutputsReadByPython
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/csv_outputs_test.py
+                   $<TARGET_FILE:bushing-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_csv_outputs)
+  set_tests_properties(cli_csv.OutputsReadByPython PROPERTIES LABELS cli)
+else()
+  message(STATUS "Python 3 not found: the CLI's CSV outputs are not read back by Python")
+endif()
+
 add_subdirectory(bench)
 if(BUSHING_BUILD_UI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt")
   add_subdirectory(ui)

@@ -305,10 +305,25 @@ void writeOutput(const std::optional<std::string>& path, const std::string& text
         writeFileAtomically(*path, text);
 }
 
-// The comment line over a CSV the tool writes: the direction and its columns' units. The
-// measured importer skips it (a '#' line), so the tool's own files read back.
-std::string unitsComment(Direction dir, const std::string& columns) {
-    return std::string("# direction ") + directionName(dir) + ": " + columns + "\n";
+// The header of a CSV the tool writes: each column's name with its unit in brackets, in the
+// measured importer's vocabulary (core column words), so the tool's files read back and
+// other programs (pandas, spreadsheets) take the first line as the header. No comment line:
+// what a file's numbers are about (direction, amplitude, notes) goes to the summary.
+std::string csvHeader(const std::vector<std::pair<std::string, std::string>>& columns) {
+    std::string h;
+    for (const auto& [name, unit] : columns)
+        h += (h.empty() ? "" : ",") + name + (unit.empty() ? "" : " [" + unit + "]");
+    return h + "\n";
+}
+
+// A force record: time [s], then displacement [mm] and force [N], or for a rotational
+// direction angle [deg] and torque [N*mm].
+std::string recordCsvHeader(Direction dir) {
+    const bool rot = isRotational(dir);
+    const DirectionUnits u = directionUnits(dir);
+    return csvHeader({{"time", "s"},
+                      {rot ? "angle" : "displacement", u.displacement},
+                      {rot ? "torque" : "force", u.force}});
 }
 
 std::string n(double v) {
@@ -599,9 +614,7 @@ int cmdLoop(const Args& a, std::ostream& out, std::ostream& err) {
     const int points = a.integer("points", 1024, 16, 1 << 20);
     const Model m(calibrated(l, a.positional[0]));
     const LoopResult r = simulateSteadyLoop(m, amp, freq, points);
-    std::string csv = unitsComment(l.direction, "time in s, displacement in " + u.d.displacement +
-                                                    ", force in " + u.d.force) +
-                      "time_s,displacement,force\n";
+    std::string csv = recordCsvHeader(l.direction);
     const std::size_t np = r.timeS.size() - 1;
     for (int c = 0; c < cycles; ++c) {
         for (std::size_t k = (c == 0 ? 0 : 1); k <= np; ++k)
@@ -651,7 +664,7 @@ std::vector<double> sweepFrequencies(double fmin, double fmax, int points) {
     return f;
 }
 
-int cmdSweep(const Args& a, std::ostream& out) {
+int cmdSweep(const Args& a, std::ostream& out, std::ostream& err) {
     const Loaded l = loadFor(a);
     const Units u = unitsOf(l.direction);
     const double amp = a.number("amplitude", std::nullopt);
@@ -666,13 +679,19 @@ int cmdSweep(const Args& a, std::ostream& out) {
     const auto freqs = sweepFrequencies(fmin, fmax, points);
     const auto pts =
         method == "time" ? frequencySweepTimeDomain(m, amp, freqs) : frequencySweep(m, amp, freqs);
-    std::string csv = unitsComment(l.direction, "amplitude " + n(amp) + " " + u.d.displacement +
-                                                    "; frequency in Hz, k_dyn in " + u.d.stiffness +
-                                                    ", loss angle in deg") +
-                      "frequency_hz,k_dyn,loss_angle_deg\n";
+    // the amplitude a column of its own: the file is a stiffness table the importer reads
+    std::string csv = csvHeader({{"amplitude", u.d.displacement},
+                                 {"frequency", "Hz"},
+                                 {"k_dyn", u.d.stiffness},
+                                 {"loss_angle", "deg"}});
     for (const auto& p : pts)
-        csv += n(p.frequencyHz) + "," + n(p.kDynNPerMm) + "," + n(p.lossAngleDeg) + "\n";
+        csv += n(amp) + "," + n(p.frequencyHz) + "," + n(p.kDynNPerMm) + "," + n(p.lossAngleDeg) +
+               "\n";
     writeOutput(a.opt("out"), csv, out);
+    (toStdout(a.opt("out")) ? err : out)
+        << "# sweep of direction " << directionName(l.direction) << " at x0 = " << n(amp) << " "
+        << u.d.displacement << ", " << points << " frequencies from " << n(fmin) << " to "
+        << n(fmax) << " Hz (" << method << " domain)\n";
     return 0;
 }
 
@@ -746,9 +765,8 @@ ImportOptions importOptions(const Args& a) {
     return o;
 }
 
-int cmdSimulate(const Args& a, std::ostream& out) {
+int cmdSimulate(const Args& a, std::ostream& out, std::ostream& err) {
     const Loaded l = loadFor(a);
-    const Units u = unitsOf(l.direction);
     const auto input = a.opt("input");
     if (!input) throw UsageError("missing --input DISP.csv");
     const ImportOptions imports = importOptions(a);
@@ -757,13 +775,13 @@ int cmdSimulate(const Args& a, std::ostream& out) {
         throw InputError(*input, h.headerLine, h.displacementColumn, "", why);
     const Model m(calibrated(l, a.positional[0]));
     const auto f = simulateHistory(m, h.timeS, h.displacementMm);
-    std::string csv = springPotHeaderLine(springPotMethodFor(m, h.timeS)) +
-                      unitsComment(l.direction, "time in s, displacement in " + u.d.displacement +
-                                                    ", force in " + u.d.force) +
-                      "time_s,displacement,force\n";
+    std::string csv = recordCsvHeader(l.direction);
     for (std::size_t k = 0; k < f.size(); ++k)
         csv += n(h.timeS[k]) + "," + n(h.displacementMm[k]) + "," + n(f[k]) + "\n";
     writeOutput(a.opt("out"), csv, out);
+    // how the spring-pot ran (core springPotMethodNote), beside the file rather than in it
+    if (const std::string note = springPotMethodNote(springPotMethodFor(m, h.timeS)); !note.empty())
+        (toStdout(a.opt("out")) ? err : out) << "# " << note << "\n";
     return 0;
 }
 
@@ -1438,10 +1456,7 @@ int cmdRunIn(const Args& a, std::ostream& out, std::ostream& err) {
     if (recordToStdout && a.flag("json"))
         throw UsageError("--json and --out - both write to standard output");
     if (outPath) {
-        std::string csv =
-            unitsComment(l.direction, "time in s, displacement in " + u.d.displacement +
-                                          ", force in " + u.d.force) +
-            "time_s,displacement,force\n";
+        std::string csv = recordCsvHeader(l.direction);
         for (std::size_t k = 0; k < r.timeS.size(); ++k)
             csv += n(r.timeS[k]) + "," + n(r.displacementMm[k]) + "," + n(r.forceN[k]) + "\n";
         writeOutput(outPath, csv, out);
@@ -1517,11 +1532,10 @@ int cmdRunIn(const Args& a, std::ostream& out, std::ostream& err) {
           << directionName(l.direction) << ", routine " << routineName(l.rubber.routine) << ": "
           << motion << "\n";
     if (!r.note.empty()) table << "# " << r.note << "\n";
-    table << unitsComment(l.direction, "k_dyn in " + u.d.stiffness +
-                                           ", dk in %, loss angle and its "
-                                           "difference in deg, mean force and max force "
-                                           "difference in " +
-                                           u.d.force)
+    table << "# direction " << directionName(l.direction) << ": k_dyn in " << u.d.stiffness
+          << ", dk in %, loss angle and its difference in deg, mean force and max force "
+             "difference in "
+          << u.d.force << "\n"
           << "cycle,k_dyn,dk_pct,loss_angle_deg,d_loss_deg,mean_force,max_force_difference\n";
     for (const RunInCycle& c : r.cycles)
         table << c.number << "," << fixed(c.harmonic.kDynNPerMm, 3) << ","
@@ -1602,7 +1616,7 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
         if (cmd == "sweep")
             return cmdSweep(
                 parseArgs(argv, with({"amplitude", "fmin", "fmax", "points", "method", "out"}), {}),
-                out);
+                out, err);
         if (cmd == "export")
             return cmdExport(parseArgs(argv,
                                        {"format", "out", "field-id", "i-marker", "j-marker",
@@ -1630,7 +1644,7 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
                 out);
         if (cmd == "simulate")
             return cmdSimulate(
-                parseArgs(argv, with({"input", "out", "columns", "header-line"}), {}), out);
+                parseArgs(argv, with({"input", "out", "columns", "header-line"}), {}), out, err);
         if (cmd == "runin")
             return cmdRunIn(
                 parseArgs(argv, with({"amplitude", "frequency", "cycles", "start", "out"}),

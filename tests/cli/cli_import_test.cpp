@@ -214,7 +214,7 @@ TEST(CliImport, SimulateAndDatasheetTakeTheOptions) {
     CliRun r =
         cli("simulate " + design() + " --input " + in + " --columns time=1,displacement=2 --out -");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("time_s,displacement,force"), std::string::npos);
+    EXPECT_NE(r.out.find("time [s],displacement [mm],force [N]"), std::string::npos);
     r = cli("simulate " + design() + " --input " + in);
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--columns time="), std::string::npos) << r.err;

@@ -101,7 +101,7 @@ TEST(Cli, LoopWritesCsvAndJsonSummary) {
     const double w = j["energy"].get<double>();
     EXPECT_NEAR(w, 3.14159265 * 0.25 * 1100.0 * std::sin(9.0 * 3.14159265 / 180.0), 0.01 * w);
     const std::string csv = withoutComments(slurp(out));
-    EXPECT_EQ(csv.rfind("time_s,displacement,force\n", 0), 0u);
+    EXPECT_EQ(csv.rfind("time [s],displacement [mm],force [N]\n", 0), 0u);
     EXPECT_EQ(countLines(csv), 1 + 2 * 256 + 1);
 }
 
@@ -112,7 +112,8 @@ TEST(Cli, SweepWritesCsvInBothMethods) {
                 " --amplitude 0.5 --fmin 0.1 --fmax 100 --points 12 --method " + method);
         ASSERT_EQ(r.code, 0) << r.err;
         const std::string csv = withoutComments(r.out);
-        EXPECT_EQ(csv.rfind("frequency_hz,k_dyn,loss_angle_deg\n", 0), 0u);
+        EXPECT_EQ(csv.rfind("amplitude [mm],frequency [Hz],k_dyn [N/mm],loss_angle [deg]\n", 0),
+                  0u);
         EXPECT_EQ(countLines(csv), 13);
     }
 }
@@ -127,7 +128,7 @@ TEST(Cli, SimulateArbitraryHistory) {
         cli("simulate " + defaultDesign() + " --input " + in + " --out " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string f = withoutComments(slurp(out));
-    EXPECT_EQ(f.rfind("time_s,displacement,force\n", 0), 0u);
+    EXPECT_EQ(f.rfind("time [s],displacement [mm],force [N]\n", 0), 0u);
     EXPECT_EQ(countLines(f), 202);
 }
 
@@ -570,11 +571,12 @@ TEST(Cli, RotationalDirectionIsLabelledInEveryOutput) {
     EXPECT_FALSE(has(r.out, " N/mm") || has(r.out, " mm,") || has(r.out, " mm:")) << r.out;
     r = cli("loop " + d + " --direction rz --amplitude 2 --frequency 15");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_TRUE(has(r.out, "displacement in deg, force in N*mm")) << r.out.substr(0, 200);
+    EXPECT_TRUE(has(r.out, "time [s],angle [deg],torque [N*mm]\n")) << r.out.substr(0, 200);
     EXPECT_TRUE(has(r.err, "x0 = 2 deg") && has(r.err, "N*mm/deg")) << r.err;
     r = cli("sweep " + d + " --direction rz --amplitude 2 --fmin 1 --fmax 10 --points 3");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_TRUE(has(r.out, "amplitude 2 deg") && has(r.out, "k_dyn in N*mm/deg")) << r.out;
+    EXPECT_TRUE(has(r.out, "amplitude [deg],") && has(r.out, "k_dyn [N*mm/deg]")) << r.out;
+    EXPECT_TRUE(has(r.err, "x0 = 2 deg")) << r.err;
     r = cli("compare-routines " + d + " --direction rz");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(has(r.out, "K_dyn [N*mm/deg]") && has(r.out, "x0 [deg]")) << r.out;
@@ -702,10 +704,44 @@ TEST(Cli, OwnOutputFilesReadBack) {
     r = cli("sweep " + d + " --amplitude 0.5 --fmin 0.1 --fmax 100 --points 4 --out -");
     fs::current_path(cwd);
     EXPECT_EQ(r.code, 0);
-    EXPECT_TRUE(has(r.out, "frequency_hz,k_dyn"));
+    EXPECT_TRUE(has(r.out, "frequency [Hz],k_dyn [N/mm]"));
     EXPECT_FALSE(fs::exists(dir() / "-"));
     // decade points print as decades, not 0.9999999999999999
-    EXPECT_TRUE(has(r.out, "\n1,") && has(r.out, "\n10,") && has(r.out, "\n100,")) << r.out;
+    EXPECT_TRUE(has(r.out, ",1,") && has(r.out, ",10,") && has(r.out, ",100,")) << r.out;
+}
+
+// The headers carry the units (no comment line): a sweep reads back as a stiffness table,
+// and a rotational direction's loop as a rotational test (angle, torque), refused for x.
+TEST(Cli, UnitsInTheHeaderReadBackByTheImporter) {
+    const std::string d = defaultDesign();
+    const fs::path sweep = dir() / "own-sweep.csv", loop = dir() / "own-loop-rz.csv";
+    CliRun r = cli("sweep " + d + " --amplitude 0.5 --fmin 1 --fmax 50 --points 4 --out " +
+                   sweep.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "# sweep of direction x at x0 = 0.5 mm")) << r.out;
+    EXPECT_NE(slurp(sweep)[0], '#');
+    r = cli("compare " + d + " " + sweep.string() + " --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["rows"].size(), 4u);
+    for (const auto& row : j["rows"]) {
+        EXPECT_EQ(row["kind"], "table");
+        EXPECT_NEAR(row["amplitude"].get<double>(), 0.5, 1e-12);
+        EXPECT_LT(std::abs(row["k_dyn_deviation_pct"].get<double>()), 1e-6) << row.dump();
+    }
+    ASSERT_EQ(
+        cli("loop " + d + " --direction rz --amplitude 0.5 --frequency 15 --out " + loop.string())
+            .code,
+        0);
+    EXPECT_EQ(slurp(loop).rfind("time [s],angle [deg],torque [N*mm]\n", 0), 0u);
+    r = cli("compare " + d + " " + loop.string() + " --direction rz --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["rows"].size(), 1u);
+    EXPECT_LT(std::abs(j["rows"][0]["k_dyn_deviation_pct"].get<double>()), 0.05);
+    r = cli("compare " + d + " " + loop.string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(has(r.err, "use it with rx, ry or rz")) << r.err;
 }
 
 // simulate --input reads headers and units as the measured importer does: the same history
@@ -802,7 +838,7 @@ TEST(Cli, RunInPrintsTheCyclesFromRestAndTheCountOfTheCore) {
                 0.01 * j["steady"]["k_dyn"].get<double>());
     EXPECT_NEAR(j["steady"]["k_dyn"].get<double>(), 1100.0, 1.1);
     const std::string csv = withoutComments(slurp(record));
-    EXPECT_EQ(csv.rfind("time_s,displacement,force\n", 0), 0u);
+    EXPECT_EQ(csv.rfind("time [s],displacement [mm],force [N]\n", 0), 0u);
     EXPECT_EQ(countLines(csv), 1 + 12 * 1024 + 1);
 
     // the table: a row per cycle, the steady row and the count
@@ -909,5 +945,6 @@ TEST(Cli, SimulateTakesAnAngleHistoryForARotationalDirectionOnly) {
     EXPECT_NE(r.err.find("angles.csv:1:2: its column 'angle_deg'"), std::string::npos) << r.err;
     r = cli("simulate " + defaultDesign() + " --direction rx --input " + path + " --out -");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("displacement in deg"), std::string::npos) << r.out.substr(0, 300);
+    EXPECT_NE(r.out.find("time [s],angle [deg],torque [N*mm]"), std::string::npos)
+        << r.out.substr(0, 300);
 }
