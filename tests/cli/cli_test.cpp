@@ -652,7 +652,7 @@ TEST(Cli, EverySubcommandHasItsOwnHelp) {
                             "compare", "fit", "compare-routines", "synthesize"}) {
         const CliRun r = cli(std::string(cmd) + " --help");
         EXPECT_EQ(r.code, 0) << cmd << r.err;
-        EXPECT_TRUE(has(r.out, std::string("  ") + cmd + " ")) << cmd << r.out;
+        EXPECT_EQ(r.out.rfind(std::string("Usage: bushing-cli ") + cmd, 0), 0u) << cmd << r.out;
         EXPECT_TRUE(r.err.empty()) << cmd << r.err;
     }
 }
@@ -871,7 +871,7 @@ TEST(Cli, RunInPrintsTheCyclesFromRestAndTheCountOfTheCore) {
     EXPECT_EQ(r.code, 2);
     r = cli("runin --help");
     EXPECT_EQ(r.code, 0);
-    EXPECT_TRUE(has(r.out, "  runin ")) << r.out;
+    EXPECT_TRUE(has(r.out, "Usage: bushing-cli runin ")) << r.out;
 }
 
 // A rotational direction's data: synthesize writes angle and torque columns, compare and

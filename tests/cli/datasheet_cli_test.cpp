@@ -157,7 +157,8 @@ TEST(CliDatasheet, DesignWithErrorsIsWrittenWithExit1) {
 TEST(CliDatasheet, HasItsOwnHelp) {
     const CliRun r = cli("datasheet --help");
     EXPECT_EQ(r.code, 0);
-    EXPECT_TRUE(has(r.out, "  datasheet DESIGN [--measured FILE...] --out FILE.pdf"));
+    EXPECT_TRUE(
+        has(r.out, "Usage: bushing-cli datasheet DESIGN [--measured FILE...] --out FILE.pdf"));
     EXPECT_TRUE(has(cli("--help").out, "  datasheet "));
 }
 
