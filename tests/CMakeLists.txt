@@ -64,6 +64,12 @@ else()
   message(STATUS "Python 3 not found: the CLI's CSV outputs are not read back by Python")
 endif()
 
+# help2man makes a sensible man page of bushing-cli's help (skipped without help2man).
+add_test(NAME cli_help.Help2manMakesTheManPage
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/help2man_test.sh $<TARGET_FILE:bushing-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_help2man)
+set_tests_properties(cli_help.Help2manMakesTheManPage PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+
 add_subdirectory(bench)
 if(BUSHING_BUILD_UI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt")
   add_subdirectory(ui)

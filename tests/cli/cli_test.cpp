@@ -948,3 +948,64 @@ TEST(Cli, SimulateTakesAnAngleHistoryForARotationalDirectionOnly) {
     EXPECT_NE(r.out.find("time [s],angle [deg],torque [N*mm]"), std::string::npos)
         << r.out.substr(0, 300);
 }
+
+// The help CLI11 writes from each command's rows: `help CMD` is `CMD --help`, every option
+// the usage line names has its line in the option table, no line is wider than 79 columns
+// (help2man and a terminal), and the top-level help lists every command.
+TEST(CliHelp, EveryCommandsHelpIsGeneratedFromItsOptions) {
+    const CliRun top = cli("--help");
+    ASSERT_EQ(top.code, 0);
+    for (const char* cmd :
+         {"new", "check", "calibrate", "loop", "sweep", "simulate", "runin", "export", "compare",
+          "fit", "compare-routines", "synthesize", "datasheet"}) {
+        const CliRun r = cli(std::string(cmd) + " --help");
+        ASSERT_EQ(r.code, 0) << cmd;
+        EXPECT_EQ(cli(std::string("help ") + cmd).out, r.out) << cmd;
+        EXPECT_TRUE(
+            has(top.out, std::string("\n  ") + cmd + (std::string(cmd) == "new" ? "\n" : " ")))
+            << cmd;
+        std::istringstream lines(r.out);
+        std::string line, usage;
+        bool inUsage = true;
+        while (std::getline(lines, line)) {
+            EXPECT_LE(line.size(), 79u) << cmd << ": " << line;
+            if (line.empty()) inUsage = false;
+            if (inUsage) usage += line + " ";
+        }
+        for (std::size_t p = usage.find("--"); p != std::string::npos;
+             p = usage.find("--", p + 2)) {
+            const std::string option = usage.substr(p, usage.find_first_of(" ]", p) - p);
+            EXPECT_TRUE(has(r.out, "\n  " + option + " ")) << cmd << ": " << option << "\n"
+                                                           << r.out;
+        }
+    }
+    std::istringstream lines(top.out);
+    std::string line;
+    while (std::getline(lines, line)) EXPECT_LE(line.size(), 79u) << line;
+}
+
+// CLI11's own parse errors: exit 2 as every usage error, the option named, the usage hint.
+TEST(CliHelp, ParseErrorsNameTheOptionAndExitTwo) {
+    const std::string d = defaultDesign();
+    CliRun r = cli("loop " + d + " --frequency 15 --amplitude");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(has(r.err, "--amplitude")) << r.err;
+    EXPECT_TRUE(has(r.err, "run 'bushing-cli --help' for usage")) << r.err;
+    r = cli("check " + d + " --routine kmax --routine exact");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(has(r.err, "--routine given twice")) << r.err;
+    r = cli("check " + d + " --colour=red");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(has(r.err, "unknown option '--colour=red' for 'check'")) << r.err;
+    r = cli("check " + d + " --direction=rz");  // --name=value as --name value
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = cli("help frobnicate");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(has(r.err, "unknown command 'frobnicate'")) << r.err;
+    r = cli("--version");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.out.rfind("bushing-cli ", 0), 0u) << r.out;
+    r = cli("");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(has(r.err, "Usage: bushing-cli COMMAND")) << r.err;
+}
