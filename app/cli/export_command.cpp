@@ -169,6 +169,7 @@ int cmdExport(const Args& a, std::ostream& out, std::ostream&) {
 }  // namespace
 
 std::vector<CommandSpec> exportCommands() {
+    const FieldExportOptions field;  // the defaults
     return {
         {"export",
          "DESIGN",
@@ -184,13 +185,15 @@ std::vector<CommandSpec> exportCommands() {
           {"field-id", "N", "the first FIELD's id (default 1)"},
           {"i-marker", "N", "marker I (default 1; I and J must differ)"},
           {"j-marker", "N", "marker J (default 2)"},
-          {"library", "NAME", "the Adams library name (default bushing_fiesub)"},
-          {"routine", "NAME", "the Adams routine name (default Fiesub)"},
+          {"library", "NAME", "the Adams library name (default " + field.library + ")"},
+          {"routine", "NAME", "the Adams routine name (default " + field.routine + ")"},
           {"units", "mm-N-s|m-N-s", "the units of adams-field and adams-rig (default mm-N-s)"},
           {"direction", "D",
            "adams-rig: the driven direction; csv: the plotted one (default: the first\n"
            "modelled)"},
-          {"travel", "MM[,DEG]", "adams-bus: the curves' range (default 10 mm and 30 deg)"},
+          {"travel", "MM[,DEG]",
+           "adams-bus: the curves' range (default: at least 10 mm and 30 deg, the static\n"
+           "curve plot's range where that is larger)"},
           {"amplitude", "X0",
            "adams-rig: the amplitude, mm or deg (default: the direction's reference loop,\n"
            "as runin's)"},

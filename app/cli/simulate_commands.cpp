@@ -19,13 +19,18 @@ using namespace bushing::core;
 
 namespace {
 
+// The defaults of loop and sweep (in the code and the help alike).
+constexpr int kLoopCycles = 1;
+constexpr int kLoopPoints = 1024;
+constexpr int kSweepPoints = 50;
+
 int cmdLoop(const Args& a, std::ostream& out, std::ostream& err) {
     const Loaded l = loadFor(a);
     const Units u = unitsOf(l.direction);
     const double amp = a.number("amplitude", std::nullopt);
     const double freq = a.number("frequency", std::nullopt);
-    const int cycles = a.integer("cycles", 1, 1, 1000);
-    const int points = a.integer("points", 1024, 16, 1 << 20);
+    const int cycles = a.integer("cycles", kLoopCycles, 1, 1000);
+    const int points = a.integer("points", kLoopPoints, 16, 1 << 20);
     const Model m(calibrated(l, a.positional[0]));
     const LoopResult r = simulateSteadyLoop(m, amp, freq, points);
     std::string csv = recordCsvHeader(l.direction);
@@ -85,7 +90,7 @@ int cmdSweep(const Args& a, std::ostream& out, std::ostream& err) {
     const double fmin = a.number("fmin", std::nullopt);
     const double fmax = a.number("fmax", std::nullopt);
     if (!(fmax > fmin)) throw UsageError("--fmax must exceed --fmin");
-    const int points = a.integer("points", 50, 2, 100000);
+    const int points = a.integer("points", kSweepPoints, 2, 100000);
     const std::string method = a.opt("method").value_or("frequency");
     if (method != "frequency" && method != "time")
         throw UsageError("--method: expected 'frequency' or 'time', got '" + method + "'");
@@ -272,8 +277,8 @@ std::vector<CommandSpec> simulationCommands() {
           {"frequency", "HZ", "the frequency, Hz", true},
           directionOption(),
           routineOption(),
-          {"cycles", "N", "periods written (default 1)"},
-          {"points", "N", "samples a period (default 1024)"},
+          {"cycles", "N", "periods written (default " + std::to_string(kLoopCycles) + ")"},
+          {"points", "N", "samples a period (default " + std::to_string(kLoopPoints) + ")"},
           {"out", "FILE.csv|-", "the CSV's file (default: stdout)"},
           jsonOption()},
          cmdLoop},
@@ -287,7 +292,7 @@ std::vector<CommandSpec> simulationCommands() {
           {"fmax", "HZ", "the highest frequency, Hz", true},
           directionOption(),
           routineOption(),
-          {"points", "N", "frequencies (default 50)"},
+          {"points", "N", "frequencies (default " + std::to_string(kSweepPoints) + ")"},
           {"method", "frequency|time",
            "the equivalent-linear model (default) or steady time-domain loops"},
           {"out", "FILE.csv|-", "the CSV's file (default: stdout)"}},
@@ -315,7 +320,9 @@ std::vector<CommandSpec> simulationCommands() {
           {"frequency", "HZ", "the frequency, Hz (default: the reference loop's)"},
           directionOption(),
           routineOption(),
-          {"cycles", "N", "cycles from rest (default 20)"},
+          {"cycles", "N",
+           "cycles from rest (default " + std::to_string(kDefaultRunInCycles) + ", at most " +
+               std::to_string(kMaxRunInCycles) + ")"},
           {"start", "centre|turning-point", "where the motion starts (default centre)"},
           {"out", "FILE.csv|-", "the force record from rest as CSV"},
           jsonOption()},

@@ -12,6 +12,9 @@ using namespace bushing::core;
 
 namespace {
 
+constexpr double kNoise = 0.01;  // the default relative noise
+constexpr int kSeed = 1;         // the default seed
+
 int cmdSynthesize(const Args& a, std::ostream& out, std::ostream&) {
     const Loaded l = loadFor(a);
     (void)calibrated(l, a.positional[0]);
@@ -19,9 +22,9 @@ int cmdSynthesize(const Args& a, std::ostream& out, std::ostream&) {
     if (!kind) throw UsageError("missing --kind loops|triangle|table");
     const auto outPath = a.opt("out");
     if (!outPath) throw UsageError("missing --out FILE");
-    const double noise = a.number("noise", 0.01, false);
+    const double noise = a.number("noise", kNoise, false);
     if (noise < 0.0 || noise > 0.5) throw UsageError("--noise must lie between 0 and 0.5");
-    const unsigned seed = static_cast<unsigned>(a.integer("seed", 1, 0, 1 << 30));
+    const unsigned seed = static_cast<unsigned>(a.integer("seed", kSeed, 0, 1 << 30));
     std::string text;
     if (*kind == "loops") {
         SyntheticLoopSpec s;
@@ -55,8 +58,8 @@ std::vector<CommandSpec> synthesizeCommands() {
          {{"kind", "loops|triangle|table",
            "sine loops, a constant-speed static test or a stiffness table", true},
           {"out", "FILE", "the file", true},
-          {"noise", "F", "relative noise, 0 to 0.5 (default 0.01)"},
-          {"seed", "N", "the noise's seed (default 1)"},
+          {"noise", "F", "relative noise, 0 to 0.5 (default " + n(kNoise) + ")"},
+          {"seed", "N", "the noise's seed (default " + std::to_string(kSeed) + ")"},
           directionOption(),
           routineOption()},
          cmdSynthesize},
