@@ -53,21 +53,27 @@ std::string optionUsage(const OptionSpec& o) {
     return o.required ? s : "[" + s + "]";
 }
 
-// The command's usage, generated from its rows: name, arguments and options, lines broken
-// before column 80, the first starting at column `first`, the others indented by `indent`.
-std::string synopsis(const CommandSpec& c, std::size_t first, std::size_t indent) {
-    std::vector<std::string> words{c.name};
+// Every help line ends before column kLineWidth; a command's option table puts the
+// options' help at kOptionColumn.
+constexpr std::size_t kLineWidth = 79;
+constexpr std::size_t kOptionColumn = 30;
+constexpr std::size_t kOptionHelpWidth = kLineWidth - kOptionColumn;
+
+// The command's usage, generated from its rows: name, arguments and options after `lead`
+// ("Usage: bushing-cli "), lines broken before kLineWidth, the later ones indented by
+// `indent`.
+std::string synopsis(const std::string& lead, const CommandSpec& c, std::size_t indent) {
+    std::vector<std::string> words;
     if (!c.arguments.empty()) words.push_back(c.arguments);
     for (const OptionSpec& o : c.options) words.push_back(optionUsage(o));
-    std::string text, line;
-    std::size_t column = first;
+    std::string text, line = lead + c.name;
     for (const std::string& w : words) {
-        if (!line.empty() && column + line.size() + 1 + w.size() > 79) {
+        if (line.size() + 1 + w.size() > kLineWidth) {
             text += line + "\n";
-            line = std::string(indent, ' ');
-            column = 0;
+            line = std::string(indent, ' ') + w;
+        } else {
+            line += " " + w;
         }
-        line += (line.empty() || line.find_first_not_of(' ') == std::string::npos ? "" : " ") + w;
     }
     return text + line + "\n";
 }
@@ -96,11 +102,6 @@ std::string oneBlankLine(std::string s) {
     return s;
 }
 
-// A command's help: the options' help starts at this column, every line ends before kLineWidth.
-constexpr std::size_t kOptionColumn = 30;
-constexpr std::size_t kLineWidth = 79;
-constexpr std::size_t kOptionHelpWidth = kLineWidth - kOptionColumn;
-
 // The help texts: `bushing-cli --help` lists every command with its usage, in the layout
 // help2man reads (Usage:, the description, sections, Options:); `CMD --help` is the
 // command's usage, what it does and CLI11's table of its arguments and options.
@@ -113,11 +114,11 @@ class HelpFormatter : public CLI::Formatter {
 
     std::string make_help(const CLI::App* app, std::string name,
                           CLI::AppFormatMode mode) const override {
-        if (app->get_parent() == nullptr) return topHelp();
+        if (app->get_parent() == nullptr) return topHelp(app, mode);
         for (const CommandSpec& c : commands_)
             if (c.name == app->get_name()) {
                 std::ostringstream out;
-                out << "Usage: bushing-cli " << synopsis(c, 19, 8) << "\n"
+                out << synopsis("Usage: bushing-cli ", c, 8) << "\n"
                     << wrapped(c.help, kLineWidth) << "\n\n"
                     << make_positionals(app) << make_groups(app, mode) << "\n"
                     << kFooter;
@@ -126,7 +127,7 @@ class HelpFormatter : public CLI::Formatter {
         return CLI::Formatter::make_help(app, name, mode);
     }
 
-    std::string topHelp() const {
+    std::string topHelp(const CLI::App* app, CLI::AppFormatMode mode) const {
         std::ostringstream out;
         out << "Usage: bushing-cli COMMAND [ARGUMENTS] [OPTIONS]\n"
             << "  or:  bushing-cli COMMAND --help\n"
@@ -134,12 +135,8 @@ class HelpFormatter : public CLI::Formatter {
             << "  or:  bushing-cli --version\n"
             << wrapped(kDescription, kLineWidth) << "\n\nCommands:\n";
         for (const CommandSpec& c : commands_)
-            out << "  " << synopsis(c, 2, 2) << wrapped(c.help, kLineWidth - 10, 10) << "\n";
-        out << "\nOptions:\n"
-            << "  -h, --help                print this help and exit (after COMMAND: the\n"
-            << "                            command's)\n"
-            << "  --version                 print the version and exit\n\n"
-            << kFooter;
+            out << synopsis("  ", c, 2) << wrapped(c.help, kLineWidth - 10, 10) << "\n";
+        out << make_groups(app, mode) << "\n" << kFooter;
         return out.str();
     }
 
@@ -222,9 +219,11 @@ std::string commandNames(const std::vector<CommandSpec>& commands) {
 int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
     try {
         const std::vector<CommandSpec> commands = allCommands();
-        auto help = std::make_shared<HelpFormatter>(commands);
+        std::map<std::string, Parsed> parsed;
+        std::unique_ptr<CLI::App> app =
+            makeParser(commands, parsed, std::make_shared<HelpFormatter>(commands));
         if (argv.empty()) {
-            err << help->topHelp();
+            err << app->help();
             return 2;
         }
         const auto find = [&](const std::string& name) -> const CommandSpec* {
@@ -236,12 +235,10 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
             return UsageError("unknown command '" + name + "' (expected " + commandNames(commands) +
                               ")");
         };
-        std::map<std::string, Parsed> parsed;
-        std::unique_ptr<CLI::App> app = makeParser(commands, parsed, help);
         // help COMMAND: the command's help, as COMMAND --help
         if (argv[0] == "help") {
             if (argv.size() == 1) {
-                out << help->topHelp();
+                out << app->help();
                 return 0;
             }
             if (!find(argv[1])) throw unknown(argv[1]);
