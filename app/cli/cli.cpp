@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "bushing/core/errors.hpp"
+#include "bushing/core/support/errors.hpp"
 #include "command.hpp"
 
 namespace bushing::cli {

@@ -1,10 +1,10 @@
 // bushing-cli datasheet: the A4 PDF of a design to hand on.
 #include <memory>
 
-#include "bushing/core/datasheet.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/validity.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/design/validity.hpp"
+#include "bushing/core/export/datasheet.hpp"
+#include "bushing/core/measured/measured.hpp"
 #include "command.hpp"
 #include "support.hpp"
 

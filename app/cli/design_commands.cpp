@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <sstream>
 
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/csv.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/direction_text.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/units.hpp"
-#include "bushing/core/validity.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/design/validity.hpp"
+#include "bushing/core/evaluation/direction_text.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/units.hpp"
 #include "command.hpp"
 #include "support.hpp"
 

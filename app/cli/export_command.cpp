@@ -2,10 +2,10 @@
 // and the designer's curves as CSV.
 #include <filesystem>
 
-#include "bushing/core/adams.hpp"
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/curves.hpp"
-#include "bushing/core/evaluation.hpp"
+#include "bushing/core/evaluation/curves.hpp"
+#include "bushing/core/evaluation/evaluation.hpp"
+#include "bushing/core/export/adams.hpp"
+#include "bushing/core/support/atomic_file.hpp"
 #include "command.hpp"
 #include "support.hpp"
 

@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "bushing/core/csv.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/direction_text.hpp"
-#include "bushing/core/fit.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/start_design.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/evaluation/direction_text.hpp"
+#include "bushing/core/fit/fit.hpp"
+#include "bushing/core/fit/start_design.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/measured/measured.hpp"
 #include "command.hpp"
 #include "support.hpp"
 

@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/csv.hpp"
-#include "bushing/core/direction_text.hpp"
-#include "bushing/core/measured.hpp"
-#include "bushing/core/runin.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/units.hpp"
+#include "bushing/core/evaluation/direction_text.hpp"
+#include "bushing/core/evaluation/runin.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/units.hpp"
 #include "command.hpp"
 #include "support.hpp"
 

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <sstream>
 
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/csv.hpp"
-#include "bushing/core/direction_text.hpp"
-#include "bushing/core/units.hpp"
-#include "bushing/core/validity.hpp"
+#include "bushing/core/design/validity.hpp"
+#include "bushing/core/evaluation/direction_text.hpp"
+#include "bushing/core/measured/csv.hpp"
+#include "bushing/core/support/atomic_file.hpp"
+#include "bushing/core/support/units.hpp"
 
 namespace bushing::cli {
 

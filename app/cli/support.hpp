@@ -9,10 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "bushing/core/calibration.hpp"
-#include "bushing/core/design.hpp"
-#include "bushing/core/direction.hpp"
-#include "bushing/core/measured.hpp"
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/design/design.hpp"
+#include "bushing/core/measured/measured.hpp"
+#include "bushing/core/model/direction.hpp"
 #include "command.hpp"
 
 namespace bushing::cli {

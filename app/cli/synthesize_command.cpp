@@ -1,8 +1,8 @@
 // bushing-cli synthesize: SYNTHETIC example data from the model plus noise, in the layouts
 // of rig software (core/synthetic.hpp), for trying the importer, compare and fit.
-#include "bushing/core/atomic_file.hpp"
-#include "bushing/core/simulation.hpp"
-#include "bushing/core/synthetic.hpp"
+#include "bushing/core/measured/synthetic.hpp"
+#include "bushing/core/model/simulation.hpp"
+#include "bushing/core/support/atomic_file.hpp"
 #include "command.hpp"
 #include "support.hpp"
 
