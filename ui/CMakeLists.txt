@@ -11,6 +11,7 @@ add_library(bushing_ui STATIC
   include/bushing/ui/application.hpp
   include/bushing/ui/curve_csv.hpp
   include/bushing/ui/desktop_habits.hpp
+  include/bushing/ui/datasheet.hpp
   include/bushing/ui/design_presenter.hpp
   include/bushing/ui/direction_selector.hpp
   include/bushing/ui/evaluation.hpp
@@ -42,6 +43,7 @@ add_library(bushing_ui STATIC
   src/application.cpp
   src/curve_csv.cpp
   src/desktop_habits.cpp
+  src/datasheet.cpp
   src/design_presenter.cpp
   src/direction_selector.cpp
   src/edit_commands.cpp
@@ -72,6 +74,8 @@ add_library(bushing_ui STATIC
   src/runin_window.cpp
 )
 target_include_directories(bushing_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Help > User's Guide finds the installed guide at <bin>/../<docdir>
+target_compile_definitions(bushing_ui PRIVATE BUSHING_INSTALL_DOCDIR="${CMAKE_INSTALL_DOCDIR}")
 target_link_libraries(bushing_ui
   PUBLIC bushing_core Qt6::Widgets
   PRIVATE Qt6::PrintSupport Qt6::Svg Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6 bushing_warnings)

@@ -114,12 +114,12 @@ const std::vector<EntryPoint>& solverEntryPoints() {
         {"synthesizeStiffnessTableCsv", {}},
         {"exportBusFile", {"design_presenter.cpp"}},
         {"exportFieldStatements", {"design_presenter.cpp"}},
-        // File > Export Datasheet runs it in a QtConcurrent worker
-        {"writeDatasheetPdf", {"main_window.cpp"}},
+        // Export > Datasheet computes the content in a QtConcurrent worker; the
+        // datasheet's renderer computes it for the CLI's one-call writeDatasheetPdf
+        {"datasheetContent", {"main_window.cpp", "datasheet.cpp"}},
         // Export > Adams test rig: its run-in count runs the solver's model, in a worker
         {"exportAdamsRig", {"main_window.cpp"}},
         {"rigSteadyCycles", {}},
-        {"datasheetPdf", {}},
         {"derivedParameters", {}},
     };
     return points;
@@ -133,7 +133,7 @@ const std::vector<EntryPoint>& fileReaders() {
         {"loadDesign", {}},
         {"defaultDesign", {"design_presenter.cpp"}},
         {"defaultDesignJson", {}},
-        {"writeFileAtomically", {}},
+        {"writeFileAtomically", {"datasheet.cpp"}},  // the datasheet's PDF
         {"parseDesign", {"design_presenter.cpp"}},
         {"readTextFile", {"measured_import_dialog.cpp"}},
         {"importMeasured", {"measured_import_dialog.cpp"}},

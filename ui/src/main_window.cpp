@@ -25,6 +25,8 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <filesystem>
+#include <memory>
 
 #include "bushing/core/export/adams.hpp"
 #include "bushing/core/export/datasheet.hpp"
@@ -32,6 +34,7 @@
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"
 #include "bushing/ui/curve_csv.hpp"
+#include "bushing/ui/datasheet.hpp"
 #include "bushing/ui/design_presenter.hpp"
 #include "bushing/ui/desktop_habits.hpp"
 #include "bushing/ui/deviation_table_window.hpp"
@@ -253,8 +256,8 @@ void MainWindow::createMenus() {
     file->addAction(saveAction_);
     file->addAction(saveAsAction_);
     file->addSeparator();
-    // Export > Datasheet: the core writes the PDF (the same file as `bushing-cli
-    // datasheet`), off the GUI thread since it calibrates every direction
+    // Export > Datasheet: the same sheet as `bushing-cli datasheet` (ui/datasheet.hpp), its
+    // content off the GUI thread since it calibrates every direction
     auto* datasheet = new QAction(QStringLiteral("&Datasheet (PDF)\u2026"), this);
     connect(datasheet, &QAction::triggered, this, [this] {
         const QString start = suggestedSavePath(presenter_->filePath(), designFileStem(),
@@ -270,11 +273,20 @@ void MainWindow::createMenus() {
         o.issued = core::utcTimestampNow();
         o.source = QFileInfo(presenter_->filePath()).fileName().toStdString();
         const core::Design design = presenter_->design();
-        const std::string target = QDir::toNativeSeparators(path).toStdString();
-        auto* watcher = new QFutureWatcher<QString>(this);
-        connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
-            const QString error = watcher->result();
+        const std::filesystem::path target = QDir::toNativeSeparators(path).toStdString();
+        // the content (every direction calibrated) in a worker; the pages, drawn by the
+        // designer's plot classes, and the file on the GUI thread
+        using Content = std::pair<std::shared_ptr<core::DatasheetContent>, QString>;
+        auto* watcher = new QFutureWatcher<Content>(this);
+        connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, path, target] {
+            const auto [content, failed] = watcher->result();
             watcher->deleteLater();
+            QString error = failed;
+            try {
+                if (content) writeDatasheetPdf(renderDatasheet(*content), target);
+            } catch (const std::exception& e) {
+                error = QString::fromUtf8(e.what());
+            }
             if (!error.isEmpty())
                 QMessageBox::critical(this, QStringLiteral("Datasheet not written"), error);
             else
@@ -282,12 +294,12 @@ void MainWindow::createMenus() {
                     QStringLiteral("Wrote datasheet %1").arg(QDir::toNativeSeparators(path)), 6000);
         });
         statusBar()->showMessage(QStringLiteral("Writing the datasheet\u2026"));
-        watcher->setFuture(QtConcurrent::run([design, o, target]() -> QString {
+        watcher->setFuture(QtConcurrent::run([design, o]() -> Content {
             try {
-                core::writeDatasheetPdf(design, o, target);
-                return {};
+                return {std::make_shared<core::DatasheetContent>(core::datasheetContent(design, o)),
+                        {}};
             } catch (const std::exception& e) {
-                return QString::fromUtf8(e.what());
+                return {nullptr, QString::fromUtf8(e.what())};
             }
         }));
     });
@@ -543,10 +555,10 @@ void MainWindow::closeDocument() {
 
 QString MainWindow::userGuidePath() {
     const QDir bin(QCoreApplication::applicationDirPath());
-    // installed: <prefix>/bin and <prefix>/share/doc/BushingDesigner; not installed: the
-    // build tree (build/app/designer, build/tests/ui, ...) inside the source tree
+    // installed: <prefix>/bin and <prefix>/<docdir> (the build's CMAKE_INSTALL_DOCDIR); not
+    // installed: the build tree (build/app/designer, build/tests/ui, ...) inside the source tree
     QStringList candidates = {
-        bin.filePath(QStringLiteral("../share/doc/BushingDesigner/guide.md"))};
+        bin.filePath(QStringLiteral("../" BUSHING_INSTALL_DOCDIR "/guide.md"))};
     QDir up = bin;
     for (int level = 0; level < 5 && up.cdUp(); ++level)
         candidates << up.filePath(QStringLiteral("docs/guide.md"));

@@ -35,12 +35,4 @@ SliderScale sliderScaleAround(double value, bool logarithmic, double linearFloor
     return SliderScale(value - half * step, value + half * step, false, n);
 }
 
-double roundForDisplay(double value, int decimals, int significant) {
-    if (!std::isfinite(value) || value == 0.0) return value;
-    const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(value))));
-    const int places = std::min(decimals, significant - 1 - magnitude);
-    const double scale = std::pow(10.0, places);
-    return std::round(value * scale) / scale;
-}
-
 }  // namespace bushing::ui

@@ -33,35 +33,28 @@ enum class Quantity { Time, Length, Force, Frequency, Stiffness, Angle, Text };
 // One row per column role: its key, what it measures, and the mapping and unit override
 // fields that name its column. The words a header names a role by are the vocabulary of
 // column_words.cpp.
-struct RoleRow {
-    ColumnRole role;
-    std::string_view key;
-    Quantity quantity;
-    std::string ColumnMapping::*mapping;  // the role's column name
-    std::string ColumnUnits::*units;      // its unit override; null: no unit (test ids)
-};
-
-const std::vector<RoleRow>& roleTable() {
-    static const std::vector<RoleRow> rows = {
-        {ColumnRole::Time, "time", Quantity::Time, &ColumnMapping::time, &ColumnUnits::time},
-        {ColumnRole::Displacement, "displacement", Quantity::Length, &ColumnMapping::displacement,
-         &ColumnUnits::displacement},
-        {ColumnRole::Force, "force", Quantity::Force, &ColumnMapping::force, &ColumnUnits::force},
-        {ColumnRole::Frequency, "frequency", Quantity::Frequency, &ColumnMapping::frequency,
-         &ColumnUnits::frequency},
-        {ColumnRole::Amplitude, "amplitude", Quantity::Length, &ColumnMapping::amplitude,
-         &ColumnUnits::amplitude},
-        {ColumnRole::Stiffness, "stiffness", Quantity::Stiffness, &ColumnMapping::stiffness,
-         &ColumnUnits::stiffness},
-        {ColumnRole::LossAngle, "loss_angle", Quantity::Angle, &ColumnMapping::lossAngle,
-         &ColumnUnits::lossAngle},
-        {ColumnRole::Test, "test", Quantity::Text, &ColumnMapping::test, nullptr},
-    };
-    return rows;
-}
-
-const RoleRow& roleRow(ColumnRole r) {
-    return roleTable()[static_cast<std::size_t>(r)];  // rows in enum order
+// The physical quantity of each role's column (the roles' keys and their fields of the
+// design file's mapping are design/measured_columns.cpp's table).
+Quantity roleQuantity(ColumnRole r) {
+    switch (r) {
+        case ColumnRole::Time:
+            return Quantity::Time;
+        case ColumnRole::Displacement:
+            return Quantity::Length;
+        case ColumnRole::Force:
+            return Quantity::Force;
+        case ColumnRole::Frequency:
+            return Quantity::Frequency;
+        case ColumnRole::Amplitude:
+            return Quantity::Length;
+        case ColumnRole::Stiffness:
+            return Quantity::Stiffness;
+        case ColumnRole::LossAngle:
+            return Quantity::Angle;
+        case ColumnRole::Test:
+            return Quantity::Text;
+    }
+    return Quantity::Text;
 }
 
 // The units a column may be written in, with the factor to the core unit. Spellings are
@@ -136,7 +129,7 @@ const std::vector<UnitRow>& unitTable() {
 // role without units). Blanks are ignored, '_' reads as '/' and "per" between two units as
 // '/' ("kn_per_mm" = "kN/mm").
 const UnitRow* findUnit(ColumnRole role, const std::string& unitIn) {
-    const Quantity q = roleRow(role).quantity;
+    const Quantity q = roleQuantity(role);
     std::string u = lower(unitIn);
     u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
     if (u.empty() || q == Quantity::Text) return nullptr;
@@ -153,7 +146,7 @@ const UnitRow* findUnit(ColumnRole role, const std::string& unitIn) {
 double unitScale(ColumnRole role, const std::string& unitIn) {
     std::string u = unitIn;
     u.erase(std::remove(u.begin(), u.end(), ' '), u.end());
-    if (u.empty() || roleRow(role).quantity == Quantity::Text) return 1.0;
+    if (u.empty() || roleQuantity(role) == Quantity::Text) return 1.0;
     const UnitRow* row = findUnit(role, unitIn);
     return row ? row->toCoreUnit : std::nan("");
 }
@@ -225,33 +218,12 @@ bool parseNumber(std::string_view cell, bool decimalComma, double& v) {
 
 }  // namespace
 
-std::string_view columnRoleKey(ColumnRole r) {
-    return roleRow(r).key;
-}
-
 std::vector<std::string_view> columnRoleUnits(ColumnRole r) {
     std::vector<std::string_view> out;
-    const Quantity q = roleRow(r).quantity;
+    const Quantity q = roleQuantity(r);
     for (const UnitRow& u : unitTable())
         if (u.quantity == q && u.listed) out.push_back(u.spelling);
     return out;
-}
-
-std::string& ColumnMapping::operator[](ColumnRole r) {
-    return this->*roleRow(r).mapping;
-}
-
-const std::string& ColumnMapping::operator[](ColumnRole r) const {
-    return const_cast<ColumnMapping&>(*this)[r];
-}
-
-std::string* ColumnUnits::operator[](ColumnRole r) {
-    const auto field = roleRow(r).units;
-    return field ? &(this->*field) : nullptr;
-}
-
-const std::string* ColumnUnits::operator[](ColumnRole r) const {
-    return const_cast<ColumnUnits&>(*this)[r];
 }
 
 namespace {
@@ -1019,7 +991,7 @@ StiffnessPoint readStiffnessPoint(const RowValues& row, const ImportHeader& h,
 // whose columns say both.
 void readMotion(const ImportHeader& h, MeasuredData& d, const std::string& src) {
     for (ColumnRole role : h.readRoles) {
-        const Quantity q = roleRow(role).quantity;
+        const Quantity q = roleQuantity(role);
         if (q != Quantity::Length && q != Quantity::Force && q != Quantity::Stiffness) continue;
         const auto c = static_cast<std::size_t>(h.column(role));
         MeasuredMotion m = MeasuredMotion::Unstated;

@@ -18,22 +18,6 @@ namespace bushing::core {
 
 namespace fs = std::filesystem;
 
-InputError::InputError(std::string f, int l, int c, std::string k, const std::string& message)
-    : std::runtime_error([&] {
-          std::string s;
-          if (!f.empty()) s += f;
-          if (l > 0) s += ":" + std::to_string(l);
-          if (l > 0 && c > 0) s += ":" + std::to_string(c);
-          if (!s.empty()) s += ": ";
-          if (!k.empty()) s += k + ": ";
-          return s + message;
-      }()),
-      file(std::move(f)),
-      line(l),
-      column(c),
-      key(std::move(k)),
-      detail(message) {}
-
 void writeFileAtomically(const std::string& path, const std::string& content) {
     const fs::path target(path);
     std::error_code ec;

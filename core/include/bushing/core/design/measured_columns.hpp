@@ -36,9 +36,6 @@ enum class MeasuredMotion { Unstated, Translational, Rotational };
 // The role's name in the importer's messages and in DetectedColumn::role: "time",
 // "displacement", "force", "frequency", "amplitude", "stiffness", "loss_angle", "test".
 std::string_view columnRoleKey(ColumnRole r);
-// The unit spellings the importer reads for a role, the core unit first (s, mm, N, Hz,
-// N/mm, deg); none for the test id.
-std::vector<std::string_view> columnRoleUnits(ColumnRole r);
 
 // Explicit columns: a header cell as written or its name without the unit ("Position
 // Feedback" for "Position Feedback [mm]"), or "#N" for the N-th column (1-based, for a

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "bushing/core/design/measured_columns.hpp"
+#include "bushing/core/support/number_format.hpp"  // formatNumber, for the CSV writers
 
 namespace bushing::core {
 
@@ -29,8 +30,5 @@ DisplacementHistory parseDisplacementCsv(const std::string& text, const std::str
                                          const ColumnMapping& mapping = {}, int headerLine = 0);
 DisplacementHistory readDisplacementCsv(const std::string& path, const ColumnMapping& mapping = {},
                                         int headerLine = 0);
-
-// Shortest text that reads back to the same double ("%.17g" trimmed).
-std::string formatNumber(double v);
 
 }  // namespace bushing::core

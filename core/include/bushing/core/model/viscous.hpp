@@ -44,7 +44,7 @@ struct RealizationSpec {
 
 // Default band and branch count for a calibration pair: [f_qs/3, 30*f_cal], anchor
 // f_cal, 16 branches, relaxation times reaching two decades beyond each band edge.
-// Measured (tests/core/viscous_test.cpp, Realisation): worst deviation from the law over
+// Measured (tests/core/model/viscous_test.cpp, Realisation): worst deviation from the law over
 // the band 0.43 % for any 0 < alpha <= 1 on the default band. One decade of margin is
 // not enough for small alpha (7.5 % at alpha = 0.02): the flat relaxation spectrum of a
 // nearly elastic law must continue well beyond the band, or the last branch's loss shows.
@@ -59,8 +59,9 @@ ViscousNetwork realizeFractionalLaw(const FractionalLaw& law, const RealizationS
 // and the law-independent part of the design matrix, and the last fit's set of non-zero
 // branches as the start of the next (nearby laws keep it, so a pass is one solve instead of
 // one per branch). The networks are those of realizeFractionalLaw, bit for bit (the final
-// weights are the least-squares solution on that set either way; tests/core/viscous_test.cpp).
-// A value to use within one thread (one per calibration), not shared.
+// weights are the least-squares solution on that set either way;
+// tests/core/model/viscous_test.cpp). A value to use within one thread (one per calibration), not
+// shared.
 class FractionalLawRealizer {
   public:
     explicit FractionalLawRealizer(const RealizationSpec& spec);
