@@ -36,7 +36,7 @@ packages=(
   libeigen3-dev libceres-dev nlohmann-json3-dev libcsv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libsundials-dev
-  libcli11-dev help2man
+  libcli11-dev help2man python3 python3-pandas
   dpkg-dev fakeroot file lintian desktop-file-utils
   xvfb xauth
   poppler-utils

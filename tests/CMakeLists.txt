@@ -74,6 +74,11 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # Every CSV the CLI writes, read by Python's csv module (and pandas where installed): the
 # header's names and units, no comment line.
+# The distribution's interpreter first (scripts/setup.sh installs python3-pandas for it),
+# not one a version manager puts first on the PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME cli_csv.OutputsReadByPython
