@@ -39,8 +39,8 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE bushing_core bushing_field nlohmann_json::nlohmann_json
                                          bushing_warnings GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE BUSHING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The PDF writer is internal to the core (core/src/export/pdf_writer.hpp); its tests read it
-# there. The tests of each core folder are in the folder of the same name under tests/core.
+# Some tests read the core's internal headers (core/src: the decimal parser, the tokenizer).
+# The tests of each core folder are in the folder of the same name under tests/core.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src
                                               ${CMAKE_CURRENT_SOURCE_DIR}/core)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
@@ -56,15 +56,44 @@ set_tests_properties(core.layering PROPERTIES LABELS core)
 set_tests_properties(core.layering_refuses_upward_includes PROPERTIES LABELS core
   PASS_REGULAR_EXPRESSION "src/model/upward[.]cpp: includes bushing/core/fit/fit[.]hpp: the model layer may use support, not fit.*include/bushing/core/loose[.]hpp: outside every folder|include/bushing/core/loose[.]hpp: outside every folder.*src/model/upward[.]cpp: includes bushing/core/fit/fit[.]hpp: the model layer may use support, not fit")
 
-add_executable(cli_tests cli/cli_test.cpp cli/cli_rig_test.cpp cli/datasheet_cli_test.cpp
-                         cli/cli_import_test.cpp)
+add_executable(cli_tests cli/cli_test.cpp cli/cli_rig_test.cpp cli/cli_import_test.cpp)
+# `datasheet` is drawn by the UI library: a build without it has no datasheet to test
+if(TARGET bushing_ui)
+  target_sources(cli_tests PRIVATE cli/datasheet_cli_test.cpp)
+  target_compile_definitions(cli_tests PRIVATE BUSHING_CLI_DATASHEET=1)
+endif()
 target_link_libraries(cli_tests PRIVATE bushing_core nlohmann_json::nlohmann_json bushing_warnings
                                         GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   BUSHING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BUSHING_CLI_PATH="$<TARGET_FILE:bushing-cli>")
 add_dependencies(cli_tests bushing-cli)
+# the datasheet read back with poppler's pdftotext (tests/pdf_text.hpp)
+target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# Every CSV the CLI writes, read by Python's csv module (and pandas where installed): the
+# header's names and units, no comment line.
+# The distribution's interpreter first (scripts/setup.sh installs python3-pandas for it),
+# not one a version manager puts first on the PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli_csv.OutputsReadByPython
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/csv_outputs_test.py
+                   $<TARGET_FILE:bushing-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_csv_outputs)
+  set_tests_properties(cli_csv.OutputsReadByPython PROPERTIES LABELS cli)
+else()
+  message(STATUS "Python 3 not found: the CLI's CSV outputs are not read back by Python")
+endif()
+
+# help2man makes a sensible man page of bushing-cli's help (skipped without help2man).
+add_test(NAME cli_help.Help2manMakesTheManPage
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/help2man_test.sh $<TARGET_FILE:bushing-cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_help2man)
+set_tests_properties(cli_help.Help2manMakesTheManPage PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 
 add_subdirectory(bench)
 if(BUSHING_BUILD_UI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt")

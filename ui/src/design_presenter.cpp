@@ -527,6 +527,11 @@ void DesignPresenter::changed() {
 }
 
 void DesignPresenter::requestEvaluation() {
+    if (!userAmplitudes_ && !measured_.empty()) {  // the design's x0 may have changed
+        const std::vector<double> before = plotOptions_.amplitudesMm;
+        applyPlotDefaults();
+        if (plotOptions_.amplitudesMm != before) emit plotOptionsChanged();
+    }
     PlotOptions o = plotOptions_;
     o.direction = direction_;
     o.directionModelled = directionState() != DirectionState::NotModelled;
@@ -554,8 +559,70 @@ void DesignPresenter::requestEvaluation() {
     if (othersPending_ && othersFrom_ == 0) othersFrom_ = requested_;
 }
 
+DataPlotDefaults dataPlotDefaults(
+    const std::vector<std::shared_ptr<const core::MeasuredData>>& data) {
+    constexpr std::size_t kMaxAmplitudes = 8;  // as the plot bar takes
+    std::vector<double> amplitudes;
+    DataPlotDefaults out;
+    // 4 significant digits, as the plot bar shows them (3.483 mm, not 3.48318)
+    const auto rounded = [](double v) {
+        const double scale = std::pow(10.0, 3 - std::floor(std::log10(v)));
+        return std::round(v * scale) / scale;
+    };
+    const auto add = [&](double measured) {
+        if (!(measured > 0.0) || !std::isfinite(measured)) return;
+        const double a = rounded(measured);
+        for (double b : amplitudes)
+            if (std::abs(a - b) <= 0.03 * b) return;
+        if (amplitudes.size() < kMaxAmplitudes) amplitudes.push_back(a);
+    };
+    for (const std::shared_ptr<const core::MeasuredData>& d : data) {
+        if (!d) continue;
+        for (const core::MeasuredLoop& l : d->loops) {
+            add(l.amplitudeMm);
+            if (!out.loopFrequencyHz && l.frequencyHz > 0.0 && std::isfinite(l.frequencyHz))
+                out.loopFrequencyHz = rounded(l.frequencyHz);
+        }
+        for (const core::StiffnessPoint& p : d->table) add(p.amplitudeMm);
+    }
+    if (!amplitudes.empty()) {
+        std::sort(amplitudes.begin(), amplitudes.end());
+        out.amplitudesMm = std::move(amplitudes);
+    }
+    return out;
+}
+
+void DesignPresenter::applyPlotDefaults() {
+    PlotOptions o = chosen_;
+    const DataPlotDefaults data = dataPlotDefaults(measured_);
+    if (!userAmplitudes_ && data.amplitudesMm) {
+        o.amplitudesMm = *data.amplitudesMm;
+        // and the direction's own x0, at which its calibration points are marked, so that
+        // they sit on a curve too
+        const double x0 = core::referenceAmplitudeMm(rubber());
+        const bool listed = std::any_of(o.amplitudesMm.begin(), o.amplitudesMm.end(),
+                                        [x0](double a) { return std::abs(a - x0) <= 0.03 * x0; });
+        if (!listed && x0 > 0.0 && std::isfinite(x0) && o.amplitudesMm.size() < 8) {
+            o.amplitudesMm.push_back(x0);
+            std::sort(o.amplitudesMm.begin(), o.amplitudesMm.end());
+        }
+    }
+    if (!userFrequency_ && data.loopFrequencyHz) o.loopFrequencyHz = *data.loopFrequencyHz;
+    plotOptions_ = std::move(o);
+}
+
 void DesignPresenter::setPlotOptions(PlotOptions options) {
-    plotOptions_ = std::move(options);
+    // what differs from the options in use is the user's choice from now on
+    if (options.amplitudesMm != plotOptions_.amplitudesMm) {
+        userAmplitudes_ = true;
+        chosen_.amplitudesMm = options.amplitudesMm;
+    }
+    if (options.loopFrequencyHz != plotOptions_.loopFrequencyHz) {
+        userFrequency_ = true;
+        chosen_.loopFrequencyHz = options.loopFrequencyHz;
+    }
+    chosen_.compareRoutine = options.compareRoutine;
+    applyPlotDefaults();
     requestEvaluation();
     emit plotOptionsChanged();
 }
@@ -563,7 +630,12 @@ void DesignPresenter::setPlotOptions(PlotOptions options) {
 void DesignPresenter::setMeasuredData(std::vector<std::shared_ptr<const core::MeasuredData>> data) {
     if (data == measured_) return;
     measured_ = std::move(data);
+    const PlotOptions before = plotOptions_;
+    applyPlotDefaults();
     requestEvaluation();
+    if (before.amplitudesMm != plotOptions_.amplitudesMm ||
+        before.loopFrequencyHz != plotOptions_.loopFrequencyHz)
+        emit plotOptionsChanged();
 }
 
 void DesignPresenter::onEvaluated(std::shared_ptr<const Evaluation> result) {

@@ -79,7 +79,8 @@ MarkerShape measuredMarker(int index) {
 MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
                                 const std::vector<core::MeasuredModel>& model,
                                 const std::vector<double>& amplitudesMm,
-                                const core::CalibrationInputs& c) {
+                                const core::CalibrationInputs& c,
+                                const std::vector<double>& amplitudePlotHz) {
     MeasuredOverlay o;
     bool modelInLegend = false;
     for (const MeasuredFile& f : files) {
@@ -99,7 +100,9 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         for (std::size_t li = 0; li < f.data->loops.size(); ++li) {
             const core::MeasuredLoop& l = f.data->loops[li];
             Series pts;
-            pts.name = name;
+            // one file: "measured" keeps the legend clear of the loop's corners (the
+            // frequency plots name the file)
+            pts.name = files.size() == 1 ? QStringLiteral("measured") : name;
             pts.color = withAlpha(pointColor(amplitudesMm, l.amplitudeMm), 140);
             pts.line = LineStyle::None;
             pts.markers = true;
@@ -147,9 +150,9 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         }
         addMarkerGroups(o.stiffness, k, name, shape, amplitudesMm, false, true);
         addMarkerGroups(o.lossAngle, d, name, shape, amplitudesMm, false, true);
-        // amplitude plot: points at (about) the plotted frequencies f_qs and f_cal only
+        // amplitude plot: points at (about) the frequencies of its sweeps only
         const auto nearPlotted = [&](const Point& p) {
-            for (double hz : {c.qsFrequencyHz, c.frequencyHz})
+            for (double hz : amplitudePlotHz)
                 if (hz > 0.0 && std::abs(std::log(p.key / hz)) < std::log(1.1)) return true;
             return false;
         };
@@ -159,9 +162,11 @@ MeasuredOverlay measuredOverlay(const std::vector<MeasuredFile>& files,
         for (const Point& p : ampD)
             if (nearPlotted(p)) dd.push_back(p);
         const QColor kColor = paletteColor(0), dColor = paletteColor(1);
-        // no legend entry here: the amplitude plot's two-column legend is full, and the
-        // file's marker shape is named in the frequency plots' legends beside it
-        addMarkerGroups(o.amplitude, kk, name, shape, amplitudesMm, false, false, &kColor);
+        // the |K*| markers in the legend (the loss angle's share their shape), short: the
+        // amplitude plot is small and its legend has two columns
+        // one entry for all files (the frequency plots beside name each file by its shape)
+        addMarkerGroups(o.amplitude, kk, QStringLiteral("measured"), shape, amplitudesMm, false,
+                        &f == &files.front(), &kColor);
         addMarkerGroups(o.amplitude, dd, name, shape, amplitudesMm, true, false, &dColor);
     }
     return o;

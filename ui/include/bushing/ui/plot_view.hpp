@@ -3,6 +3,7 @@
 // with a style) under fixed axes; the typed plots (LoopPlot, SweepPlot, ...) turn core
 // results into Series and nothing else in the window touches QCustomPlot.
 #include <QColor>
+#include <QPicture>
 #include <QSize>
 #include <QString>
 #include <QWidget>
@@ -19,7 +20,7 @@ class QResizeEvent;
 
 namespace bushing::ui {
 
-enum class LineStyle { Solid, Dashed, Dotted, None };
+enum class LineStyle { Solid, Dashed, Dotted, DashDot, None };
 
 // Marker of a series with `markers`: Default is the calibration-target style (white
 // filled diamond on graphs, circle on parametric curves); the others are for measured
@@ -114,12 +115,19 @@ class PlotView : public QWidget {
     // Current axis ranges [lower, upper] in axis units (for tests and exports).
     std::pair<double, double> xRange() const;
     std::pair<double, double> yRange() const;
+    std::pair<double, double> y2Range() const;  // the right axis (when it has one)
+    // Size of the area the axes span, in pixels.
+    QSize axisRectSize() const;
 
     // Writes the plot as it is shown: PDF for a ".pdf" suffix, SVG for ".svg", PNG
     // (at twice the pixel size) otherwise. A plot not on screen (never shown, hidden) is
     // drawn at kDefaultImageSize.
     bool saveImage(const QString& path);
     static constexpr QSize kDefaultImageSize{800, 560};
+    // The plot as saveImage() draws it (every sample, full quality), laid out at `size`
+    // logical pixels and recorded as vector commands (searchable text): the datasheet
+    // places the designer's plots on its pages with this.
+    QPicture picture(const QSize& size);
     // The size saveImage() draws at: the widget's while it is shown, else the default.
     QSize imageSize() const;
     // The drawn curves as curve CSV text (curve_csv.hpp), put on the clipboard by the
