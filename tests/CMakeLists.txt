@@ -85,6 +85,11 @@ if(Python3_Interpreter_FOUND)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/csv_outputs_test.py
                    $<TARGET_FILE:bushing-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_csv_outputs)
   set_tests_properties(cli_csv.OutputsReadByPython PROPERTIES LABELS cli)
+  # export --format fmu: the zip's entries and refusals (Python's zipfile reads it)
+  add_test(NAME cli.export_fmu
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_fmu_test.sh $<TARGET_FILE:bushing-cli>
+                   ${Python3_EXECUTABLE})
+  set_tests_properties(cli.export_fmu PROPERTIES LABELS "cli;fmu")
 else()
   message(STATUS "Python 3 not found: the CLI's CSV outputs are not read back by Python")
 endif()

@@ -7,6 +7,9 @@
 #include "bushing/core/export/adams.hpp"
 #include "bushing/core/support/atomic_file.hpp"
 #include "bushing/fmu/fmu_export.hpp"
+#ifdef BUSHING_CLI_DATASHEET
+#include "bushing/ui/datasheet.hpp"
+#endif
 #include "command.hpp"
 #include "support.hpp"
 
@@ -43,6 +46,16 @@ int exportFmu(const Args& a, const Design& d, const std::string& outPath, std::o
         if (!u) throw UsageError("--units: expected m-N-s or mm-N-s, got '" + *units + "'");
         o.units = *u;
     }
+#ifdef BUSHING_CLI_DATASHEET
+    {  // documentation/datasheet.pdf, drawn as `datasheet` draws it
+        core::DatasheetOptions sheet;
+        sheet.issued = utcTimestampNow();
+        sheet.source = a.positional[0];
+        const bushing::ui::OffscreenApplication qt;
+        const QByteArray pdf = bushing::ui::datasheetPdf(d, sheet);
+        o.datasheetPdf.assign(pdf.constData(), static_cast<std::size_t>(pdf.size()));
+    }
+#endif
     try {
         bushing::fmu::writeFmu(d, o, outPath);
     } catch (const InputError& e) {

@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "bushing/core/design/calibration.hpp"
-#include "bushing/core/export/datasheet.hpp"
+#include "bushing/core/export/datasheet.hpp"  // derivedParameters
 #include "bushing/core/support/errors.hpp"
 #include "bushing/core/support/issue.hpp"
 #include "bushing/core/support/number_format.hpp"
@@ -130,8 +130,9 @@ std::string plain(std::string s) {
     return s;
 }
 
+// `withDatasheet`: the FMU carries documentation/datasheet.pdf, linked from the page.
 std::string documentationHtml(const core::Design& d, const FmuModel& m,
-                              const std::vector<FmuVariable>& vars) {
+                              const std::vector<FmuVariable>& vars, bool withDatasheet) {
     using namespace tinyxml2;
     XMLDocument doc;
     doc.InsertEndChild(doc.NewUnknown("DOCTYPE html"));
@@ -150,11 +151,13 @@ std::string documentationHtml(const core::Design& d, const FmuModel& m,
          " (rotations in rad); parameters in the design's units, fixed after "
          "initialisation: the FMU calibrates itself from them when initialisation ends.")
             .c_str());
-    XMLElement* sheet = body->InsertNewChildElement("p");
-    sheet->InsertNewText("The design's datasheet: ");
-    XMLElement* link = sheet->InsertNewChildElement("a");
-    link->SetAttribute("href", "datasheet.pdf");
-    link->SetText("datasheet.pdf");
+    if (withDatasheet) {
+        XMLElement* sheet = body->InsertNewChildElement("p");
+        sheet->InsertNewText("The design's datasheet: ");
+        XMLElement* link = sheet->InsertNewChildElement("a");
+        link->SetAttribute("href", "datasheet.pdf");
+        link->SetText("datasheet.pdf");
+    }
     for (const auto& [dir, dd] : m.directions) {
         body->InsertNewChildElement("h2")->SetText(
             ("Direction " + std::string(core::directionName(dir)) + ": " +
@@ -182,13 +185,6 @@ std::string documentationHtml(const core::Design& d, const FmuModel& m,
             ul->InsertNewChildElement("li")->SetText(plain(line).c_str());
     }
     return toString(doc);
-}
-
-// The datasheet (core/export/datasheet.hpp) of the design, dated as the FMU.
-std::string datasheetOf(const core::Design& d, const FmuOptions& o) {
-    core::DatasheetOptions ds;
-    ds.issued = o.timestamp.empty() ? nowIso8601() : o.timestamp;
-    return core::datasheetPdf(d, ds);
 }
 
 }  // namespace
@@ -351,13 +347,14 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
     const std::string id = o.modelIdentifier.empty() ? identifierOf(path) : o.modelIdentifier;
     const FmuModel m = modelOf(d, o.units);
     // the zip's entries; libzip reads the buffers when the archive is closed
-    const std::vector<std::pair<std::string, std::string>> texts = {
+    std::vector<std::pair<std::string, std::string>> texts = {
         {"modelDescription.xml", modelDescriptionXml(d, o, id)},
         {"resources/model.txt", modelResourceText(m)},
         {"resources/design.json", core::designToJson(d)},
-        {"documentation/index.html", documentationHtml(d, m, fmuVariables(m))},
-        {"documentation/datasheet.pdf", datasheetOf(d, o)},
+        {"documentation/index.html",
+         documentationHtml(d, m, fmuVariables(m), !o.datasheetPdf.empty())},
     };
+    if (!o.datasheetPdf.empty()) texts.push_back({"documentation/datasheet.pdf", o.datasheetPdf});
     std::vector<std::pair<std::string, std::string>> files = {
         {"binaries/linux64/" + id + ".so", o.linux64Binary}};
     if (!o.win64Binary.empty()) files.push_back({"binaries/win64/" + id + ".dll", o.win64Binary});

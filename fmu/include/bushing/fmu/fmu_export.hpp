@@ -25,6 +25,9 @@ struct FmuOptions {
     std::string win64Binary = defaultWin64Binary();
     // generationDateAndTime (ISO 8601, UTC); empty: now.
     std::string timestamp;
+    // documentation/datasheet.pdf, linked from index.html: the design's datasheet as the
+    // caller drew it (the UI library draws it: bushing-cli passes its bytes); empty: none.
+    std::string datasheetPdf;
 
     static std::string defaultLinux64Binary();
     static std::string defaultWin64Binary();  // "" where the build has none
