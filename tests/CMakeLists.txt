@@ -88,7 +88,7 @@ if(Python3_Interpreter_FOUND)
   # export --format fmu: the zip's entries and refusals (Python's zipfile reads it)
   add_test(NAME cli.export_fmu
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_fmu_test.sh $<TARGET_FILE:bushing-cli>
-                   ${Python3_EXECUTABLE})
+                   ${Python3_EXECUTABLE} $<IF:$<TARGET_EXISTS:bushing_ui>,1,0>)
   set_tests_properties(cli.export_fmu PROPERTIES LABELS "cli;fmu")
 else()
   message(STATUS "Python 3 not found: the CLI's CSV outputs are not read back by Python")

@@ -2,9 +2,11 @@
 # bushing-cli export --format fmu (ctest cli.export_fmu): the default design's FMU holds the
 # model description, both binaries the build made, the design, and the documentation with
 # the datasheet; a bad --units or --out - is refused with exit 2, an invalid design with 1
-# and no file. Usage: export_fmu_test.sh BUSHING_CLI PYTHON3
+# and no file. The datasheet is drawn by the UI library: a CLI built without it (WITH_DATASHEET
+# 0) writes the FMU without documentation/datasheet.pdf.
+# Usage: export_fmu_test.sh BUSHING_CLI PYTHON3 WITH_DATASHEET
 set -euo pipefail
-cli=$1 py=$2
+cli=$1 py=$2 sheet=$3
 fail() { echo "FAIL: $*" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -14,17 +16,22 @@ trap 'rm -rf "$work"' EXIT
 grep -q "wrote $work/bushing.fmu (fmu, FMI 2.0 Model Exchange and Co-Simulation, m-N-s)" \
   "$work/out.txt" || fail "unexpected report: $(cat "$work/out.txt")"
 "$py" -m zipfile -l "$work/bushing.fmu" >"$work/list.txt"
-for e in modelDescription.xml binaries/linux64/bushing.so resources/design.json \
-         documentation/index.html documentation/datasheet.pdf; do
+entries="modelDescription.xml binaries/linux64/bushing.so resources/design.json documentation/index.html"
+[ "$sheet" = 1 ] && entries="$entries documentation/datasheet.pdf"
+for e in $entries; do
   grep -q "^$e " "$work/list.txt" || fail "the FMU lacks $e: $(cat "$work/list.txt")"
 done
-"$py" - "$work/bushing.fmu" <<'PY'
+"$py" - "$work/bushing.fmu" "$sheet" <<'PY'
 import sys, zipfile
 z = zipfile.ZipFile(sys.argv[1])
-assert z.read("documentation/datasheet.pdf").startswith(b"%PDF-"), "datasheet.pdf is no PDF"
 md = z.read("modelDescription.xml").decode()
 assert 'fmiVersion="2.0"' in md and "<ModelExchange" in md and "<CoSimulation" in md, md[:400]
-assert b'href="datasheet.pdf"' in z.read("documentation/index.html")
+linked = b'href="datasheet.pdf"' in z.read("documentation/index.html")
+if sys.argv[2] == "1":
+    assert z.read("documentation/datasheet.pdf").startswith(b"%PDF-"), "datasheet.pdf is no PDF"
+    assert linked, "index.html does not link the datasheet"
+else:
+    assert "documentation/datasheet.pdf" not in z.namelist() and not linked
 PY
 set +e
 "$cli" export "$work/d.json" --format fmu --out "$work/x.fmu" --units furlongs 2>"$work/err.txt"
