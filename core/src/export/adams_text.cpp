@@ -1,5 +1,8 @@
 #include "adams_text.hpp"
 
+#include "bushing/core/design/calibration.hpp"
+#include "bushing/core/support/errors.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -10,10 +13,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "bushing/core/design/inputs.hpp"
-#include "bushing/core/evaluation/evaluation.hpp"
-#include "bushing/core/model/simulation.hpp"
-#include "bushing/core/support/atomic_file.hpp"
 #include "bushing/core/support/number_format.hpp"
 #include "bushing/core/support/units.hpp"
 

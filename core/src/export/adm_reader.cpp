@@ -1,5 +1,6 @@
 #include "bushing/core/export/adm_reader.hpp"
 #include "bushing/core/export/par_list.hpp"
+#include "bushing/core/support/errors.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -11,11 +12,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "bushing/core/design/inputs.hpp"
-#include "bushing/core/evaluation/evaluation.hpp"
-#include "bushing/core/measured/csv.hpp"
-#include "bushing/core/model/simulation.hpp"
-#include "bushing/core/support/atomic_file.hpp"
 #include "bushing/core/support/units.hpp"
 
 namespace bushing::core {

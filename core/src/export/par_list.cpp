@@ -10,11 +10,6 @@
 #include <filesystem>
 #include <sstream>
 
-#include "bushing/core/design/inputs.hpp"
-#include "bushing/core/evaluation/evaluation.hpp"
-#include "bushing/core/measured/csv.hpp"
-#include "bushing/core/model/simulation.hpp"
-#include "bushing/core/support/atomic_file.hpp"
 #include "bushing/core/support/number_format.hpp"
 #include "bushing/core/support/units.hpp"
 
