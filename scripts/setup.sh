@@ -43,6 +43,7 @@ packages=(
   clang libclang-rt-14-dev llvm clang-format
   g++-mingw-w64-x86-64 wine64
   libzip-dev libtinyxml2-dev
+  libgsl-dev
 )
 
 missing=()

@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# GSL: an independent Steffen interpolation to check the elastic table's (tests only; the
+# product links no GSL)
+find_package(GSL REQUIRED)
 include(GoogleTest)
 
 add_executable(core_tests
@@ -29,6 +32,7 @@ add_executable(core_tests
   core/measured/measured_test.cpp
   core/model/berg_friction_test.cpp
   core/model/elastic_test.cpp
+  core/model/elastic_kinds_test.cpp
   core/model/harmonic_recurrence_test.cpp
   core/model/harmonic_test.cpp
   core/model/spring_pot_test.cpp
@@ -37,7 +41,7 @@ add_executable(core_tests
 # bushing_field: family and variable-frequency tests run the FIESUB evaluator directly;
 # nlohmann_json: design tests read the written JSON (the core keeps its copy private).
 target_link_libraries(core_tests PRIVATE bushing_core bushing_field nlohmann_json::nlohmann_json
-                                         bushing_warnings GTest::gtest_main)
+                                         GSL::gsl bushing_warnings GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE BUSHING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Some tests read the core's internal headers (core/src: the decimal parser, the tokenizer).
 # The tests of each core folder are in the folder of the same name under tests/core.

@@ -68,7 +68,15 @@ std::vector<Field> fieldsOf(const DirectionDesign& d) {
         return out;  // the main spring is linear (k_static): the rubber inputs are not read
     }
     for (const std::string& key : routineInputs(d.routine))
-        out.push_back({key, [key](DirectionDesign& r) { return designInput(r, key); }});
+        if (inputUsed(d, key))  // those of the elastic curve's kind
+            out.push_back({key, [key](DirectionDesign& r) { return designInput(r, key); }});
+    if (d.elastic.kind == ElasticKind::Table)  // the table's points, one at a time
+        for (std::size_t i = 0; i < d.elastic.table.size(); ++i) {
+            out.push_back({"elastic.table[" + std::to_string(i) + "].x",
+                           [i](DirectionDesign& r) { return &r.elastic.table[i].deflectionMm; }});
+            out.push_back({"elastic.table[" + std::to_string(i) + "].force",
+                           [i](DirectionDesign& r) { return &r.elastic.table[i].forceN; }});
+        }
     return out;
 }
 
@@ -125,6 +133,18 @@ std::vector<TypeCase> typeCases() {
         DirectionDesign d;
         d.routine = r;
         out.push_back({"rubber", d});
+    }
+    for (Routine r : {Routine::Exact, Routine::Kmax, Routine::Original}) {
+        DirectionDesign d;
+        d.routine = r;
+        d.elastic.kind = ElasticKind::PolynomialAsymmetric;
+        d.elastic.x1NegMm = 0.6;
+        d.elastic.c1NegNPerMm3 = 60.0;
+        out.push_back({"rubber-asymmetric", d});
+        d.elastic.kind = ElasticKind::Table;
+        d.elastic.table = {
+            {-4.0, -2600.0}, {-1.0, -560.0}, {0.0, 10.0}, {1.5, 900.0}, {5.0, 4800.0}};
+        out.push_back({"rubber-table", d});
     }
     DirectionDesign lin;
     lin.type = BushingType::Linear;

@@ -67,6 +67,12 @@ TEST(InputCatalog, EveryKeyIsTheDesignFilesKeyPath) {
         core::DirectionDesign& x = d.directions.at(core::Direction::X);
         x.type = s.type;  // the block of the input's type is written
         x.linear.byLossAngle = s.key != "linear.c";
+        // the elastic curve's kind that reads the key (a polynomial curve writes its own)
+        if (core::elasticKindReads(core::ElasticKind::Table, s.key))
+            x.elastic.kind = core::ElasticKind::Table;
+        else if (s.key.starts_with("elastic.") &&
+                 !core::elasticKindReads(core::ElasticKind::Polynomial, s.key))
+            x.elastic.kind = core::ElasticKind::PolynomialAsymmetric;
         const double v = inputValue(x, s.key);
         const double changed = s.decimals == 0 ? std::round(v) + 1.0 : v * 1.25 + 0.5;
         setInputValue(x, s.key, changed);

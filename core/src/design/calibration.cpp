@@ -144,11 +144,11 @@ bool frictionFromRemainder(const DirectionDesign& d, double ke, cplx kvq, ModelP
     }
     if (!(tf.real() > 0.0)) {
         res.issues.push_back(
-            error({kPdyn, kKdyn, kEk},
+            error({kPdyn, kKdyn, elasticStiffnessInput(d).key},
                   "no stiffness is left for friction at the quasi-static point: Ke (" + num(ke) +
                       " N/mm) plus the viscous stiffness at f_qs (" + num(kvq.real()) +
                       " N/mm) exceed K_qs*cos(phi_qs) = " + num(kq.real()) + " N/mm. To fix it, " +
-                      exactRemedy(c, ke) + ", or lower the elastic K."));
+                      exactRemedy(c, ke) + ", or lower " + elasticStiffnessInput(d).phrase + "."));
         return false;
     }
     const double x0 = c.amplitudeMm;
@@ -270,12 +270,14 @@ void finishWithViscous(const DirectionDesign& d, double ke, const FrictionParame
     const cplx kf = bergFirstHarmonicNPerMm(fp, c.amplitudeMm);
     res.frictionTargetNPerMm = kf;
     const cplx tv = std::polar(c.kDynNPerMm, degToRad(c.phaseDynDeg)) - ke - kf;
-    if (!checkViscousTarget(
-            tv,
-            "the elastic element (Ke = " + num(ke) + " N/mm) with the friction element at x0 (" +
-                num(kf.real()) + " + " + num(kf.imag()) + "i N/mm)",
-            std::move(inputs), "Raise K_dyn, or lower " + frictionInputs + " or the elastic K.",
-            "Raise phi_dyn or lower " + frictionInputs + ".", res.issues))
+    if (!checkViscousTarget(tv,
+                            "the elastic element (Ke = " + num(ke) +
+                                " N/mm) with the friction element at x0 (" + num(kf.real()) +
+                                " + " + num(kf.imag()) + "i N/mm)",
+                            std::move(inputs),
+                            "Raise K_dyn, or lower " + frictionInputs + " or " +
+                                elasticStiffnessInput(d).phrase + ".",
+                            "Raise phi_dyn or lower " + frictionInputs + ".", res.issues))
         return;
     res.viscousTargetNPerMm = tv;
     ModelParameters mp = realise(d, fractionalLawThrough(tv, hzToRadPerS(c.frequencyHz)));

@@ -20,6 +20,7 @@ namespace {
 
 struct Reader {
     const std::string& src;
+    int version = kDesignFormatVersion;
 
     [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
         throw InputError(src, 0, 0, key, msg);
@@ -129,6 +130,40 @@ void lineColumn(const std::string& text, std::size_t byte, int& line, int& col) 
     }
 }
 
+// "kind" and "table" of an elastic block (version 2). The table's structure is checked
+// here (rows of two finite numbers); what its values must satisfy (at least 3 points,
+// deflection and force increasing) is the validity module's, which names the row.
+void readElasticCurve(const Reader& r, const json& j, const std::string& path,
+                      ElasticParameters& e) {
+    if (const auto k = j.find("kind"); k != j.end()) {
+        const std::optional<ElasticKind> kind =
+            k->is_string() ? elasticKindFromName(k->get<std::string>()) : std::nullopt;
+        if (!kind)
+            r.fail(path + ".kind",
+                   "must be one of \"polynomial\", \"polynomial-asymmetric\", \"table\", "
+                   "found " +
+                       k->dump());
+        e.kind = *kind;
+    }
+    if (const auto t = j.find("table"); t != j.end()) {
+        if (!t->is_array())
+            r.fail(path + ".table", "must be a list of [deflection, force] points, found " +
+                                        std::string(t->type_name()));
+        e.table.clear();
+        for (std::size_t i = 0; i < t->size(); ++i) {
+            const json& row = (*t)[i];
+            const std::string rp = path + ".table[" + std::to_string(i) + "]";
+            if (!row.is_array() || row.size() != 2 || !row[0].is_number() || !row[1].is_number())
+                r.fail(rp, "must be a [deflection, force] pair of numbers, found " + row.dump());
+            const double x = row[0].get<double>(), f = row[1].get<double>();
+            if (!std::isfinite(x) || !std::isfinite(f)) r.fail(rp, "must hold finite numbers");
+            e.table.push_back({x, f});
+        }
+    } else if (e.kind == ElasticKind::Table) {
+        r.fail(path + ".table", "missing: a \"table\" curve needs its [deflection, force] points");
+    }
+}
+
 DirectionDesign readDirection(const Reader& r, const json& j, const std::string& path) {
     r.object(j, path);
     std::vector<std::string> keys{"type", "routine", "comment", "origins"};
@@ -173,7 +208,17 @@ DirectionDesign readDirection(const Reader& r, const json& j, const std::string&
             continue;
         }
         r.object(*it, p);
-        r.allowOnly(*it, p, blockKeys(b.name));
+        std::vector<std::string> allowed = blockKeys(b.name);
+        if (std::string_view(b.name) == "elastic" && r.version >= 2)
+            allowed.insert(allowed.begin(), {"kind", "table"});
+        else if (std::string_view(b.name) == "elastic")
+            for (const char* k : {"kind", "table"})
+                if (it->contains(k))
+                    r.fail(p + "." + k,
+                           "needs \"version\": 2 (version 1 files hold the symmetric "
+                           "polynomial curve only)");
+        r.allowOnly(*it, p, allowed);
+        if (std::string_view(b.name) == "elastic") readElasticCurve(r, *it, p, d.elastic);
         if (b.type != BushingType::Rubber && d.type != b.type)
             r.fail(p, "a '" + typeName + "' block needs \"type\": \"" + typeName + "\"");
         if (b.type == BushingType::Linear) {
@@ -293,7 +338,7 @@ Design parseDesign(const std::string& text, const std::string& src) {
         }
         throw InputError(src, line, col, "", "invalid JSON: " + msg);
     }
-    const Reader r{src};
+    Reader r{src};
     if (!dup.duplicate.empty()) r.fail(dup.duplicate, "duplicate key (each key may appear once)");
     if (!j.is_object())
         r.fail("", std::string("the design must be a JSON object, found ") + j.type_name());
@@ -303,11 +348,13 @@ Design parseDesign(const std::string& text, const std::string& src) {
     if (!fmt->is_string() || fmt->get<std::string>() != "bushing-design")
         r.fail("format", "must be \"bushing-design\", found " + fmt->dump());
     const auto ver = j.find("version");
-    if (ver == j.end()) r.fail("version", "missing (expected 1)");
-    if (!ver->is_number_integer()) r.fail("version", "must be the integer 1, found " + ver->dump());
-    if (ver->get<long long>() != 1)
-        r.fail("version",
-               "version " + ver->dump() + " is not readable by this tool (it reads version 1)");
+    if (ver == j.end()) r.fail("version", "missing (expected 1 or 2)");
+    if (!ver->is_number_integer())
+        r.fail("version", "must be the integer 1 or 2, found " + ver->dump());
+    if (ver->get<long long>() != 1 && ver->get<long long>() != 2)
+        r.fail("version", "version " + ver->dump() +
+                              " is not readable by this tool (it reads versions 1 and 2)");
+    r.version = static_cast<int>(ver->get<long long>());
     Design d;
     if (auto it = j.find("name"); it != j.end()) {
         if (!it->is_string()) r.fail("name", "must be a string");
@@ -401,6 +448,12 @@ Design parseDesign(const std::string& text, const std::string& src) {
     return d;
 }
 
+int designFormatVersion(const Design& d) {
+    for (const auto& [direction, r] : d.directions)
+        if (r.elastic.kind != ElasticKind::Polynomial) return 2;
+    return 1;
+}
+
 Design loadDesign(const std::string& path) {
     return parseDesign(readTextFile(path, 16u << 20), path);
 }
@@ -422,8 +475,16 @@ std::string designToJson(const Design& d) {
         for (const Block& b : kBlocks) {
             if (b.type != r.type) continue;
             ojson block = ojson::object();
+            const bool elastic = std::string_view(b.name) == "elastic";
+            const bool polynomial = r.elastic.kind == ElasticKind::Polynomial;
+            if (elastic && !polynomial)
+                block["kind"] = std::string(elasticKindName(r.elastic.kind));
             for (const InputDef& in : designInputs()) {
                 if (in.block() != b.name) continue;
+                // a polynomial curve writes what version 1 holds; the other kinds every input
+                // (the direction keeps them all, so switching the kind back loses nothing)
+                if (elastic && polynomial && !elasticKindReads(ElasticKind::Polynomial, in.key))
+                    continue;
                 // rubber keeps every calibration point (another routine may read it); a
                 // linear direction writes the damping the way it was given
                 if (r.type == BushingType::Linear && !inputUsed(r, in.key)) continue;
@@ -432,6 +493,12 @@ std::string designToJson(const Design& d) {
                     block[k] = static_cast<long long>(in.get(r));
                 else
                     block[k] = in.get(r);
+            }
+            if (elastic && (r.elastic.kind == ElasticKind::Table || !r.elastic.table.empty())) {
+                ojson rows = ojson::array();
+                for (const ElasticPoint& pt : r.elastic.table)
+                    rows.push_back(ojson::array({pt.deflectionMm, pt.forceN}));
+                block["table"] = rows;
             }
             dir[b.name] = block;
         }
@@ -451,7 +518,7 @@ std::string designToJson(const Design& d) {
         if (where.empty() || !dirs.contains(where)) continue;
         dirs[where]["comment"] = ojson::parse(text);
     }
-    ojson j = {{"format", "bushing-design"}, {"version", 1}, {"name", d.name}};
+    ojson j = {{"format", "bushing-design"}, {"version", designFormatVersion(d)}, {"name", d.name}};
     if (const auto c = d.commentsJson.find(""); c != d.commentsJson.end())
         j["comment"] = ojson::parse(c->second);
     j["directions"] = dirs;

@@ -278,6 +278,115 @@ const InputDef kInputs[] = {
      .editMin = 0.1,
      .editMax = 1e8,
      .decimals = 1},
+    {.key = "elastic.x1_neg",
+     .type = BushingType::Rubber,
+     .unit = UnitKind::Length,
+     .range = kNonNegative,
+     BUSHING_FIELD(elastic.x1NegMm),
+     .symbol = "x1_neg",
+     .symbolHtml = "x<sub>1,neg</sub>",
+     .name = "negative-side hardening onset",
+     .description = "Onset of the first cubic hardening term on the negative side (read on |x|).",
+     .group = kElastic,
+     .typicalMin = 0.0,
+     .typicalMax = 10.0,
+     .editMin = 0.0,
+     .editMax = 1000.0,
+     .decimals = 2},
+    {.key = "elastic.x2_neg",
+     .type = BushingType::Rubber,
+     .unit = UnitKind::Length,
+     .range = kPositive,
+     BUSHING_FIELD(elastic.x2NegMm),
+     .symbol = "x2_neg",
+     .symbolHtml = "x<sub>2,neg</sub>",
+     .name = "negative-side second hardening onset",
+     .description =
+         "Onset of the second cubic term on the negative side (above x1_neg, read on |x|).",
+     .group = kElastic,
+     .typicalMin = 0.1,
+     .typicalMax = 20.0,
+     .editMin = 0.01,
+     .editMax = 1000.0,
+     .decimals = 2},
+    {.key = "elastic.c1_neg",
+     .type = BushingType::Rubber,
+     .unit = UnitKind::Cubic,
+     .range = kNonNegative,
+     BUSHING_FIELD(elastic.c1NegNPerMm3),
+     .symbol = "c1_neg",
+     .symbolHtml = "c<sub>1,neg</sub>",
+     .name = "negative-side first cubic coefficient",
+     .description = "First cubic coefficient of the negative side.",
+     .group = kElastic,
+     .typicalMin = 0.0,
+     .typicalMax = 1000.0,
+     .editMin = 0.0,
+     .editMax = 10000000.0,
+     .decimals = 1},
+    {.key = "elastic.c2_neg",
+     .type = BushingType::Rubber,
+     .unit = UnitKind::Cubic,
+     .range = kNonNegative,
+     BUSHING_FIELD(elastic.c2NegNPerMm3),
+     .symbol = "c2_neg",
+     .symbolHtml = "c<sub>2,neg</sub>",
+     .name = "negative-side second cubic coefficient",
+     .description = "Second cubic coefficient of the negative side.",
+     .group = kElastic,
+     .typicalMin = 0.0,
+     .typicalMax = 2000.0,
+     .editMin = 0.0,
+     .editMax = 10000000.0,
+     .decimals = 1},
+    {.key = "elastic.kmax_neg",
+     .type = BushingType::Rubber,
+     .unit = UnitKind::Stiffness,
+     .range = kPositive,
+     BUSHING_FIELD(elastic.kmaxNegNPerMm),
+     .symbol = "elastic Kmax_neg",
+     .symbolHtml = "K<sub>max,e,neg</sub>",
+     .name = "negative-side tangent stiffness cap",
+     .description = "Tangent stiffness cap of the negative side (at least K).",
+     .group = kElastic,
+     .typicalMin = 100.0,
+     .typicalMax = 50000.0,
+     .logScale = true,
+     .editMin = 0.1,
+     .editMax = 100000000.0,
+     .decimals = 1},
+    {.key = "elastic.scale_pos",
+     .type = BushingType::Rubber,
+     .unit = UnitKind::None,
+     .range = kPositive,
+     BUSHING_FIELD(elastic.scalePos),
+     .symbol = "s_pos",
+     .symbolHtml = "s<sub>pos</sub>",
+     .name = "positive-side table scale",
+     .description = "Scales the table's forces for x > 0 about its force at zero deflection.",
+     .group = kElastic,
+     .typicalMin = 0.5,
+     .typicalMax = 2.0,
+     .logScale = true,
+     .editMin = 0.01,
+     .editMax = 100.0,
+     .decimals = 3},
+    {.key = "elastic.scale_neg",
+     .type = BushingType::Rubber,
+     .unit = UnitKind::None,
+     .range = kPositive,
+     BUSHING_FIELD(elastic.scaleNeg),
+     .symbol = "s_neg",
+     .symbolHtml = "s<sub>neg</sub>",
+     .name = "negative-side table scale",
+     .description = "Scales the table's forces for x < 0 about its force at zero deflection.",
+     .group = kElastic,
+     .typicalMin = 0.5,
+     .typicalMax = 2.0,
+     .logScale = true,
+     .editMin = 0.01,
+     .editMax = 100.0,
+     .decimals = 3},
     {.key = "viscous.branches",
      .type = BushingType::Rubber,
      .unit = UnitKind::None,
@@ -554,6 +663,20 @@ std::vector<std::string> routineInputs(Routine r) {
     return v;
 }
 
+bool elasticKindReads(ElasticKind kind, std::string_view key) {
+    const bool scale = key.starts_with("elastic.scale_");
+    const bool negativeSide = !scale && key.ends_with("_neg");
+    switch (kind) {
+        case ElasticKind::Polynomial:
+            return !negativeSide && !scale;
+        case ElasticKind::PolynomialAsymmetric:
+            return !scale;
+        case ElasticKind::Table:
+            return scale;
+    }
+    return false;
+}
+
 bool inputUsed(const DirectionDesign& d, std::string_view key) {
     const InputDef* def = findInput(key);
     return def && inputUsed(d, *def);
@@ -565,6 +688,7 @@ bool inputUsed(const DirectionDesign& d, const InputDef& in) {
     switch (d.type) {
         case BushingType::Rubber: {
             if (in.block() == "viscous") return true;
+            if (in.block() == "elastic") return elasticKindReads(d.elastic.kind, key);
             // built once: validate() asks for every input on every call
             static const std::vector<std::vector<std::string>> byRoutine = [] {
                 std::vector<std::vector<std::string>> v(allRoutines().size());

@@ -43,6 +43,51 @@ void checkRanges(const DirectionDesign& d, std::vector<Issue>& out) {
     }
 }
 
+// A tabulated curve: at least 3 points, deflection and force strictly increasing (a
+// bushing's static curve has a positive stiffness everywhere); rows are numbered from 1.
+void checkTable(const ElasticParameters& e, std::vector<Issue>& out) {
+    const std::string key = "elastic.table";
+    const auto& t = e.table;
+    if (t.size() < 3) {
+        out.push_back(error({key}, "the elastic table has " + std::to_string(t.size()) +
+                                       (t.size() == 1 ? " point" : " points") +
+                                       ": it needs at least 3 (deflection, force) points. Add "
+                                       "points or choose a polynomial curve."));
+        return;
+    }
+    // magnitudes the interpolation's slopes and cubic terms evaluate without overflow
+    constexpr double kMaxDeflection = 1e6, kMaxForce = 1e12;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (!(std::abs(t[i].deflectionMm) <= kMaxDeflection &&
+              std::abs(t[i].forceN) <= kMaxForce)) {
+            out.push_back(error({key}, "elastic table row " + std::to_string(i + 1) +
+                                           ": deflection " + num(t[i].deflectionMm) + ", force " +
+                                           num(t[i].forceN) +
+                                           " must be finite numbers (|deflection| up to 1e6, "
+                                           "|force| up to 1e12). Correct the row."));
+            return;
+        }
+    for (std::size_t i = 1; i < t.size(); ++i) {
+        const std::string row = std::to_string(i + 1), prev = std::to_string(i);
+        if (!(t[i].deflectionMm > t[i - 1].deflectionMm)) {
+            out.push_back(error({key}, "elastic table row " + row + ": deflection " +
+                                           num(t[i].deflectionMm) + " mm must be above row " +
+                                           prev + "'s " + num(t[i - 1].deflectionMm) +
+                                           " mm (deflections strictly increasing): sort the "
+                                           "rows or remove the repeated one."));
+            return;
+        }
+        if (!(t[i].forceN > t[i - 1].forceN)) {
+            out.push_back(error({key}, "elastic table row " + row + ": force " + num(t[i].forceN) +
+                                           " N must be above row " + prev + "'s " +
+                                           num(t[i - 1].forceN) +
+                                           " N: a static curve's force rises with deflection "
+                                           "(a positive stiffness everywhere). Correct the row."));
+            return;
+        }
+    }
+}
+
 // Rubber: the rules between inputs and the routines' closed-form bounds.
 void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
     const CalibrationInputs& c = d.calibration;
@@ -52,16 +97,33 @@ void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
             error({kFqs, kFcal}, "quasi-static frequency f_qs (" + num(c.qsFrequencyHz) +
                                      " Hz) must be below the calibration frequency f_cal (" +
                                      num(c.frequencyHz) + " Hz): lower f_qs or raise f_cal."));
-    if (!(e.x1Mm < e.x2Mm))
-        out.push_back(error({kEx1, kEx2}, "elastic x1 (" + num(e.x1Mm) +
-                                              " mm) must be below elastic x2 (" + num(e.x2Mm) +
-                                              " mm): lower x1 or raise x2."));
-    if (e.kmaxNPerMm < e.kNPerMm)
-        out.push_back(
-            error({kEkmax, kEk}, "elastic Kmax (" + num(e.kmaxNPerMm) +
-                                     " N/mm) must not be below the elastic stiffness K (" +
-                                     num(e.kNPerMm) + " N/mm): raise Kmax to at least " +
-                                     num(e.kNPerMm) + " N/mm."));
+    if (e.kind == ElasticKind::Table) {
+        checkTable(e, out);
+    } else {
+        if (!(e.x1Mm < e.x2Mm))
+            out.push_back(error({kEx1, kEx2}, "elastic x1 (" + num(e.x1Mm) +
+                                                  " mm) must be below elastic x2 (" + num(e.x2Mm) +
+                                                  " mm): lower x1 or raise x2."));
+        if (e.kmaxNPerMm < e.kNPerMm)
+            out.push_back(
+                error({kEkmax, kEk}, "elastic Kmax (" + num(e.kmaxNPerMm) +
+                                         " N/mm) must not be below the elastic stiffness K (" +
+                                         num(e.kNPerMm) + " N/mm): raise Kmax to at least " +
+                                         num(e.kNPerMm) + " N/mm."));
+    }
+    if (e.kind == ElasticKind::PolynomialAsymmetric) {
+        if (!(e.x1NegMm < e.x2NegMm))
+            out.push_back(error({"elastic.x1_neg", "elastic.x2_neg"},
+                                "negative-side x1_neg (" + num(e.x1NegMm) +
+                                    " mm) must be below x2_neg (" + num(e.x2NegMm) +
+                                    " mm): lower x1_neg or raise x2_neg."));
+        if (e.kmaxNegNPerMm < e.kNPerMm)
+            out.push_back(error({"elastic.kmax_neg", kEk},
+                                "negative-side Kmax_neg (" + num(e.kmaxNegNPerMm) +
+                                    " N/mm) must not be below the elastic stiffness K (" +
+                                    num(e.kNPerMm) + " N/mm): raise Kmax_neg to at least " +
+                                    num(e.kNPerMm) + " N/mm."));
+    }
     if (inputUsed(d, kPqs) && !(c.phaseDynDeg > c.phaseQsDeg))
         out.push_back(
             error({kPdyn, kPqs},
@@ -78,14 +140,15 @@ void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
 
     // What the routines need of Ke, the elastic element's share at x0.
     const double ke = calibrationElasticStiffness(d);
+    const ElasticStiffnessInput es = elasticStiffnessInput(d);
     const double x0 = c.amplitudeMm;
     if (inputUsed(d, kPqs) && !(ke < c.kQsNPerMm * std::cos(degToRad(c.phaseQsDeg)))) {
         out.push_back(error(
-            {kEk, kKqs, kPqs},
+            {es.key, kKqs, kPqs},
             "Ke (" + num(ke) +
                 " N/mm) must be below the in-phase quasi-static stiffness K_qs*cos(phi_qs) = " +
-                num(c.kQsNPerMm * std::cos(degToRad(c.phaseQsDeg))) +
-                " N/mm: lower the elastic K or raise K_qs."));
+                num(c.kQsNPerMm * std::cos(degToRad(c.phaseQsDeg))) + " N/mm: lower " + es.phrase +
+                " or raise K_qs."));
         return;
     }
     switch (d.routine) {
@@ -101,15 +164,15 @@ void checkRubber(const DirectionDesign& d, std::vector<Issue>& out) {
                                             "can dissipate (less than 4*Ff0*x0 with Ff0 = (K_qs - "
                                             "Ke)*x0): lower phi_qs to below " +
                                             num(qsPhaseMaxPhaseQsDeg(c.kQsNPerMm, ke)) +
-                                            " deg, or raise K_qs or lower the elastic K."));
+                                            " deg, or raise K_qs or lower " + es.phrase + "."));
             break;
         }
         case Routine::Kmax:
             if (!(c.kmaxFrictionNPerMm > ke))  // eq 5.1: x2 = Ffmax / (Kmax - Ke)
-                out.push_back(
-                    error({kKmaxF, kEk}, "friction Kmax (" + num(c.kmaxFrictionNPerMm) +
-                                             " N/mm) must exceed Ke (" + num(ke) +
-                                             " N/mm), eq 5.1: raise Kmax or lower the elastic K."));
+                out.push_back(error({kKmaxF, es.key},
+                                    "friction Kmax (" + num(c.kmaxFrictionNPerMm) +
+                                        " N/mm) must exceed Ke (" + num(ke) +
+                                        " N/mm), eq 5.1: raise Kmax or lower " + es.phrase + "."));
             break;
         case Routine::Original: {
             const double ef = kPi * x0 * x0 * c.kQsNPerMm * std::sin(degToRad(c.phaseDynDeg));
@@ -156,12 +219,28 @@ void rubberWarnings(const DirectionDesign& d, std::vector<Issue>& out) {
                 " Maxwell branches the network may deviate from the viscous law by more than 1 % "
                 "between f_cal and the band edges (16 keep it within 0.5 %; the thesis element has "
                 "2 plus a damper)."));
-    if (c.amplitudeMm > d.elastic.x1Mm)
-        out.push_back(warning(
-            {kAmp, kEx1}, "calibration amplitude x0 (" + num(c.amplitudeMm) +
-                              " mm) reaches the hardening part of the elastic curve (x1 = " +
-                              num(d.elastic.x1Mm) +
-                              " mm): Ke is taken as the curve's first-harmonic stiffness at x0."));
+    const ElasticParameters& e = d.elastic;
+    if (e.kind == ElasticKind::Table) {
+        if (e.table.size() >= 3 && (-c.amplitudeMm < e.table.front().deflectionMm ||
+                                    c.amplitudeMm > e.table.back().deflectionMm))
+            out.push_back(warning(
+                {kAmp, "elastic.table"},
+                "the calibration loop (x0 = " + num(c.amplitudeMm) +
+                    " mm) reaches beyond the elastic table's points (" +
+                    num(e.table.front().deflectionMm) + " to " + num(e.table.back().deflectionMm) +
+                    " mm): there the curve continues with the end slopes. Add points "
+                    "covering -x0 to x0."));
+    } else {
+        const bool negFirst = e.kind == ElasticKind::PolynomialAsymmetric && e.x1NegMm < e.x1Mm;
+        const double x1 = negFirst ? e.x1NegMm : e.x1Mm;
+        if (c.amplitudeMm > x1)
+            out.push_back(
+                warning({kAmp, negFirst ? "elastic.x1_neg" : kEx1},
+                        "calibration amplitude x0 (" + num(c.amplitudeMm) +
+                            " mm) reaches the hardening part of the elastic curve (" +
+                            (negFirst ? "x1_neg" : "x1") + " = " + num(x1) +
+                            " mm): Ke is taken as the curve's first-harmonic stiffness at x0."));
+    }
 }
 
 void checkHydro(const DirectionDesign& d, std::vector<Issue>& out) {
@@ -225,6 +304,12 @@ std::vector<Issue> validate(const DirectionDesign& d) {
     }
     usualRangeWarnings(d, out);
     return out;
+}
+
+ElasticStiffnessInput elasticStiffnessInput(const DirectionDesign& d) {
+    if (d.elastic.kind == ElasticKind::Table)
+        return {"elastic.scale_pos", "the elastic table's forces (scale_pos, scale_neg)"};
+    return {kEk, "the elastic K"};
 }
 
 double calibrationElasticStiffness(const DirectionDesign& d) {

@@ -90,6 +90,11 @@ std::vector<double> encodeParList(const ModelParameters& p, Routine routine, Dir
                 p.hydro.kBulgeNPerMm * k,
                 p.hydro.massNs2PerMm * k,
                 p.hydro.dampingNsPerMm * k};
+    if (p.elastic.kind != ElasticKind::Polynomial)
+        throw InputError("", 0, 0, "elastic.kind",
+                         "the FIELD par-list carries the symmetric polynomial curve only; a " +
+                             std::string(elasticKindName(p.elastic.kind)) +
+                             " curve cannot be exported to FIESUB yet");
     const double routineCode = static_cast<double>(static_cast<int>(routine) + 1);
     return {static_cast<double>(kParListVersion),
             1.0,

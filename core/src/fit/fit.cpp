@@ -13,6 +13,7 @@
 #include <mutex>
 #include <numeric>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "bushing/core/design/inputs.hpp"
@@ -650,10 +651,13 @@ FreeInput withDefaultBounds(const DirectionDesign& d, const std::string& key) {
 std::vector<FreeInput> defaultFreeInputs(const DirectionDesign& d) {
     std::vector<FreeInput> out;
     for (const std::string& key : routineInputs(d.routine)) {
-        if (isTestCondition(key)) continue;
-        if (key == "elastic.x1" || key == "elastic.x2" || key == "elastic.c1" ||
-            key == "elastic.c2" || key == "elastic.kmax")
-            continue;
+        if (isTestCondition(key) || !inputUsed(d, key)) continue;
+        // the hardening (either side) is freed by the second stage where the loops show it
+        static const std::set<std::string> hardening = {
+            "elastic.x1",     "elastic.x2",      "elastic.c1",     "elastic.c2",
+            "elastic.kmax",   "elastic.x1_neg",  "elastic.x2_neg", "elastic.c1_neg",
+            "elastic.c2_neg", "elastic.kmax_neg"};
+        if (hardening.count(key)) continue;
         out.push_back({key, 0.0, 0.0});
     }
     return out;
@@ -1149,11 +1153,19 @@ DirectionDesign applyKelvinVoigtFit(const DirectionDesign& start, const KelvinVo
         d.elastic.c1NPerMm3 *= scale;
         d.elastic.c2NPerMm3 *= scale;
         d.elastic.kmaxNPerMm *= scale;
+        d.elastic.c1NegNPerMm3 *= scale;
+        d.elastic.c2NegNPerMm3 *= scale;
+        d.elastic.kmaxNegNPerMm *= scale;
+        d.elastic.scalePos *= scale;  // a table: both sides about its force at zero
+        d.elastic.scaleNeg *= scale;
         if (note)
-            *note = "elastic K lowered from " + std::to_string(start.elastic.kNPerMm) + " to " +
-                    std::to_string(d.elastic.kNPerMm) +
-                    " N/mm (c1, c2 and Kmax in proportion) so that the friction element keeps 40 % "
-                    "of the fitted K";
+            *note = d.elastic.kind == ElasticKind::Table
+                        ? "elastic table's forces scaled by " + std::to_string(scale) +
+                              " so that the friction element keeps 40 % of the fitted K"
+                        : "elastic K lowered from " + std::to_string(start.elastic.kNPerMm) +
+                              " to " + std::to_string(d.elastic.kNPerMm) +
+                              " N/mm (c1, c2 and Kmax in proportion) so that the friction element "
+                              "keeps 40 % of the fitted K";
     }
     return d;
 }

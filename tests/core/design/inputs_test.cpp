@@ -41,6 +41,13 @@ const std::map<std::string, std::function<double(const DirectionDesign&)>> kExpe
     {"elastic.c1", [](const DirectionDesign& d) { return d.elastic.c1NPerMm3; }},
     {"elastic.c2", [](const DirectionDesign& d) { return d.elastic.c2NPerMm3; }},
     {"elastic.kmax", [](const DirectionDesign& d) { return d.elastic.kmaxNPerMm; }},
+    {"elastic.x1_neg", [](const DirectionDesign& d) { return d.elastic.x1NegMm; }},
+    {"elastic.x2_neg", [](const DirectionDesign& d) { return d.elastic.x2NegMm; }},
+    {"elastic.c1_neg", [](const DirectionDesign& d) { return d.elastic.c1NegNPerMm3; }},
+    {"elastic.c2_neg", [](const DirectionDesign& d) { return d.elastic.c2NegNPerMm3; }},
+    {"elastic.kmax_neg", [](const DirectionDesign& d) { return d.elastic.kmaxNegNPerMm; }},
+    {"elastic.scale_pos", [](const DirectionDesign& d) { return d.elastic.scalePos; }},
+    {"elastic.scale_neg", [](const DirectionDesign& d) { return d.elastic.scaleNeg; }},
     {"viscous.branches", [](const DirectionDesign& d) { return double(d.viscousBranches); }},
     {"linear.k", [](const DirectionDesign& d) { return d.linear.kNPerMm; }},
     {"linear.c", [](const DirectionDesign& d) { return d.linear.cNsPerMm; }},
@@ -71,10 +78,18 @@ std::string fileWith(const InputDef& in, const std::string& value) {
         if (name == "loss_angle_deg") dir += ", \"frequency_hz\": 15";
         if (name == "frequency_hz") dir += ", \"loss_angle_deg\": 5";
     }
+    // the elastic curve's kind that reads the input (version 2 files)
+    const bool table = elasticKindReads(ElasticKind::Table, in.key);
+    const bool asymmetric =
+        !table && in.block() == "elastic" && !elasticKindReads(ElasticKind::Polynomial, in.key);
+    if (table) dir += R"(, "kind": "table", "table": [[-2, -1500], [0, 0], [2, 1500]])";
+    if (asymmetric) dir += R"(, "kind": "polynomial-asymmetric")";
     dir += "}";
     if (in.type != BushingType::Rubber)
         dir = "\"type\": \"" + std::string(bushingTypeName(in.type)) + "\", " + dir;
-    return R"({"format": "bushing-design", "version": 1, "directions": {"x": {)" + dir + "}}}";
+    return R"({"format": "bushing-design", "version": )" +
+           std::string(table || asymmetric ? "2" : "1") + R"(, "directions": {"x": {)" + dir +
+           "}}}";
 }
 
 // The value as a design file writes it (counts as integers).
@@ -162,6 +177,13 @@ TEST(InputTable, OutOfRangeIsRefusedByTheReaderAndByValidate) {
             d.type = in.type;
             if (in.key == "linear.loss_angle_deg" || in.key == "linear.frequency_hz")
                 d.linear.byLossAngle = true;
+            if (elasticKindReads(ElasticKind::Table, in.key)) {
+                d.elastic.kind = ElasticKind::Table;
+                d.elastic.table = {{-2.0, -1500.0}, {0.0, 0.0}, {2.0, 1500.0}};
+            } else if (in.block() == "elastic" &&
+                       !elasticKindReads(ElasticKind::Polynomial, in.key)) {
+                d.elastic.kind = ElasticKind::PolynomialAsymmetric;
+            }
             for (Routine r : allRoutines())  // one that reads the input
                 if (!inputUsed(d, in.key)) d.routine = r;
             in.set(d, v);

@@ -1,6 +1,6 @@
 #pragma once
-// The design file (JSON, one file per bushing), format version 1:
-//   {"format": "bushing-design", "version": 1, "name": "...", "comment": <any JSON>,
+// The design file (JSON, one file per bushing), format version 1 or 2:
+//   {"format": "bushing-design", "version": 2, "name": "...", "comment": <any JSON>,
 //    "directions": {
 //      "x": {"type": "rubber", "routine": "exact" | "qs-phase" | "kmax" | "original" |
 //                                       "variable-frequency" | "fractional-kv",
@@ -17,6 +17,11 @@
 // defaults of DirectionDesign. Directions not listed are not modelled. "origins" (optional)
 // says where inputs came from (InputOrigin: "read-off-data", "fitted", "assumed"); an input
 // it does not list was entered, so files written before it read as entirely entered.
+// Version 2 adds the elastic curve's kind (elastic.hpp): "elastic": {"kind":
+// "polynomial-asymmetric", "k", "x1", ..., "x1_neg", ..., "kmax_neg"} or {"kind": "table",
+// "table": [[deflection, force], ...], "scale_pos", "scale_neg"} (deflection in mm or deg,
+// force in N or N*mm). A design whose curves are all the symmetric polynomial is written as
+// version 1, which earlier versions of the tool read; version 1 files read as before.
 #include <map>
 #include <string>
 #include <utility>
@@ -68,6 +73,10 @@ Design rebaseMeasuredReferences(Design d, const std::string& fromDesignPath,
 std::vector<std::pair<Direction, DirectionDesign>> modelledDirections(const Design& d);
 Design defaultDesign();
 std::string defaultDesignJson();  // the file in resources/, as built into the library
+
+constexpr int kDesignFormatVersion = 2;  // the newest version this tool reads and writes
+// The version `d` is written as: 1 when every curve is the symmetric polynomial, else 2.
+int designFormatVersion(const Design& d);
 
 // Throws InputError naming source, line/column (syntax) or key path (content).
 Design parseDesign(const std::string& text, const std::string& sourceName);

@@ -82,6 +82,9 @@ std::vector<std::string> routineInputs(Routine r);
 // routine reads and the branch count; for linear k and either c or the loss angle with its
 // frequency.
 bool inputUsed(const DirectionDesign& d, std::string_view key);
+// Whether an elastic curve of `kind` reads the elastic-block input `key` (polynomial: K, x1,
+// x2, c1, c2, Kmax; polynomial-asymmetric: those and the _neg ones; table: the side scales).
+bool elasticKindReads(ElasticKind kind, std::string_view key);
 bool inputUsed(const DirectionDesign& d, const InputDef& in);  // the same for a row
 
 // The inputs `d` reads whose origin is Assumed, in table order.

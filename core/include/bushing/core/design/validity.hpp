@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 // Validity of one direction's inputs: every finding with the inputs it names and what to
 // change. Errors block calibration and export; warnings do not.
 //
@@ -20,6 +21,14 @@ std::vector<Issue> validate(const DirectionDesign& d);
 // Ke used by the routines: first-harmonic stiffness of the elastic element at x0
 // (equals K when x0 <= x1).
 double calibrationElasticStiffness(const DirectionDesign& d);
+// The input that sets Ke, for messages: its key ("elastic.k"; a table: "elastic.scale_pos")
+// and how a remedy names it ("the elastic K"; "the elastic table's forces (scale_pos,
+// scale_neg)").
+struct ElasticStiffnessInput {
+    std::string key;
+    std::string phrase;
+};
+ElasticStiffnessInput elasticStiffnessInput(const DirectionDesign& d);
 
 // Individual bounds, exposed for messages and tests.
 // qs-phase: a Berg loop dissipates less than 4*Ff0*x0, so
