@@ -62,6 +62,33 @@ ViscousNetwork solverNetwork(const ModelParameters& p, Routine r) {
     return p.viscous;
 }
 
+// The elastic curve as its kind holds it (the keys of the design file's elastic block).
+ojson elasticJson(const ElasticParameters& e) {
+    ojson j = {{"kind", std::string(elasticKindName(e.kind))}};
+    if (e.kind == ElasticKind::Table) {
+        ojson rows = ojson::array();
+        for (const ElasticPoint& pt : e.table)
+            rows.push_back(ojson::array({pt.deflectionMm, pt.forceN}));
+        j["table"] = rows;
+        j["scale_pos"] = e.scalePos;
+        j["scale_neg"] = e.scaleNeg;
+        return j;
+    }
+    j.update({{"k", e.kNPerMm},
+              {"x1", e.x1Mm},
+              {"x2", e.x2Mm},
+              {"c1", e.c1NPerMm3},
+              {"c2", e.c2NPerMm3},
+              {"kmax", e.kmaxNPerMm}});
+    if (e.kind == ElasticKind::PolynomialAsymmetric)
+        j.update({{"x1_neg", e.x1NegMm},
+                  {"x2_neg", e.x2NegMm},
+                  {"c1_neg", e.c1NegNPerMm3},
+                  {"c2_neg", e.c2NegNPerMm3},
+                  {"kmax_neg", e.kmaxNegNPerMm}});
+    return j;
+}
+
 ojson parametersJson(const ModelParameters& p, Routine routine) {
     ojson branches = ojson::array();
     const ViscousNetwork net = solverNetwork(p, routine);
@@ -69,13 +96,7 @@ ojson parametersJson(const ModelParameters& p, Routine routine) {
         branches.push_back(
             {{"k_n_per_mm", b.kNPerMm}, {"c_ns_per_mm", b.cNsPerMm}, {"tau_s", b.tauS()}});
     return {
-        {"elastic",
-         {{"k", p.elastic.kNPerMm},
-          {"x1", p.elastic.x1Mm},
-          {"x2", p.elastic.x2Mm},
-          {"c1", p.elastic.c1NPerMm3},
-          {"c2", p.elastic.c2NPerMm3},
-          {"kmax", p.elastic.kmaxNPerMm}}},
+        {"elastic", elasticJson(p.elastic)},
         {"friction", {{"ffmax_n", p.friction.ffmaxN}, {"x2_mm", p.friction.x2Mm}}},
         {"viscous",
          {{"alpha", p.viscousLaw.alpha},
@@ -183,11 +204,27 @@ int cmdCalibrate(const Args& a, std::ostream& out, std::ostream&) {
         const LoopResult dy = simulateSteadyLoop(m, in.amplitudeMm, in.frequencyHz);
         const std::string& xu = u.d.displacement;
         const std::string& ku = u.d.stiffness;
-        out << "elastic:  K = " << n(p.elastic.kNPerMm) << " " << ku
-            << ", x1 = " << n(p.elastic.x1Mm) << " " << xu << ", x2 = " << n(p.elastic.x2Mm) << " "
-            << xu << ", c1 = " << n(p.elastic.c1NPerMm3) << " " << u.cubic
-            << ", c2 = " << n(p.elastic.c2NPerMm3) << " " << u.cubic
-            << ", Kmax = " << n(p.elastic.kmaxNPerMm) << " " << ku << "\n";
+        const ElasticParameters& e = p.elastic;
+        if (e.kind == ElasticKind::Table) {
+            const ElasticCurve curve(e);
+            out << "elastic:  table of " << e.table.size() << " points from "
+                << n(e.table.front().deflectionMm) << " to " << n(e.table.back().deflectionMm)
+                << " " << xu << " (Steffen, end slopes beyond), F(0) = " << n(curve.forceN(0.0))
+                << " " << u.d.force << ", tangent at 0 = " << n(curve.tangentNPerMm(0.0)) << " "
+                << ku << ", side scales " << n(e.scalePos) << " (x > 0), " << n(e.scaleNeg)
+                << " (x < 0)\n";
+        } else {
+            const bool asym = e.kind == ElasticKind::PolynomialAsymmetric;
+            out << "elastic:  K = " << n(e.kNPerMm) << " " << ku << (asym ? "; x > 0:" : ",")
+                << " x1 = " << n(e.x1Mm) << " " << xu << ", x2 = " << n(e.x2Mm) << " " << xu
+                << ", c1 = " << n(e.c1NPerMm3) << " " << u.cubic << ", c2 = " << n(e.c2NPerMm3)
+                << " " << u.cubic << ", Kmax = " << n(e.kmaxNPerMm) << " " << ku << "\n";
+            if (asym)
+                out << "          x < 0: x1 = " << n(e.x1NegMm) << " " << xu
+                    << ", x2 = " << n(e.x2NegMm) << " " << xu << ", c1 = " << n(e.c1NegNPerMm3)
+                    << " " << u.cubic << ", c2 = " << n(e.c2NegNPerMm3) << " " << u.cubic
+                    << ", Kmax = " << n(e.kmaxNegNPerMm) << " " << ku << " (on |x|)\n";
+        }
         out << "          Ke at x0 = " << fixed(c.elasticStiffnessNPerMm, 3) << " " << ku << "\n";
         out << "friction: Ffmax = " << fixed(p.friction.ffmaxN, 4) << " " << u.d.force
             << ", x2 = " << fixed(p.friction.x2Mm, 6) << " " << xu << "\n";

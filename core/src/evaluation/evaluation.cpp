@@ -367,10 +367,19 @@ std::vector<CalibrationTarget> calibrationTargets(const DirectionDesign& d) {
 double staticCurveRangeMm(const DirectionDesign& d) {
     if (d.type != BushingType::Rubber)
         return niceCeil(std::max(2.0 * referenceAmplitudeMm(d), 1.0));
-    const ElasticCurve curve(d.elastic);
-    double range = std::max({1.5 * d.elastic.x2Mm, 2.0 * d.calibration.amplitudeMm, 1.0});
-    const double cap = curve.capStartMm();
-    if (std::isfinite(cap) && cap < 4.0 * range) range = std::max(range, 1.25 * cap);
+    const ElasticParameters& e = d.elastic;
+    if (e.kind == ElasticKind::Table && !e.table.empty()) {
+        // the table's own span (a little beyond, to show the end slopes), the loop about zero
+        const double span =
+            std::max(std::abs(e.table.front().deflectionMm), std::abs(e.table.back().deflectionMm));
+        return niceCeil(std::max({1.1 * span, 2.0 * d.calibration.amplitudeMm, 1.0}));
+    }
+    const ElasticCurve curve(e);
+    const bool asym = e.kind == ElasticKind::PolynomialAsymmetric;
+    double range = std::max(
+        {1.5 * e.x2Mm, asym ? 1.5 * e.x2NegMm : 0.0, 2.0 * d.calibration.amplitudeMm, 1.0});
+    for (double cap : {curve.capStartMm(), curve.capStartNegMm()})
+        if (std::isfinite(cap) && cap < 4.0 * range) range = std::max(range, 1.25 * cap);
     return niceCeil(range);
 }
 

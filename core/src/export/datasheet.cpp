@@ -87,11 +87,31 @@ DerivedParameters derivedParameters(Direction direction, const DirectionDesign& 
         return out;
     }
     const CalibrationInputs& in = d.calibration;
-    lines.push_back("elastic: K = " + n(p.elastic.kNPerMm) + " " + ku + ", x<sub>1</sub> = " +
-                    n(p.elastic.x1Mm) + " " + xu + ", x<sub>2</sub> = " + n(p.elastic.x2Mm) + " " +
-                    xu + ", c<sub>1</sub> = " + n(p.elastic.c1NPerMm3) + " " + cubic +
-                    ", c<sub>2</sub> = " + n(p.elastic.c2NPerMm3) + " " + cubic +
-                    ", K<sub>max</sub> = " + n(p.elastic.kmaxNPerMm) + " " + ku);
+    const ElasticParameters& e = p.elastic;
+    if (e.kind == ElasticKind::Table) {
+        const ElasticCurve curve(e);
+        lines.push_back("elastic: table of " + std::to_string(e.table.size()) + " points from " +
+                        n(e.table.front().deflectionMm) + " to " + n(e.table.back().deflectionMm) +
+                        " " + xu + ", F(0) = " + n(curve.forceN(0.0)) + " " + u.force +
+                        ", tangent at 0 = " + n(curve.tangentNPerMm(0.0)) + " " + ku +
+                        ", side scales " + n(e.scalePos) + " (x &gt; 0), " + n(e.scaleNeg) +
+                        " (x &lt; 0)");
+    } else {
+        auto side = [&](double x1, double x2, double c1, double c2, double kmax) {
+            return "x<sub>1</sub> = " + n(x1) + " " + xu + ", x<sub>2</sub> = " + n(x2) + " " + xu +
+                   ", c<sub>1</sub> = " + n(c1) + " " + cubic + ", c<sub>2</sub> = " + n(c2) + " " +
+                   cubic + ", K<sub>max</sub> = " + n(kmax) + " " + ku;
+        };
+        const std::string pos = side(e.x1Mm, e.x2Mm, e.c1NPerMm3, e.c2NPerMm3, e.kmaxNPerMm);
+        if (e.kind == ElasticKind::PolynomialAsymmetric) {
+            lines.push_back("elastic: K = " + n(e.kNPerMm) + " " + ku + "; x &gt; 0: " + pos);
+            lines.push_back("elastic, x &lt; 0 (on |x|): " + side(e.x1NegMm, e.x2NegMm,
+                                                                  e.c1NegNPerMm3, e.c2NegNPerMm3,
+                                                                  e.kmaxNegNPerMm));
+        } else {
+            lines.push_back("elastic: K = " + n(e.kNPerMm) + " " + ku + ", " + pos);
+        }
+    }
     lines.push_back("K<sub>e</sub> at x<sub>0</sub> = " + fixed(c.elasticStiffnessNPerMm, 3) + " " +
                     ku);
     lines.push_back("friction: F<sub>f,max</sub> = " + fixed(p.friction.ffmaxN, 4) + " " + u.force +
