@@ -56,7 +56,8 @@ void checkTable(const ElasticParameters& e, std::vector<Issue>& out) {
         return;
     }
     // magnitudes the interpolation's slopes and cubic terms evaluate without overflow
-    constexpr double kMaxDeflection = 1e6, kMaxForce = 1e12;
+    // (and a step between rows the slopes divide by)
+    constexpr double kMaxDeflection = 1e6, kMaxForce = 1e12, kMinStep = 1e-6;
     for (std::size_t i = 0; i < t.size(); ++i)
         if (!(std::abs(t[i].deflectionMm) <= kMaxDeflection &&
               std::abs(t[i].forceN) <= kMaxForce)) {
@@ -69,6 +70,13 @@ void checkTable(const ElasticParameters& e, std::vector<Issue>& out) {
         }
     for (std::size_t i = 1; i < t.size(); ++i) {
         const std::string row = std::to_string(i + 1), prev = std::to_string(i);
+        if (!(t[i].deflectionMm >= t[i - 1].deflectionMm + kMinStep) &&
+            t[i].deflectionMm > t[i - 1].deflectionMm) {
+            out.push_back(error(
+                {key}, "elastic table row " + row + ": deflection " + num(t[i].deflectionMm) +
+                           " mm is within 1e-6 mm of row " + prev + "'s: merge the two rows."));
+            return;
+        }
         if (!(t[i].deflectionMm > t[i - 1].deflectionMm)) {
             out.push_back(error({key}, "elastic table row " + row + ": deflection " +
                                            num(t[i].deflectionMm) + " mm must be above row " +
