@@ -30,6 +30,15 @@ void checkRanges(const Design& d) {
         for (double v : {c.phaseQsDeg, c.phaseDynDeg})
             if (!(v > 0.0 && v < 90.0))
                 violated("fuzz_design", name + ": accepted a phase outside (0, 90)");
+        for (double v : {e.x2NegMm, e.kmaxNegNPerMm, e.scalePos, e.scaleNeg})
+            if (!(std::isfinite(v) && v > 0.0))
+                violated("fuzz_design", name + ": accepted a non-positive value");
+        for (double v : {e.x1NegMm, e.c1NegNPerMm3, e.c2NegNPerMm3})
+            if (!(std::isfinite(v) && v >= 0.0))
+                violated("fuzz_design", name + ": accepted a negative value");
+        for (const ElasticPoint& p : e.table)
+            if (!(std::isfinite(p.deflectionMm) && std::isfinite(p.forceN)))
+                violated("fuzz_design", name + ": accepted a non-finite table point");
         if (r.viscousBranches < 2 || r.viscousBranches > 40)  // the documented 2..40
             violated("fuzz_design",
                      name + ": accepted branches " + std::to_string(r.viscousBranches));

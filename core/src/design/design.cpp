@@ -164,6 +164,11 @@ void readElasticCurve(const Reader& r, const json& j, const std::string& path,
     }
 }
 
+// Whether an elastic block is what version 1 holds: the symmetric polynomial and no table.
+bool versionOneElastic(const ElasticParameters& e) {
+    return e.kind == ElasticKind::Polynomial && e.table.empty();
+}
+
 DirectionDesign readDirection(const Reader& r, const json& j, const std::string& path) {
     r.object(j, path);
     std::vector<std::string> keys{"type", "routine", "comment", "origins"};
@@ -450,7 +455,7 @@ Design parseDesign(const std::string& text, const std::string& src) {
 
 int designFormatVersion(const Design& d) {
     for (const auto& [direction, r] : d.directions)
-        if (r.elastic.kind != ElasticKind::Polynomial) return 2;
+        if (r.type == BushingType::Rubber && !versionOneElastic(r.elastic)) return 2;
     return 1;
 }
 
@@ -476,13 +481,14 @@ std::string designToJson(const Design& d) {
             if (b.type != r.type) continue;
             ojson block = ojson::object();
             const bool elastic = std::string_view(b.name) == "elastic";
-            const bool polynomial = r.elastic.kind == ElasticKind::Polynomial;
+            const bool polynomial = versionOneElastic(r.elastic);
             if (elastic && !polynomial)
                 block["kind"] = std::string(elasticKindName(r.elastic.kind));
             for (const InputDef& in : designInputs()) {
                 if (in.block() != b.name) continue;
-                // a polynomial curve writes what version 1 holds; the other kinds every input
-                // (the direction keeps them all, so switching the kind back loses nothing)
+                // a polynomial curve writes what version 1 holds; the other kinds (and a
+                // polynomial that keeps a table) every input: the direction keeps them all,
+                // so switching the kind back loses nothing
                 if (elastic && polynomial && !elasticKindReads(ElasticKind::Polynomial, in.key))
                     continue;
                 // rubber keeps every calibration point (another routine may read it); a
@@ -494,7 +500,7 @@ std::string designToJson(const Design& d) {
                 else
                     block[k] = in.get(r);
             }
-            if (elastic && (r.elastic.kind == ElasticKind::Table || !r.elastic.table.empty())) {
+            if (elastic && !polynomial) {
                 ojson rows = ojson::array();
                 for (const ElasticPoint& pt : r.elastic.table)
                     rows.push_back(ojson::array({pt.deflectionMm, pt.forceN}));

@@ -298,6 +298,12 @@ TEST(ElasticKindsFile, RoundTripAndVersions) {
     EXPECT_EQ(back2.directions.at(Direction::X).elastic.c1NegNPerMm3, 33.0);
     EXPECT_EQ(back2.directions.at(Direction::X).elastic.table, voidedCurve());
 
+    // a polynomial curve that keeps a table (switched back from the table kind) keeps it
+    x.elastic.kind = ElasticKind::Polynomial;
+    const std::string kept = designToJson(d);
+    EXPECT_NE(kept.find("\"version\": 2"), std::string::npos);
+    EXPECT_EQ(parseDesign(kept, "t.json").directions.at(Direction::X).elastic.table, voidedCurve());
+
     auto error = [](const std::string& s) {
         try {
             parseDesign(s, "t.json");
