@@ -30,6 +30,7 @@ add_executable(core_tests
   core/measured/measured_repeated_time_test.cpp
   core/measured/measured_rotational_test.cpp
   core/measured/measured_test.cpp
+  core/measured/static_curve_import_test.cpp
   core/model/berg_friction_test.cpp
   core/model/elastic_test.cpp
   core/model/elastic_kinds_test.cpp

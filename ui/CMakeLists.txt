@@ -29,6 +29,7 @@ add_library(bushing_ui STATIC
   include/bushing/ui/plot_view.hpp
   include/bushing/ui/slider_scale.hpp
   include/bushing/ui/static_curve_plot.hpp
+  include/bushing/ui/static_table_editor.hpp
   include/bushing/ui/sweep_plot.hpp
   include/bushing/ui/throttle.hpp
   include/bushing/ui/measured_data.hpp
@@ -55,6 +56,7 @@ add_library(bushing_ui STATIC
   src/issue_list.cpp
   src/loop_plot.cpp
   src/main_window.cpp
+  src/main_window_static_curve.cpp
   src/model_summary.cpp
   src/parameter_row.cpp
   src/plot_options_bar.cpp
@@ -63,6 +65,7 @@ add_library(bushing_ui STATIC
   src/plot_view.cpp
   src/slider_scale.cpp
   src/static_curve_plot.cpp
+  src/static_table_editor.cpp
   src/sweep_plot.cpp
   src/throttle.cpp
   src/measured_data.cpp

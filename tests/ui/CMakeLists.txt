@@ -29,6 +29,7 @@ add_executable(ui_tests
   datasheet_export_test.cpp
   data_and_habits_test.cpp
   datasheet_test.cpp
+  static_curve_table_test.cpp
 )
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_tests PRIVATE bushing_ui bushing_warnings GTest::gtest Qt6::Test)

@@ -121,6 +121,10 @@ const std::vector<EntryPoint>& solverEntryPoints() {
         {"exportAdamsRig", {"main_window.cpp"}},
         {"rigSteadyCycles", {}},
         {"derivedParameters", {}},
+        // a polynomial switched to a table starts from the curve sampled (21 points)
+        {"sampledTable", {"design_presenter.cpp"}},
+        {"loopCentreLine", {}},
+        {"branchTable", {}},
     };
     return points;
 }
@@ -143,6 +147,9 @@ const std::vector<EntryPoint>& fileReaders() {
         {"readDisplacementCsv", {}},
         {"parseDisplacementCsv", {}},
         {"parseAdm", {}},
+        // File > Import Static Curve (the window's own importStaticCurve calls it)
+        {"importStaticCurveFile", {"main_window_static_curve.cpp"}},
+        {"importStaticCurve", {"main_window_static_curve.cpp"}},
     };
     return points;
 }

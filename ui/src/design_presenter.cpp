@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bushing/core/evaluation/evaluation.hpp"
+#include "bushing/core/measured/static_curve_import.hpp"
 #include "bushing/core/support/errors.hpp"
 #include "bushing/core/support/units.hpp"
 #include "bushing/ui/evaluation_runner.hpp"
@@ -394,6 +396,34 @@ void DesignPresenter::setDirectionType(core::BushingType type) {
     pushDesign(
         std::move(after),
         QStringLiteral("make %1 %2").arg(directionTitle(direction_), bushingTypeTitle(type)));
+}
+
+void DesignPresenter::setElasticKind(core::ElasticKind kind) {
+    core::DirectionDesign* d = editableRubber();
+    if (!d || d->type != core::BushingType::Rubber || d->elastic.kind == kind) return;
+    core::Design after = design_;
+    core::DirectionDesign& r = after.directions.at(direction_);
+    if (kind == core::ElasticKind::Table && r.elastic.table.empty())
+        r.elastic.table = core::sampledTable(r.elastic, core::staticCurveRangeMm(r), kTableSamples);
+    r.elastic.kind = kind;
+    const std::string_view name = core::elasticKindName(kind);
+    pushDesign(std::move(after),
+               QStringLiteral("make %1 elastic curve %2")
+                   .arg(directionTitle(direction_),
+                        QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()))));
+}
+
+void DesignPresenter::setElasticTable(std::vector<core::ElasticPoint> table,
+                                      const QString& undoText, bool makeTable) {
+    core::DirectionDesign* d = editableRubber();
+    if (!d || d->type != core::BushingType::Rubber) return;
+    if (d->elastic.table == table && (!makeTable || d->elastic.kind == core::ElasticKind::Table))
+        return;
+    core::Design after = design_;
+    core::ElasticParameters& e = after.directions.at(direction_).elastic;
+    e.table = std::move(table);
+    if (makeTable) e.kind = core::ElasticKind::Table;
+    pushDesign(std::move(after), undoText);
 }
 
 void DesignPresenter::modelDirection() {

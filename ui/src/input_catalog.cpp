@@ -115,6 +115,18 @@ QString directionTitle(core::Direction d) {
     return QString::fromLatin1(core::directionName(d));
 }
 
+QString elasticKindTitle(core::ElasticKind k) {
+    switch (k) {
+        case core::ElasticKind::Polynomial:
+            return QStringLiteral("polynomial (symmetric)");
+        case core::ElasticKind::PolynomialAsymmetric:
+            return QStringLiteral("polynomial, asymmetric");
+        case core::ElasticKind::Table:
+            return QStringLiteral("table of points");
+    }
+    return {};
+}
+
 QString routineTitle(core::Routine r) {
     switch (r) {
         case core::Routine::Exact:

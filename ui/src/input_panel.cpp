@@ -26,7 +26,8 @@ InputPanel::InputPanel(DesignPresenter* presenter, QWidget* parent)
       form_(nullptr),
       routine_(new QComboBox(this)),
       routineHelp_(new QLabel(this)),
-      damping_(new QComboBox(this)) {
+      damping_(new QComboBox(this)),
+      elasticKind_(new QComboBox(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->setSpacing(8);
@@ -71,6 +72,13 @@ InputPanel::InputPanel(DesignPresenter* presenter, QWidget* parent)
             layout->addWidget(group);
             groups_.emplace_back(group, spec.type);
             gridRow = 0;
+            if (spec.key.starts_with("elastic.")) {  // the kind heads the elastic group
+                auto* label = new QLabel(QStringLiteral("Curve"), group);
+                label->setBuddy(elasticKind_);
+                elasticKind_->setParent(group);
+                grid->addWidget(label, gridRow, 1);
+                grid->addWidget(elasticKind_, gridRow++, 2, 1, 3);
+            }
         }
         auto* row = new ParameterRow(spec, grid, gridRow++, group);
         rows_.push_back(row);
@@ -78,9 +86,19 @@ InputPanel::InputPanel(DesignPresenter* presenter, QWidget* parent)
         connect(row, &ParameterRow::editFinished, presenter_, &DesignPresenter::finishEdit);
     }
     layout->addStretch(1);
+    elasticKind_->setObjectName(QStringLiteral("combo:elastic_kind"));
+    for (core::ElasticKind k : kElasticKinds) elasticKind_->addItem(elasticKindTitle(k));
+    elasticKind_->setToolTip(QStringLiteral(
+        "The static curve: the thesis's polynomial (the same on both sides), the polynomial "
+        "with its own hardening and cap per side, or a table of measured points (edited beside "
+        "the static plot, or File \u2192 Import Static Curve\u2026)."));
     for (QWidget* w : {static_cast<QWidget*>(name_), static_cast<QWidget*>(routine_),
-                       static_cast<QWidget*>(damping_)})
+                       static_cast<QWidget*>(damping_), static_cast<QWidget*>(elasticKind_)})
         guardEditor(w);
+    connect(elasticKind_, &QComboBox::activated, this, [this](int index) {
+        if (index >= 0 && index < static_cast<int>(kElasticKinds.size()))
+            presenter_->setElasticKind(kElasticKinds[static_cast<std::size_t>(index)]);
+    });
 
     connect(name_, &QLineEdit::textEdited, presenter_, &DesignPresenter::setName);
     connect(name_, &QLineEdit::editingFinished, presenter_, &DesignPresenter::finishEdit);
@@ -107,7 +125,7 @@ bool InputPanel::isRowShown(const std::string& key) const {
     const ParameterRow* r = row(key);
     if (!r) return false;
     for (const auto& [group, type] : groups_)
-        if (group->title() == r->spec().group) return !group->isHidden();
+        if (group->title() == r->spec().group) return !group->isHidden() && r->isShown();
     return false;
 }
 
@@ -145,6 +163,9 @@ void InputPanel::refresh() {
     for (std::size_t i = 0; i < routines.size(); ++i)
         if (routines[i] == d.routine) routine_->setCurrentIndex(static_cast<int>(i));
     routineHelp_->setText(routineDescription(d.routine));
+    elasticKind_->setEnabled(state == DirectionState::Modelled);
+    for (std::size_t i = 0; i < kElasticKinds.size(); ++i)
+        if (kElasticKinds[i] == d.elastic.kind) elasticKind_->setCurrentIndex(static_cast<int>(i));
     for (const auto& [group, type] : groups_) group->setVisible(shown && type == d.type);
 
     const std::string_view routine = core::routineName(d.routine);
@@ -167,6 +188,9 @@ void InputPanel::refresh() {
             whyNot = QStringLiteral("%1 follows %2: edit %2 or make %1 independent.")
                          .arg(directionTitle(direction), target);
         }
+        // the elastic group shows the rows of its curve's kind only (the others are another
+        // curve's, not inputs this one leaves out)
+        if (key.starts_with("elastic.")) r->setShown(core::elasticKindReads(d.elastic.kind, key));
         r->setUsed(used, whyNot);
         const core::InputProvenance* origin = d.provenanceOf(key);
         r->setOrigin(

@@ -115,6 +115,7 @@ MainWindow::MainWindow(QWidget* parent)
     createActions();
     createMenus();
     createMeasuredUi();
+    createStaticCurveUi();
 
     connect(presenter_, &DesignPresenter::evaluated, this, &MainWindow::onEvaluated);
     connect(presenter_, &DesignPresenter::documentChanged, this, &MainWindow::updateTitle);

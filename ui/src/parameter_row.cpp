@@ -188,6 +188,20 @@ bool ParameterRow::eventFilter(QObject* watched, QEvent* event) {
     return QObject::eventFilter(watched, event);
 }
 
+void ParameterRow::setShown(bool shown) {
+    if (shown == shown_) return;
+    shown_ = shown;
+    // the origin tag keeps its size when hidden (the spin boxes line up), unless the whole
+    // row is: a row not shown takes no space
+    QSizePolicy tagPolicy = originTag_->sizePolicy();
+    tagPolicy.setRetainSizeWhenHidden(shown);
+    originTag_->setSizePolicy(tagPolicy);
+    for (QWidget* w : {static_cast<QWidget*>(status_), static_cast<QWidget*>(label_),
+                       static_cast<QWidget*>(slider_), static_cast<QWidget*>(spin_)})
+        w->setVisible(shown);
+    originTag_->setVisible(shown && origin_ != core::InputOrigin::Entered);
+}
+
 void ParameterRow::setUnit(const QString& unit) {
     if (unit == unit_ && !spin_->accessibleName().isEmpty()) return;
     unit_ = unit;

@@ -8,6 +8,7 @@
 #include "bushing/ui/loop_plot.hpp"
 #include "bushing/ui/measured_overlay.hpp"
 #include "bushing/ui/static_curve_plot.hpp"
+#include "bushing/ui/static_table_editor.hpp"
 #include "bushing/ui/sweep_plot.hpp"
 
 namespace bushing::ui {
@@ -19,6 +20,7 @@ PlotPanel::PlotPanel(QWidget* parent)
       phase_(new SweepPlot(SweepPlot::Quantity::LossAngle, this)),
       static_(new StaticCurvePlot(this)),
       amplitude_(new AmplitudePlot(this)),
+      table_(new StaticTableEditor(this)),
       settle_(new QTimer(this)) {
     settle_->setSingleShot(true);
     settle_->setInterval(kSettleMs);
@@ -33,6 +35,8 @@ PlotPanel::PlotPanel(QWidget* parent)
     grid->addWidget(phase_, 1, 1);
     grid->addWidget(static_, 0, 2);
     grid->addWidget(amplitude_, 1, 2);
+    grid->addWidget(table_, 0, 3, 2, 1);  // beside the static plot, the whole height
+    table_->hide();
     grid->setColumnStretch(0, 4);
     grid->setColumnStretch(1, 3);
     grid->setColumnStretch(2, 3);

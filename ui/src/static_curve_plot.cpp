@@ -50,12 +50,38 @@ void StaticCurvePlot::setCurve(const StaticCurveData& curve, const core::Elastic
         return;
     }
     c.series.push_back(std::move(force));
+    const double range = curve.displacementMm.empty() ? 0.0 : curve.displacementMm.back();
+    if (p.kind == core::ElasticKind::Table) {  // the points the curve passes through
+        Series points;
+        points.name = QStringLiteral("table points");
+        for (const core::ElasticPoint& pt : curve.tablePoints) {
+            points.x.push_back(pt.deflectionMm);
+            points.y.push_back(pt.forceN);
+        }
+        points.color = paletteColor(0);
+        points.line = LineStyle::None;
+        points.markers = true;
+        points.markerShape = MarkerShape::Circle;
+        points.markerSizePx = 6.0;
+        if (!points.x.empty()) c.series.push_back(std::move(points));
+        setContent(std::move(c));
+        return;
+    }
     const QColor marker(120, 120, 120);
+    const bool asymmetric = p.kind == core::ElasticKind::PolynomialAsymmetric;
+    // the onsets and the cap of each side where it has its own (a symmetric curve's are
+    // marked at positive deflections only)
     c.lines.push_back({true, p.x1Mm, QStringLiteral("x\u2081"), marker});
     c.lines.push_back({true, p.x2Mm, QStringLiteral("x\u2082"), marker});
-    const double range = curve.displacementMm.empty() ? 0.0 : curve.displacementMm.back();
     if (std::isfinite(curve.capStartMm) && curve.capStartMm < range)
         c.lines.push_back({true, curve.capStartMm, QStringLiteral("Kmax cap"), paletteColor(1)});
+    if (asymmetric) {
+        c.lines.push_back({true, -p.x1NegMm, QStringLiteral("x\u2081\u207b"), marker});
+        c.lines.push_back({true, -p.x2NegMm, QStringLiteral("x\u2082\u207b"), marker});
+        if (std::isfinite(curve.capStartNegMm) && curve.capStartNegMm < range)
+            c.lines.push_back(
+                {true, -curve.capStartNegMm, QStringLiteral("Kmax\u207b cap"), paletteColor(1)});
+    }
     setContent(std::move(c));
 }
 

@@ -240,12 +240,17 @@ StaticCurveData staticCurve(const DirectionDesign& d, const ModelParameters* cal
     if (d.type != BushingType::Rubber) {
         out.rubber = false;
         out.capStartMm = std::numeric_limits<double>::infinity();
+        out.capStartNegMm = out.capStartMm;
         const double k = springStiffnessNPerMm(d);
         for (double x : out.displacementMm)
             out.elasticForceN.push_back(std::isfinite(k) ? k * x : 0.0);
     } else {
         const ElasticCurve curve(d.elastic);
         out.capStartMm = curve.capStartMm();
+        out.capStartNegMm = curve.capStartNegMm();
+        if (d.elastic.kind == ElasticKind::Table)
+            for (const ElasticPoint& p : d.elastic.table)
+                out.tablePoints.push_back({p.deflectionMm, curve.forceN(p.deflectionMm)});
         out.elasticForceN.reserve(out.displacementMm.size());
         for (double x : out.displacementMm) out.elasticForceN.push_back(curve.forceN(x));
         if (calibrated) out.backboneForceN = staticBackboneForceN(*calibrated, out.displacementMm);
@@ -368,9 +373,19 @@ double staticCurveRangeMm(const DirectionDesign& d) {
     if (d.type != BushingType::Rubber)
         return niceCeil(std::max(2.0 * referenceAmplitudeMm(d), 1.0));
     const ElasticCurve curve(d.elastic);
-    double range = std::max({1.5 * d.elastic.x2Mm, 2.0 * d.calibration.amplitudeMm, 1.0});
-    const double cap = curve.capStartMm();
-    if (std::isfinite(cap) && cap < 4.0 * range) range = std::max(range, 1.25 * cap);
+    const ElasticParameters& e = d.elastic;
+    double range = std::max(2.0 * d.calibration.amplitudeMm, 1.0);
+    if (e.kind == ElasticKind::Table) {
+        // the table's points and a little of the straight extrapolation beyond them
+        for (const ElasticPoint& p : e.table)
+            if (std::isfinite(p.deflectionMm))
+                range = std::max(range, 1.1 * std::abs(p.deflectionMm));
+        return niceCeil(range);
+    }
+    const ElasticSide pos = positiveSide(e), neg = negativeSide(e);
+    range = std::max({range, 1.5 * pos.x2Mm, 1.5 * neg.x2Mm});
+    for (const double cap : {curve.capStartMm(), curve.capStartNegMm()})
+        if (std::isfinite(cap) && cap < 4.0 * range) range = std::max(range, 1.25 * cap);
     return niceCeil(range);
 }
 

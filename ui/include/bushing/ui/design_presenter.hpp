@@ -77,6 +77,9 @@ class DesignPresenter : public QObject {
         return measured_;
     }
 
+    // Points of the table a polynomial curve switched to a table starts from.
+    static constexpr int kTableSamples = 21;
+
     QUndoStack* undoStack() { return &undo_; }
     QString filePath() const { return filePath_; }  // empty: never saved
     bool isModified() const { return !undo_.isClean(); }
@@ -143,6 +146,14 @@ class DesignPresenter : public QObject {
     // Linear: damping entered as loss angle + frequency (true) or as c; the other form is
     // converted so the bushing itself does not change.
     void setLinearByLossAngle(bool byLossAngle);
+    // Rubber: the kind of the elastic curve (issue 24), one undo step. A switch to a table
+    // that has no points starts it from the curve shown: kTableSamples points of the
+    // polynomial over the static plot's range (kTableSamples).
+    void setElasticKind(bushing::core::ElasticKind kind);
+    // Rubber: the table replaced, one undo step named `undoText`; `makeTable` makes the
+    // curve a table in the same step (an imported static curve).
+    void setElasticTable(std::vector<bushing::core::ElasticPoint> table, const QString& undoText,
+                         bool makeTable = false);
 
   signals:
     void designChanged();     // any input, the routine, the name or the direction changed

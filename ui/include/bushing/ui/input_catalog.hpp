@@ -6,6 +6,7 @@
 // loads again; the rules between inputs (phi_dyn > phi_qs, x1 < x2, ...) are
 // core::validate's job.
 #include <QString>
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -67,6 +68,12 @@ QString directionTitle(core::Direction d);
 
 // Designer-facing names of the bushing types.
 QString bushingTypeTitle(core::BushingType t);
+
+// The elastic curve kinds in the order the panel offers them, and their names there.
+inline constexpr std::array<core::ElasticKind, 3> kElasticKinds = {
+    core::ElasticKind::Polynomial, core::ElasticKind::PolynomialAsymmetric,
+    core::ElasticKind::Table};
+QString elasticKindTitle(core::ElasticKind k);
 
 // Designer-facing routine names and one-line descriptions.
 QString routineTitle(core::Routine r);

@@ -34,6 +34,9 @@ class InputPanel : public QWidget {
     void focusInput(const std::string& key);
     QComboBox* routineBox() const { return routine_; }
     QComboBox* linearDampingBox() const { return damping_; }
+    // The elastic curve's kind (polynomial, polynomial-asymmetric, table), in the "Elastic
+    // curve" group; the group shows the rows the kind reads (core::elasticKindReads).
+    QComboBox* elasticKindBox() const { return elasticKind_; }
     DirectionSelector* directionSelector() const { return selector_; }
     // Whether the row of an input is shown (its group belongs to the direction's type).
     bool isRowShown(const std::string& key) const;
@@ -49,6 +52,7 @@ class InputPanel : public QWidget {
     QComboBox* routine_;
     QLabel* routineHelp_;
     QComboBox* damping_;
+    QComboBox* elasticKind_;
     std::vector<ParameterRow*> rows_;
     std::vector<std::pair<QGroupBox*, core::BushingType>> groups_;
 };

@@ -47,6 +47,14 @@ class MainWindow : public QMainWindow {
     // kind of direction (a torsion test's design is made in rx).
     void importMeasuredDialog(const QString& path = {}, bool newDesign = false);
 
+    // File > Import Static Curve (issue 24): reads a force-deflection file with the measured
+    // importer's column rules (core::importStaticCurve) and makes the shown rubber
+    // direction's elastic curve a table of it, in one undo step. A slow test's branch is
+    // taken as it is; for a quasi-static loop its centre line is offered (a question). An
+    // empty path asks for one. False (with a message box) when nothing was imported.
+    bool importStaticCurve(const QString& path = {});
+    QAction* importStaticCurveAction() const { return importStaticCurveAction_; }
+
     // Opens a design; on failure shows the error (file, line, column, key) and keeps the
     // current design.
     bool openFile(const QString& path);
@@ -92,6 +100,10 @@ class MainWindow : public QMainWindow {
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void createMeasuredUi();
+    // The static curve's table beside the plot and File > Import Static Curve
+    // (main_window_static_curve.cpp).
+    void createStaticCurveUi();
+    void showStaticTable();  // the editor from the presenter's design
     void showMeasuredOnPlots();
     void fitDialog();
     // Measured > New Design from Measured Data: import, start from the data, fit.
@@ -114,6 +126,7 @@ class MainWindow : public QMainWindow {
     QAction* fieldExportAction_ = nullptr;
     QAction* busExportAction_ = nullptr;
     QAction* rigExportAction_ = nullptr;
+    QAction* importStaticCurveAction_ = nullptr;
     // Every export action with its tooltip when enabled.
     std::vector<std::pair<QAction*, QString>> exportActions_;
     MeasuredController* measured_ = nullptr;

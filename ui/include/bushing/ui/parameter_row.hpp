@@ -52,6 +52,9 @@ class ParameterRow : public QObject {
     // Greys the row out when the direction does not read the input; `whyNot` (a
     // sentence: "Not used by the kmax routine.") goes into the tooltip.
     void setUsed(bool used, const QString& whyNot);
+    // Shows or hides the row's widgets (an elastic input another curve kind reads).
+    void setShown(bool shown);
+    bool isShown() const { return shown_; }
     // The unit after the value (rotational directions: deg, N*mm).
     void setUnit(const QString& unit);
     QString unit() const { return unit_; }
@@ -91,6 +94,7 @@ class ParameterRow : public QObject {
     QDoubleSpinBox* spin_;
     QLabel* originTag_;
     bool used_ = true;
+    bool shown_ = true;
     core::InputOrigin origin_ = core::InputOrigin::Entered;
     QString originNote_;
     QString unusedBy_;

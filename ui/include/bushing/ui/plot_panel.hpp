@@ -16,6 +16,7 @@ class PlotView;
 class LoopPlot;
 class SweepPlot;
 class StaticCurvePlot;
+class StaticTableEditor;
 class AmplitudePlot;
 
 class PlotPanel : public QWidget {
@@ -38,6 +39,10 @@ class PlotPanel : public QWidget {
     // change does this by itself; connect a document change here).
     void resetViews();
 
+    // The table of a table elastic curve, beside the static plot (hidden for the other
+    // kinds; the window fills it from the presenter's design).
+    StaticTableEditor* tableEditor() const { return table_; }
+
     // All plots in display order (for exports and tests).
     std::vector<PlotView*> plots() const;
 
@@ -54,6 +59,7 @@ class PlotPanel : public QWidget {
     SweepPlot* phase_;
     StaticCurvePlot* static_;
     AmplitudePlot* amplitude_;
+    StaticTableEditor* table_;
     std::vector<MeasuredFile> measured_;
     double measuredComputeMs_ = 0.0;
     std::string shownView_;  // direction and type of the last evaluation shown

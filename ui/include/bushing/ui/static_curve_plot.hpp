@@ -1,7 +1,8 @@
 #pragma once
 // The static force-deflection curve: the elastic element (always current: it needs no
 // calibration) and the elastic element plus the friction backbone, with x1, x2 and the
-// start of the Kmax cap marked.
+// start of the Kmax cap marked (each side's for a polynomial-asymmetric curve), and a table
+// curve's points as markers on it.
 #include "bushing/core/model/elastic.hpp"
 #include "bushing/ui/evaluation.hpp"
 #include "bushing/ui/plot_view.hpp"

@@ -13,6 +13,7 @@
 #include "bushing/core/design/calibration.hpp"
 #include "bushing/core/measured/measured.hpp"
 #include "bushing/core/model/direction.hpp"
+#include "bushing/core/model/elastic.hpp"
 #include "bushing/core/model/simulation.hpp"
 
 namespace bushing::core {
@@ -40,6 +41,11 @@ struct StaticCurveData {
     std::vector<double> elasticForceN;   // F_e(x)
     std::vector<double> backboneForceN;  // F_e(x) + F_f(x) from (0, 0); empty unless calibrated
     double capStartMm = 0.0;             // |x| where the Kmax cap starts (inf: never)
+    double capStartNegMm = 0.0;          // the same on the negative side (= capStartMm unless
+                                         // the curve is polynomial-asymmetric)
+    // A table curve's points as the curve passes through them (the side scales applied):
+    // the static plot marks them. Empty for the polynomial kinds.
+    std::vector<ElasticPoint> tablePoints;
     bool rubber = true;  // false (linear, hydro): a straight spring, no x1/x2/cap marks
 };
 
