@@ -295,4 +295,42 @@ TEST(StaticCurveTable, HiddenRowsTakeNoRoom) {
                     box->mapTo(s.w.inputPanel(), QPoint(0, box->height())).y();
     EXPECT_LT(gap, 2 * box->height()) << gap;
 }
+
+// A rotational direction's table reads in deg and N*mm, and a translational test (mm, N) is
+// not imported into it.
+TEST(StaticCurveTable, RotationalTableUnitsAndTestsOfTheOtherKind) {
+    QTemporaryDir dir;
+    test::ShownWindow s;
+    s.showDirection(core::Direction::Rx);
+    s.w.presenter()->setDirectionType(core::BushingType::Rubber);
+    s.settle();
+    s.w.presenter()->setElasticKind(core::ElasticKind::Table);
+    s.settle();
+    ASSERT_TRUE(s.w.plotPanel()->tableEditor()->isVisible());
+    QTableWidget* t = s.w.plotPanel()->tableEditor()->table();
+    EXPECT_TRUE(t->horizontalHeaderItem(0)->text().contains(QStringLiteral("[deg]")));
+    EXPECT_TRUE(t->horizontalHeaderItem(1)->text().contains(QStringLiteral("N\u00b7mm")))
+        << t->horizontalHeaderItem(1)->text().toStdString();
+    const std::vector<core::ElasticPoint> before = s.w.presenter()->rubber().elastic.table;
+    const QString path = dir.filePath(QStringLiteral("mm.csv"));
+    {
+        QFile f(path);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("disp [mm],force [N]\n-1,-500\n0,0\n1,500\n2,1100\n");
+    }
+    QStringList texts;
+    QTimer timer;
+    timer.setInterval(20);
+    QObject::connect(&timer, &QTimer::timeout, [&texts] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+            texts << box->text();
+            box->done(QMessageBox::Ok);
+        }
+    });
+    timer.start();
+    EXPECT_FALSE(s.w.importStaticCurve(path));
+    ASSERT_EQ(texts.size(), 1);
+    EXPECT_TRUE(texts[0].contains(QStringLiteral("rx"))) << texts[0].toStdString();
+    EXPECT_EQ(s.w.presenter()->rubber().elastic.table, before);
+}
 }  // namespace bushing::ui
