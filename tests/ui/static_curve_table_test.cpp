@@ -209,6 +209,10 @@ TEST(StaticCurveTable, ValidityPanelNamesTheRowOfANonIncreasingTable) {
     for (int i = 0; i < issues->issueCount(); ++i)
         named |= issues->issueText(i).contains(QStringLiteral("row 7"));
     EXPECT_TRUE(named) << issues->summary().toStdString();
+    // activating the finding goes to the row it names
+    editor(s)->table()->setCurrentCell(0, 0);
+    emit s.w.issueList()->inputActivated("elastic.table");
+    EXPECT_EQ(editor(s)->table()->currentRow(), 6);
     // the plot stays up (the elastic curve of a broken table is drawn or left out, no crash)
     EXPECT_NE(s.plot("plot:static"), nullptr);
     s.w.presenter()->undoStack()->undo();

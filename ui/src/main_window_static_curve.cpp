@@ -7,6 +7,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QTableWidget>
 
@@ -30,10 +31,21 @@ void MainWindow::createStaticCurveUi() {
             [this](const std::vector<core::ElasticPoint>& points, const QString& text) {
                 presenter_->setElasticTable(points, text);
             });
-    // a finding about the table (core::validate names its row): to the table
+    // a finding about the table: to the table, at the row core::validate names ("elastic
+    // table row 7: ...")
     connect(issues_, &IssueList::inputActivated, this, [this](const std::string& key) {
-        if (key == "elastic.table" && plots_->tableEditor()->isVisible())
-            plots_->tableEditor()->table()->setFocus();
+        StaticTableEditor* table = plots_->tableEditor();
+        if (key != "elastic.table" || !table->isVisible()) return;
+        table->table()->setFocus();
+        const auto latest = presenter_->latest();
+        if (!latest) return;
+        static const QRegularExpression row(QStringLiteral("\\brow (\\d+)\\b"));
+        for (const core::Issue& issue : latest->calibration.issues) {
+            if (issue.inputs.empty() || issue.inputs.front() != key) continue;
+            const QRegularExpressionMatch m = row.match(QString::fromStdString(issue.message));
+            if (m.hasMatch()) table->showRow(m.captured(1).toInt());
+            return;
+        }
     });
 
     importStaticCurveAction_ = new QAction(QStringLiteral("Import &Static Curve\u2026"), this);
