@@ -240,12 +240,17 @@ StaticCurveData staticCurve(const DirectionDesign& d, const ModelParameters* cal
     if (d.type != BushingType::Rubber) {
         out.rubber = false;
         out.capStartMm = std::numeric_limits<double>::infinity();
+        out.capStartNegMm = out.capStartMm;
         const double k = springStiffnessNPerMm(d);
         for (double x : out.displacementMm)
             out.elasticForceN.push_back(std::isfinite(k) ? k * x : 0.0);
     } else {
         const ElasticCurve curve(d.elastic);
         out.capStartMm = curve.capStartMm();
+        out.capStartNegMm = curve.capStartNegMm();
+        if (d.elastic.kind == ElasticKind::Table)
+            for (const ElasticPoint& p : d.elastic.table)
+                out.tablePoints.push_back({p.deflectionMm, curve.forceN(p.deflectionMm)});
         out.elasticForceN.reserve(out.displacementMm.size());
         for (double x : out.displacementMm) out.elasticForceN.push_back(curve.forceN(x));
         if (calibrated) out.backboneForceN = staticBackboneForceN(*calibrated, out.displacementMm);
@@ -367,18 +372,19 @@ std::vector<CalibrationTarget> calibrationTargets(const DirectionDesign& d) {
 double staticCurveRangeMm(const DirectionDesign& d) {
     if (d.type != BushingType::Rubber)
         return niceCeil(std::max(2.0 * referenceAmplitudeMm(d), 1.0));
+    const ElasticCurve curve(d.elastic);
     const ElasticParameters& e = d.elastic;
-    if (e.kind == ElasticKind::Table && !e.table.empty()) {
-        // the table's own span (a little beyond, to show the end slopes), the loop about zero
-        const double span =
-            std::max(std::abs(e.table.front().deflectionMm), std::abs(e.table.back().deflectionMm));
-        return niceCeil(std::max({1.1 * span, 2.0 * d.calibration.amplitudeMm, 1.0}));
+    double range = std::max(2.0 * d.calibration.amplitudeMm, 1.0);
+    if (e.kind == ElasticKind::Table) {
+        // the table's points and a little of the straight extrapolation beyond them
+        for (const ElasticPoint& p : e.table)
+            if (std::isfinite(p.deflectionMm))
+                range = std::max(range, 1.1 * std::abs(p.deflectionMm));
+        return niceCeil(range);
     }
-    const ElasticCurve curve(e);
-    const bool asym = e.kind == ElasticKind::PolynomialAsymmetric;
-    double range = std::max(
-        {1.5 * e.x2Mm, asym ? 1.5 * e.x2NegMm : 0.0, 2.0 * d.calibration.amplitudeMm, 1.0});
-    for (double cap : {curve.capStartMm(), curve.capStartNegMm()})
+    const ElasticSide pos = positiveSide(e), neg = negativeSide(e);
+    range = std::max({range, 1.5 * pos.x2Mm, 1.5 * neg.x2Mm});
+    for (const double cap : {curve.capStartMm(), curve.capStartNegMm()})
         if (std::isfinite(cap) && cap < 4.0 * range) range = std::max(range, 1.25 * cap);
     return niceCeil(range);
 }
