@@ -1,6 +1,7 @@
 #include "field_instance.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <type_traits>
@@ -67,6 +68,9 @@ FieldInstance::FieldInstance(core::ParList decoded)
       branches_(static_cast<int>(model_.branchCount())) {
     if (model_.branchCount() > static_cast<std::size_t>(kMaxBranches))
         throw InputError("", 0, 0, "USER(19)", "too many Maxwell branches for the solver library");
+    const auto& br = model_.parameters().viscous.branches;
+    for (std::size_t i = 0; i < br.size(); ++i) decayRates_[i] = br[i].kNPerMm / br[i].cNsPerMm;
+    if (model_.hasHydro()) stepTolerance_ = 0.0;
 }
 
 // The common path's helpers are inline: the library is position-independent, where GCC
@@ -80,10 +84,43 @@ inline const FieldInstance::State& FieldInstance::baseFor(double t) {
     return ring_[ringHead_];
 }
 
+// The coefficients of a step of length h: the cached ones when h is their step size, to
+// first order about them when h is within the tolerance (kStepTolerance, the header says
+// why that is exact to round-off), else computed afresh and cached.
 inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
-    if (h != cached_.hS) cached_ = model_.stepCoefficients(h, cachedDecays_.data());
-    cached_.decays = cachedDecays_.data();  // this instance's own storage, should it be a copy
-    return cached_;
+    const double dh = h - cached_.hS;
+    if (dh != 0.0 && !(std::abs(dh) <= stepTolerance_ * cached_.hS)) [[unlikely]] {
+        cached_ = model_.stepCoefficients(h, cachedDecays_.data());
+        // -d decay_i/dh = decay_i / tau_i; d tangent/dh = (sum_i k_i decay_i - tangent) / h
+        // A decay near 1 is taken as 1 + (expm1 - slope dh): a slow branch's update
+        // F d + c v (1 - d) turns an ulp of d into c v 1.1e-16 (its c v is the largest force
+        // of the network), so its first-order decay is rounded once, from an exact offset,
+        // as exp rounds the decay itself; a decay below 1/2 as d - slope dh.
+        double kd = 0.0;
+        const auto& br = model_.parameters().viscous.branches;
+        for (int i = 0; i < branches_; ++i) {
+            decaySlopes_[i] = cachedDecays_[i] * decayRates_[i];
+            const bool nearOne = cachedDecays_[i] >= 0.5;
+            decayBases_[i] = nearOne ? 1.0 : 0.0;
+            decayOffsets_[i] = nearOne
+                                   ? std::expm1(-h * br[i].kNPerMm / br[i].cNsPerMm)  // as exp's
+                                   : cachedDecays_[i];
+            kd += br[i].kNPerMm * cachedDecays_[i];
+        }
+        tangentSlope_ = (kd - cached_.networkTangentNPerMm) / h;
+        near_ = cached_;
+        near_.decays = nearDecays_.data();
+    }
+    if (h == cached_.hS) {
+        cached_.decays = cachedDecays_.data();  // this instance's own storage, should it be a copy
+        return cached_;
+    }
+    for (int i = 0; i < branches_; ++i)
+        nearDecays_[i] = decayBases_[i] + (decayOffsets_[i] - decaySlopes_[i] * dh);
+    near_.hS = h;
+    near_.networkTangentNPerMm = cached_.networkTangentNPerMm + tangentSlope_ * dh;
+    near_.decays = nearDecays_.data();
+    return near_;
 }
 
 // The step from `base` to (t, x) into `next` (base itself for a set-up pass's relaxed

@@ -31,6 +31,26 @@ class FieldInstance {
     static constexpr int kMaxBranches = 41;
     static constexpr int kHistory = 16;
 
+    // The step coefficients are keyed on the step size to a relative tolerance. A host on
+    // a grid t0 + k h hands over steps that differ in their last bits (t = 1000 s + k 1e-3 s:
+    // two sizes 1.1e-10 apart, mixed), and recomputing every exponential for those doubles
+    // the cost of a call. A step h = h_c + dh within kStepTolerance of the cached size h_c
+    // takes each branch decay d = exp(-h/tau) to first order about the cached one,
+    //   d(h) = d(h_c) (1 - dh/tau) + r,   |r| <= d(h_c) (dh/tau)^2 / 2,
+    // the network tangent likewise, and its own h in the velocity dx/h. The force's
+    // sensitivity to the decay is dF_i/dd = F_i - c_i v, so a step errs by
+    // (F_i - c_i v) r <= (|F_i| x + k_i |dx|) x d 1e-16 / 2 (x = h/tau, |dh| <= 1e-8 h):
+    // below 1e-16 of the branch's force, far below 1e-12 of peak, and no bias builds up.
+    // The decay itself is rounded once, from an exact offset (expm1 for a decay near 1),
+    // as exp rounds it: a slow branch's c v is the largest force of the network (5e5 N at
+    // tau = 1600 s in the default design), and an ulp of its decay otherwise adds up
+    // (tests/adams/fiesub_time_grid_test.cpp: 1.7e-16 of peak from fresh coefficients over
+    // 2e5 steps, on the grid and across the tolerance; sharing the decays as they are gives
+    // 3.5e-12 and 1.6e-9). 1e-8 covers the rounding of t up to t = 4.5e7 h (ulp(t) <=
+    // 2.2e-16 t), e.g. 12 hours at h = 1 ms; a step further off is computed afresh. A
+    // hydro-bushing's fluid-column matrices are keyed exactly (tolerance 0).
+    static constexpr double kStepTolerance = 1e-8;
+
     // Throws InputError for a bad par-list.
     FieldInstance(const double* par, int npar);
 
@@ -104,9 +124,19 @@ class FieldInstance {
     int ringHead_ = 0;   // index of the newest
     bool hasPending_ = false;
     State scratch_{};  // the state of a call that stores nothing (iflag != 0)
-    // the coefficients of the last step size (decays in cachedDecays_)
+    // the coefficients computed at the step size cached_.hS (decays in cachedDecays_), the
+    // decays' slopes -d decay/dh = decay / tau there and the network tangent's
     core::StepCoefficients cached_{};
     std::array<double, kMaxBranches> cachedDecays_{};
+    std::array<double, kMaxBranches> decaySlopes_{};
+    // decay_i = base_i + offset_i at the cached size: (1, expm1) near 1, else (0, decay)
+    std::array<double, kMaxBranches> decayBases_{}, decayOffsets_{};
+    double tangentSlope_ = 0.0;
+    // what a step near cached_.hS is handed (decays in nearDecays_)
+    core::StepCoefficients near_{};
+    std::array<double, kMaxBranches> nearDecays_{};
+    std::array<double, kMaxBranches> decayRates_{};  // 1/tau_i = k_i/c_i [1/s]
+    double stepTolerance_ = kStepTolerance;          // 0 for a hydro-bushing
 };
 
 }  // namespace bushing::adams

@@ -120,6 +120,14 @@ target_compile_definitions(adams_tests PRIVATE
 gtest_discover_tests(adams_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adams)
 add_subdirectory(adams)  # the README's Adams library recipe (needs bushing_fiesub built)
 
+# The FIESUB evaluator (the library's and the FMU's step) on a solver's time grid: the step
+# coefficients keyed to a tolerance equal fresh ones to 1e-12 of peak (issue 23 point 5).
+add_executable(fiesub_time_grid_tests adams/fiesub_time_grid_test.cpp)
+target_link_libraries(fiesub_time_grid_tests PRIVATE bushing_core bushing_field bushing_warnings
+                                                     GTest::gtest_main)
+gtest_discover_tests(fiesub_time_grid_tests TEST_PREFIX fiesub.time_grid. DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS adams)
+
 # FIESUB from several threads (dlopen, as a solver); scripts/setup.sh also builds and runs
 # it under ThreadSanitizer.
 find_package(Threads REQUIRED)
