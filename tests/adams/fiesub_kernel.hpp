@@ -178,7 +178,7 @@ class FiesubKernel {
 
 // How a solver calls, on a 15 Hz, 0.5 mm sine in x (precomputed, so that a benchmark times
 // the calls and not the sine):
-//  - Fixed: one call per step of 1 ms;
+//  - Fixed: one call per step of `fixedStepS` (1 ms unless given);
 //  - Correctors: three calls per step at the step's time, the first two with trial
 //    displacements off the solution, the step size changing every step (0.1 .. 1.7 ms);
 //  - NewSizeEveryCall: one call per step, a new step size on every call (0.1 .. 1.7 ms).
@@ -188,7 +188,8 @@ struct FiesubCall {
     double dtS;  // time since the previous call (0: another call of the same step)
     double xMm, vMmPerS;
 };
-inline std::vector<FiesubCall> fiesubCallPattern(FiesubSteps steps, int count) {
+inline std::vector<FiesubCall> fiesubCallPattern(FiesubSteps steps, int count,
+                                                 double fixedStepS = 1e-3) {
     std::vector<FiesubCall> calls;
     calls.reserve(static_cast<std::size_t>(count));
     double t = 0.0;
@@ -196,7 +197,7 @@ inline std::vector<FiesubCall> fiesubCallPattern(FiesubSteps steps, int count) {
         double dt = 0.0, trial = 0.0;
         switch (steps) {
             case FiesubSteps::Fixed:
-                dt = 1e-3;
+                dt = fixedStepS;
                 break;
             case FiesubSteps::Correctors:
                 dt = k % 3 == 0 ? 1e-4 * (1.0 + (k / 3) % 17) : 0.0;

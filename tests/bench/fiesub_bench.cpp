@@ -34,18 +34,33 @@ DirectionDesign defaultX() {
 // cache; time runs on.
 constexpr std::size_t kPatternCalls = 4080;
 
+// How a caller's clock runs: t += dt (a host adding its step), or t = t0 + n h with n the
+// steps so far (a host that counts its steps: the steps it hands over differ in their last
+// bits, at t = 1000 s between two sizes 1.1e-10 apart, mixed). Added to a t of 1000 s, 1 ms
+// rounds to one and the same step while t stays in [512, 1024) s and again in [1024, 2048) s;
+// 2^-10 s is exact at any t below 2^43 s.
+enum class Clock { Accumulated, Counted };
+
 // One caller of the library or of the kernel along a pattern: its own clock and position.
 template <class Call>
 struct Caller {
     const std::vector<FiesubCall>& calls;
     Call callee;
-    double t = 0.0;
+    double t0 = 0.0;
+    Clock clock = Clock::Accumulated;
+    double t = t0;
+    double steps = 0.0;  // Counted: steps so far (exact in a double)
     std::size_t k = 0;
     double disp[6] = {}, velo[6] = {}, field[6] = {}, dfd[36] = {}, dfv[36] = {};
     void operator()() {
         const FiesubCall& c = calls[k];
         k = (k + 1) % kPatternCalls;
-        t += c.dtS;
+        if (clock == Clock::Counted) {
+            steps += c.dtS > 0.0 ? 1.0 : 0.0;
+            t = t0 + steps * c.dtS;  // Fixed pattern: every dt is the same h
+        } else {
+            t += c.dtS;
+        }
         disp[0] = c.xMm;
         velo[0] = c.vMmPerS;
         callee(t, disp, velo, field, dfd, dfv);
@@ -100,19 +115,35 @@ std::pair<double, double> interleavedNsPerCall(A& a, B& b) {
     return {median(ta), median(tb)};
 }
 
-// Drives FIELD `id` along a pattern, partials on every call. With `withKernel` (rubber
-// only), the minimal kernel runs beside it: library_ns and kernel_ns per call, and their
-// ratio ratio_to_kernel, as counters.
+// The time grid of a fixed-step case: its step, clock and start.
+struct TimeGrid {
+    double stepS = 1e-3;
+    Clock clock = Clock::Accumulated;
+    double t0S = 0.0;
+};
+// The minimal kernel's grid in the fixed-step cases: an exact one (2^-10 s from 1000 s), on
+// which its decays are computed once; the library is held to the kernel there whatever
+// grid it runs on (issue 23: on t = 1000 s + k 1e-3 s at most 1.6x the kernel).
+constexpr TimeGrid kExactGrid{0x1.0p-10, Clock::Accumulated, 1000.0};
+
+// Drives FIELD `id` along a pattern, partials on every call, on `grid` (its step taken by
+// the Fixed pattern only). With `withKernel` (rubber only), the minimal kernel runs beside
+// it (the Fixed pattern on kExactGrid, else the same calls): library_ns and kernel_ns per
+// call, and their ratio ratio_to_kernel, as counters.
 void drive(benchmark::State& state, const std::vector<double>& par, int id, FiesubSteps steps,
-           bool withKernel) {
+           bool withKernel, TimeGrid grid = {}) {
     bushing_fiesub_reset();
     const std::vector<FiesubCall> calls =
-        test::fiesubCallPattern(steps, static_cast<int>(kPatternCalls));
-    Caller<LibraryCall> library{calls, {{id, static_cast<int>(par.size()), par.data(), 1, 2}}};
+        test::fiesubCallPattern(steps, static_cast<int>(kPatternCalls), grid.stepS);
+    Caller<LibraryCall> library{
+        calls, {{id, static_cast<int>(par.size()), par.data(), 1, 2}}, grid.t0S, grid.clock};
     for (auto _ : state) library();
     if (!withKernel) return;
+    const TimeGrid kernelGrid = steps == FiesubSteps::Fixed ? kExactGrid : grid;
+    const std::vector<FiesubCall> kernelCalls =
+        test::fiesubCallPattern(steps, static_cast<int>(kPatternCalls), kernelGrid.stepS);
     FiesubKernel kernel(decodeParList(par.data(), static_cast<int>(par.size())).modelUnits.values);
-    Caller<KernelCall> minimal{calls, {&kernel}};
+    Caller<KernelCall> minimal{kernelCalls, {&kernel}, kernelGrid.t0S, kernelGrid.clock};
     for (std::size_t i = 0; i < kPatternCalls; ++i) minimal();  // the same warm start
     const auto [libraryNs, kernelNs] = interleavedNsPerCall(library, minimal);
     state.counters["library_ns"] = libraryNs;
@@ -123,11 +154,35 @@ void drive(benchmark::State& state, const std::vector<double>& par, int id, Fies
 }  // namespace
 
 // The three step patterns of a rubber direction (default design, x, exact routine),
-// partials on every call, each beside the minimal kernel.
+// partials on every call, each beside the minimal kernel. The fixed step as a solver's
+// time grid has it: t = 1000 s + k 1e-3 s (the steps differ in their last bits); the same
+// step added to t from 1000 s (t += h); and an exact grid, h = 2^-10 s from 1000 s.
 static void BM_FiesubFixedStep(benchmark::State& state) {
-    drive(state, parList(defaultX()), 1, FiesubSteps::Fixed, true);
+    drive(state, parList(defaultX()), 1, FiesubSteps::Fixed, true, {1e-3, Clock::Counted, 1000.0});
 }
 BENCHMARK(BM_FiesubFixedStep);
+
+static void BM_FiesubFixedStepAccumulated(benchmark::State& state) {
+    drive(state, parList(defaultX()), 9, FiesubSteps::Fixed, true,
+          {1e-3, Clock::Accumulated, 1000.0});
+}
+BENCHMARK(BM_FiesubFixedStepAccumulated);
+
+static void BM_FiesubFixedStepExactGrid(benchmark::State& state) {
+    drive(state, parList(defaultX()), 10, FiesubSteps::Fixed, true, kExactGrid);
+}
+BENCHMARK(BM_FiesubFixedStepExactGrid);
+
+// The minimal kernel alone on the exact grid (the figure the library is held to).
+static void BM_FiesubMinimalKernel(benchmark::State& state) {
+    const std::vector<double> par = parList(defaultX());
+    const std::vector<FiesubCall> calls = test::fiesubCallPattern(
+        FiesubSteps::Fixed, static_cast<int>(kPatternCalls), kExactGrid.stepS);
+    FiesubKernel kernel(decodeParList(par.data(), static_cast<int>(par.size())).modelUnits.values);
+    Caller<KernelCall> minimal{calls, {&kernel}, kExactGrid.t0S, kExactGrid.clock};
+    for (auto _ : state) minimal();
+}
+BENCHMARK(BM_FiesubMinimalKernel);
 
 static void BM_FiesubVariableStepWithTrials(benchmark::State& state) {
     drive(state, parList(defaultX()), 2, FiesubSteps::Correctors, true);
