@@ -71,6 +71,7 @@ FieldInstance::FieldInstance(core::ParList decoded)
     const auto& br = model_.parameters().viscous.branches;
     for (std::size_t i = 0; i < br.size(); ++i) decayRates_[i] = br[i].kNPerMm / br[i].cNsPerMm;
     if (model_.hasHydro()) stepTolerance_ = 0.0;
+    usesExtra_ = model_.hasHydro() || model_.parameters().variableFrequency;
 }
 
 // The common path's helpers are inline: the library is position-independent, where GCC
@@ -84,14 +85,22 @@ inline const FieldInstance::State& FieldInstance::baseFor(double t) {
     return ring_[ringHead_];
 }
 
-// The coefficients of a step of length h: the cached ones when h is their step size, to
+// The coefficients of a step of length h: the cached ones when h is their step size; to
 // first order about them when h is within the tolerance (kStepTolerance, the header says
-// why that is exact to round-off), else computed afresh and cached.
+// why that is exact to round-off), kept for the next step of the same size (a grid's
+// rounding alternates between two or three sizes); else computed afresh and cached.
 inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
+    if (h == cached_.hS) [[likely]] {
+        cached_.decays = cachedDecays_.data();  // this instance's own storage, should it be a copy
+        return cached_;
+    }
+    near_.decays = nearDecays_.data();
+    if (h == near_.hS) return near_;
     const double dh = h - cached_.hS;
-    if (dh != 0.0 && !(std::abs(dh) <= stepTolerance_ * cached_.hS)) [[unlikely]] {
+    if (!(std::abs(dh) <= stepTolerance_ * cached_.hS)) [[unlikely]] {
         cached_ = model_.stepCoefficients(h, cachedDecays_.data());
-        // -d decay_i/dh = decay_i / tau_i; d tangent/dh = (sum_i k_i decay_i - tangent) / h
+        cached_.decays = cachedDecays_.data();
+        // -d decay_i/dh = decay_i / tau_i; d tangent/dh = (sum_i k_i decay_i - tangent) / h.
         // A decay near 1 is taken as 1 + (expm1 - slope dh): a slow branch's update
         // F d + c v (1 - d) turns an ulp of d into c v 1.1e-16 (its c v is the largest force
         // of the network), so its first-order decay is rounded once, from an exact offset,
@@ -109,17 +118,14 @@ inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
         }
         tangentSlope_ = (kd - cached_.networkTangentNPerMm) / h;
         near_ = cached_;
+        near_.hS = 0.0;  // none yet
         near_.decays = nearDecays_.data();
-    }
-    if (h == cached_.hS) {
-        cached_.decays = cachedDecays_.data();  // this instance's own storage, should it be a copy
         return cached_;
     }
     for (int i = 0; i < branches_; ++i)
         nearDecays_[i] = decayBases_[i] + (decayOffsets_[i] - decaySlopes_[i] * dh);
     near_.hS = h;
     near_.networkTangentNPerMm = cached_.networkTangentNPerMm + tangentSlope_ * dh;
-    near_.decays = nearDecays_.data();
     return near_;
 }
 
@@ -132,7 +138,7 @@ inline double FieldInstance::stepFrom(const State& base, State& next, double t, 
     const core::StepCoefficients* c = h > 0.0 ? &coefficientsFor(h) : nullptr;
     if (&next != &base) {
         next.friction = base.friction;
-        next.extra = base.extra;
+        if (usesExtra_) next.extra = base.extra;  // else stepInPlace leaves it alone
     }
     const double f = model_.stepInPlace(next.friction, base.branch.data(), next.branch.data(),
                                         next.extra, baseX, x, v, c, dflag ? &dFdx : nullptr);
