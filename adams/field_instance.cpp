@@ -90,12 +90,16 @@ inline const FieldInstance::State& FieldInstance::baseFor(double t) {
 // why that is exact to round-off), kept for the next step of the same size (a grid's
 // rounding alternates between two or three sizes); else computed afresh and cached.
 inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
-    if (h == cached_.hS) [[likely]] {
-        cached_.decays = cachedDecays_.data();  // this instance's own storage, should it be a copy
-        return cached_;
-    }
+    // this instance's own storage, should it be a copy
+    cached_.decays = cachedDecays_.data();
     near_.decays = nearDecays_.data();
-    if (h == near_.hS) return near_;
+    // chosen without a branch: on a grid the two sizes come in no pattern a branch
+    // predictor learns (a mispredicted branch on one call in five cost 2 ns a call)
+    // (an index, not a conditional: GCC turns `h == near_.hS ? &near_ : &cached_` into one)
+    const core::StepCoefficients* const both[2] = {&cached_, &near_};
+    const core::StepCoefficients* kept = both[h == near_.hS];
+    if (h == kept->hS) [[likely]]
+        return *kept;
     const double dh = h - cached_.hS;
     if (!(std::abs(dh) <= stepTolerance_ * cached_.hS)) [[unlikely]] {
         cached_ = model_.stepCoefficients(h, cachedDecays_.data());

@@ -39,17 +39,19 @@ class FieldInstance {
     //   d(h) = d(h_c) (1 - dh/tau) + r,   |r| <= d(h_c) (dh/tau)^2 / 2,
     // the network tangent likewise, and its own h in the velocity dx/h. The force's
     // sensitivity to the decay is dF_i/dd = F_i - c_i v, so a step errs by
-    // (F_i - c_i v) r <= (|F_i| x + k_i |dx|) x d 1e-16 / 2 (x = h/tau, |dh| <= 1e-8 h):
-    // below 1e-16 of the branch's force, far below 1e-12 of peak, and no bias builds up.
-    // The decay itself is rounded once, from an exact offset (expm1 for a decay near 1),
-    // as exp rounds it: a slow branch's c v is the largest force of the network (5e5 N at
-    // tau = 1600 s in the default design), and an ulp of its decay otherwise adds up
-    // (tests/adams/fiesub_time_grid_test.cpp: 1.7e-16 of peak from fresh coefficients over
-    // 2e5 steps, on the grid and across the tolerance; sharing the decays as they are gives
-    // 3.5e-12 and 1.6e-9). 1e-8 covers the rounding of t up to t = 4.5e7 h (ulp(t) <=
-    // 2.2e-16 t), e.g. 12 hours at h = 1 ms; a step further off is computed afresh. A
-    // hydro-bushing's fluid-column matrices are keyed exactly (tolerance 0).
-    static constexpr double kStepTolerance = 1e-8;
+    // (F_i - c_i v) r <= (|F_i| x + k_i |dx|) x d 1e-14 / 2 (x = h/tau, |dh| <= 1e-7 h),
+    // at most 3e-15 of the branch's force (x^2 e^-x <= 0.54) and of its spring's force
+    // change, and a slow branch's (x << 1) builds up over 1/x steps to x of that: far below
+    // 1e-12 of peak. The decay itself is rounded once, from an exact offset (expm1 for a
+    // decay near 1), as exp rounds it: a slow branch's c v is the largest force of the
+    // network (5e5 N at tau = 1600 s in the default design), and an ulp of its decay would
+    // otherwise add up (tests/adams/fiesub_time_grid_test.cpp: 1.7e-16 of peak from fresh
+    // coefficients over 2e5 steps, on the grid and across the tolerance; sharing the decays
+    // as they are gives 3.5e-12 on the grid). A grid's steps differ by up to 2 ulp(t) <=
+    // 4.4e-16 t, so 1e-7 covers t up to 2.3e8 h (63 hours at h = 1 ms, 2300 s at 10 us); a
+    // step further off is computed afresh. A hydro-bushing's fluid-column matrices are
+    // keyed exactly (tolerance 0).
+    static constexpr double kStepTolerance = 1e-7;
 
     // Throws InputError for a bad par-list.
     FieldInstance(const double* par, int npar);

@@ -144,8 +144,17 @@ void drive(benchmark::State& state, const std::vector<double>& par, int id, Fies
         test::fiesubCallPattern(steps, static_cast<int>(kPatternCalls), kernelGrid.stepS);
     FiesubKernel kernel(decodeParList(par.data(), static_cast<int>(par.size())).modelUnits.values);
     Caller<KernelCall> minimal{kernelCalls, {&kernel}, kernelGrid.t0S, kernelGrid.clock};
-    for (std::size_t i = 0; i < kPatternCalls; ++i) minimal();  // the same warm start
-    const auto [libraryNs, kernelNs] = interleavedNsPerCall(library, minimal);
+    // both from their grid's start again with the same warm start, so that the figures are
+    // those of the first minute from t0 (the loop above ran t on to 1e4 s and more, where a
+    // counted grid's rounding takes more step sizes than the two of t = 1000 s)
+    bushing_fiesub_reset();
+    Caller<LibraryCall> restarted{
+        calls, {{id, static_cast<int>(par.size()), par.data(), 1, 2}}, grid.t0S, grid.clock};
+    for (std::size_t i = 0; i < kPatternCalls; ++i) {
+        restarted();
+        minimal();
+    }
+    const auto [libraryNs, kernelNs] = interleavedNsPerCall(restarted, minimal);
     state.counters["library_ns"] = libraryNs;
     state.counters["kernel_ns"] = kernelNs;
     state.counters["ratio_to_kernel"] = libraryNs / kernelNs;
