@@ -8,8 +8,8 @@
 // stepInPlace, what the evaluator did before): equal to 1e-12 of peak on the grid and with
 // steps spread over the whole tolerance, and bit for bit when the steps differ by more.
 // (Measured: 1.7e-16 of peak on both grids. Sharing the cached decays as they are gives
-// 3.5e-12 on the grid and 1.6e-9 across the tolerance; the first-order decays without the
-// expm1 offset of a slow branch 2.5e-13 and 7e-12: both fail here.)
+// 3.5e-12 on the grid and, at a tolerance of 1e-8, 1.6e-9 across it; the first-order
+// decays without the expm1 offset of a slow branch 2.5e-13 and 7e-12: both fail here.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
