@@ -16,6 +16,7 @@
 
 #include "bushing/core/design/calibration.hpp"
 #include "bushing/core/export/datasheet.hpp"  // derivedParameters
+#include "bushing/core/support/atomic_file.hpp"
 #include "bushing/core/support/errors.hpp"
 #include "bushing/core/support/issue.hpp"
 #include "bushing/core/support/number_format.hpp"
@@ -362,17 +363,31 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
         if (!std::filesystem::is_regular_file(file))
             throw InputError(file, 0, 0, "", "the FMU binary for " + entry + " is not there");
 
-    const std::string tmp = path + ".tmp";
-    int err = 0;
-    zip_t* z = zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
-    if (!z)
-        throw InputError(tmp, 0, 0, "",
-                         "cannot create the FMU (libzip error " + std::to_string(err) + ")");
+    // the zip built in memory, then written by the project's atomic writer (a temporary of
+    // its own beside the target, flushed, renamed): a failure at any point leaves no file
+    // or the previous one, never a half-written FMU
+    zip_error_t error;
+    zip_error_init(&error);
+    zip_source_t* archive = zip_source_buffer_create(nullptr, 0, 0, &error);
+    if (!archive) {
+        const std::string msg = zip_error_strerror(&error);
+        zip_error_fini(&error);
+        throw InputError(path, 0, 0, "", "cannot build the FMU: " + msg);
+    }
+    zip_source_keep(archive);  // it outlives the archive's zip_close: the bytes are read off it
+    zip_t* z = zip_open_from_source(archive, ZIP_TRUNCATE, &error);
+    if (!z) {
+        const std::string msg = zip_error_strerror(&error);
+        zip_error_fini(&error);
+        zip_source_free(archive);
+        throw InputError(path, 0, 0, "", "cannot build the FMU: " + msg);
+    }
+    zip_error_fini(&error);
     auto check = [&](bool ok, const std::string& what) {
         if (ok) return;
         const std::string msg = what + ": " + zip_strerror(z);
         zip_discard(z);
-        std::filesystem::remove(tmp);
+        zip_source_free(archive);
         throw InputError(path, 0, 0, "", msg);
     };
     for (const auto& [entry, text] : texts) {
@@ -394,15 +409,24 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
     if (zip_close(z) != 0) {
         const std::string msg = zip_strerror(z);
         zip_discard(z);
-        std::filesystem::remove(tmp);
-        throw InputError(path, 0, 0, "", "cannot write the FMU: " + msg);
+        zip_source_free(archive);
+        throw InputError(path, 0, 0, "", "cannot build the FMU: " + msg);
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp);
-        throw InputError(path, 0, 0, "", "cannot write the FMU: " + ec.message());
+    std::string bytes;
+    bool read = zip_source_open(archive) == 0;
+    if (read) {
+        read = zip_source_seek(archive, 0, SEEK_END) == 0;
+        const zip_int64_t size = read ? zip_source_tell(archive) : -1;
+        read = size >= 0 && zip_source_seek(archive, 0, SEEK_SET) == 0;
+        if (read) {
+            bytes.resize(static_cast<std::size_t>(size));
+            read = zip_source_read(archive, bytes.data(), static_cast<zip_uint64_t>(size)) == size;
+        }
+        zip_source_close(archive);
     }
+    zip_source_free(archive);
+    if (!read) throw InputError(path, 0, 0, "", "cannot build the FMU: the archive is unreadable");
+    core::writeFileAtomically(path, bytes);
 }
 
 }  // namespace bushing::fmu

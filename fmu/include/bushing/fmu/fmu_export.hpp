@@ -37,9 +37,10 @@ struct FmuOptions {
 std::string modelDescriptionXml(const core::Design& d, const FmuOptions& o,
                                 const std::string& modelIdentifier);
 
-// Writes the FMU at `path` (atomically: a temporary beside it, renamed). InputError when the
-// design has no modelled direction, a direction's calibration has errors, or a file cannot
-// be read or written.
+// Writes the FMU at `path`: the zip built in memory, then written by
+// core::writeFileAtomically (a failure leaves no file, or the previous one, never a part of
+// an FMU). InputError when the design has no modelled direction, a direction's calibration
+// has errors, or a file cannot be read or written.
 void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& path);
 
 }  // namespace bushing::fmu
