@@ -85,3 +85,9 @@ qt_add_resources(bushing_ui bushing_ui_icons
   PREFIX "/"
   BASE "${_resources}"
   FILES "${_resources}/bushing-designer.svg")
+
+# Export > FMU writes the FMU with the FMU export (fmu/), where the build has it
+if(TARGET bushing_fmu)
+  target_link_libraries(bushing_ui PRIVATE bushing_fmu)
+  target_compile_definitions(bushing_ui PRIVATE BUSHING_UI_FMU=1)
+endif()

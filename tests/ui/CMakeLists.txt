@@ -40,6 +40,11 @@ target_compile_definitions(ui_tests PRIVATE
   BUSHING_CLI_PATH="$<TARGET_FILE:bushing-cli>")
 # curve_csv_test runs the CLI's export next to the designer's
 add_dependencies(ui_tests bushing-cli)
+# Export > FMU, where the build has the FMU export; the test reads the zip with libzip
+if(TARGET bushing_fmu)
+  target_sources(ui_tests PRIVATE fmu_export_test.cpp)
+  target_link_libraries(ui_tests PRIVATE PkgConfig::LIBZIP)
+endif()
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 120
   PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 

@@ -30,6 +30,9 @@
 
 #include "bushing/core/export/adams.hpp"
 #include "bushing/core/export/datasheet.hpp"
+#if defined(BUSHING_UI_FMU)
+#include "bushing/fmu/fmu_export.hpp"
+#endif
 
 #include "bushing/ui/adams_export_dialog.hpp"
 #include "bushing/ui/application.hpp"
@@ -246,6 +249,86 @@ void MainWindow::exportRigDialog() {
     }));
 }
 
+void MainWindow::exportFmuDialog() {
+#if defined(BUSHING_UI_FMU)
+    if (!exportError_.isEmpty()) {  // the action is disabled then; its shortcut or a script
+        QMessageBox::warning(
+            this, QStringLiteral("FMU not written"),
+            QStringLiteral("The design has errors, no FMU written: %1").arg(exportError_));
+        return;
+    }
+    // the units of the FMU's inputs and outputs, as bushing-cli's --units: a filter each
+    const QString siUnits = QStringLiteral("FMU, SI units: m, N, s (*.fmu)");
+    const QString mmUnits = QStringLiteral("FMU, mm, N, s (*.fmu)");
+    QString units = siUnits;
+    QString path = QFileDialog::getSaveFileName(
+        this, QStringLiteral("Export FMU"),
+        suggestedSavePath(presenter_->filePath(), designFileStem(), QStringLiteral(".fmu")),
+        siUnits + QStringLiteral(";;") + mmUnits, &units);
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".fmu");
+    fmu::FmuOptions fmuOptions;
+    fmuOptions.units = units == mmUnits ? core::UnitSystem::MmNS : core::UnitSystem::MNS;
+    // documentation/datasheet.pdf: the sheet as Export > Datasheet draws it
+    core::DatasheetOptions sheet;
+    if (const auto shown = presenter_->latest()) sheet.plot = shown->options;  // as plotted
+    sheet.plot.direction = presenter_->direction();
+    sheet.plot.otherDirections.reset();
+    sheet.issued = core::utcTimestampNow();
+    sheet.source = QFileInfo(presenter_->filePath()).fileName().toStdString();
+    const core::Design design = presenter_->design();
+    const std::string target = QDir::toNativeSeparators(path).toStdString();
+    const auto done = [this, path](const QString& error) {
+        if (!error.isEmpty())
+            QMessageBox::critical(this, QStringLiteral("FMU not written"), error);
+        else
+            statusBar()->showMessage(
+                QStringLiteral("Wrote FMU %1").arg(QDir::toNativeSeparators(path)), 6000);
+    };
+    // the datasheet's content (every direction calibrated) in a worker, its pages here (the
+    // designer's plot classes), then the FMU (calibrations, the binaries, the zip) in a
+    // worker again; writeFmu writes it atomically
+    using Content = std::pair<std::shared_ptr<core::DatasheetContent>, QString>;
+    auto* contentWatcher = new QFutureWatcher<Content>(this);
+    connect(
+        contentWatcher, &QFutureWatcherBase::finished, this,
+        [this, contentWatcher, design, fmuOptions, target, done]() mutable {
+            const auto [content, failed] = contentWatcher->result();
+            contentWatcher->deleteLater();
+            if (!content) return done(failed);
+            try {
+                const QByteArray pdf = renderDatasheet(*content).bytes;
+                fmuOptions.datasheetPdf.assign(pdf.constData(),
+                                               static_cast<std::size_t>(pdf.size()));
+            } catch (const std::exception& e) {
+                return done(QString::fromUtf8(e.what()));
+            }
+            auto* writeWatcher = new QFutureWatcher<QString>(this);
+            connect(writeWatcher, &QFutureWatcherBase::finished, this, [writeWatcher, done] {
+                done(writeWatcher->result());
+                writeWatcher->deleteLater();
+            });
+            writeWatcher->setFuture(QtConcurrent::run([design, fmuOptions, target]() -> QString {
+                try {
+                    fmu::writeFmu(design, fmuOptions, target);
+                    return {};
+                } catch (const std::exception& e) {
+                    return QString::fromUtf8(e.what());
+                }
+            }));
+        });
+    statusBar()->showMessage(QStringLiteral("Writing the FMU\u2026"));
+    contentWatcher->setFuture(QtConcurrent::run([design, sheet]() -> Content {
+        try {
+            return {std::make_shared<core::DatasheetContent>(core::datasheetContent(design, sheet)),
+                    {}};
+        } catch (const std::exception& e) {
+            return {nullptr, QString::fromUtf8(e.what())};
+        }
+    }));
+#endif
+}
+
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(QStringLiteral("&File"));
     file->addAction(newAction_);
@@ -337,6 +420,17 @@ void MainWindow::createMenus() {
     exportMenu->addAction(fieldExportAction_);
     exportMenu->addAction(busExportAction_);
     exportMenu->addAction(rigExportAction_);
+#if defined(BUSHING_UI_FMU)
+    // Export > FMU: the design in any FMI 2.0 tool (issue 23)
+    QAction* fmu = exportMenu->addAction(QStringLiteral("&FMU (FMI 2.0)\u2026"), this,
+                                         &MainWindow::exportFmuDialog);
+    fmu->setObjectName(QStringLiteral("action:exportFmu"));
+    fmu->setToolTip(QStringLiteral(
+        "One FMI 2.0 FMU (Model Exchange and Co-Simulation) of every modelled direction, for "
+        "Simulink, Amesim, Dymola, Simpack, MotionSolve or Adams (as bushing-cli export "
+        "--format fmu)"));
+    exportActions_.emplace_back(fmu, fmu->toolTip());
+#endif
     exportMenu->addSeparator();
     exportMenu->addAction(datasheet);
     exportMenu->addSeparator();
@@ -444,6 +538,7 @@ void MainWindow::updateExportActions(const std::vector<core::Issue>& issues) {
     const auto error = std::find_if(issues.begin(), issues.end(), [](const core::Issue& i) {
         return i.severity == core::Severity::Error;
     });
+    exportError_ = error == issues.end() ? QString() : QString::fromStdString(error->message);
     for (const auto& [action, tip] : exportActions_) {
         action->setEnabled(error == issues.end());
         action->setToolTip(

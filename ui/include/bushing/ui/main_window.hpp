@@ -86,6 +86,9 @@ class MainWindow : public QMainWindow {
     void exportPlotDialog(int plotIndex);
     void exportAdamsDialog(bool field);
     void exportRigDialog();
+    // Export > FMU: the design as an FMI 2.0 FMU, as bushing-cli export --format fmu writes
+    // it (where the build has the FMU export, fmu/).
+    void exportFmuDialog();
     // Enables the export actions, or disables them with the first error as the reason.
     void updateExportActions(const std::vector<core::Issue>& issues);
     void about();
@@ -116,6 +119,9 @@ class MainWindow : public QMainWindow {
     QAction* rigExportAction_ = nullptr;
     // Every export action with its tooltip when enabled.
     std::vector<std::pair<QAction*, QString>> exportActions_;
+    // The first error of the design (any direction) while it has one: the exports refuse
+    // with it; empty when the design is valid.
+    QString exportError_;
     MeasuredController* measured_ = nullptr;
     MeasuredPanel* measuredPanel_ = nullptr;
     DeviationTableWindow* deviation_ = nullptr;
