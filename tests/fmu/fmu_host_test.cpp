@@ -10,6 +10,7 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
+#include <unistd.h>
 #include <zip.h>
 
 #include <array>
@@ -45,10 +46,28 @@ using namespace bushing;
 
 namespace {
 
+// One folder per test and process: another build's run of the same suite (another worktree)
+// removing or rewriting a binary this process has loaded would crash it. Removed when the
+// suite ends.
+std::vector<fs::path>& madeDirs() {
+    static std::vector<fs::path> dirs;
+    return dirs;
+}
+struct RemoveMadeDirs : ::testing::Environment {
+    void TearDown() override {
+        std::error_code ec;
+        for (const fs::path& p : madeDirs()) fs::remove_all(p, ec);
+    }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveMadeDirs =
+    ::testing::AddGlobalTestEnvironment(new RemoveMadeDirs);
+
 fs::path freshDir(const std::string& name) {
-    const fs::path p = fs::path(::testing::TempDir()) / ("bushing_fmu_" + name);
+    const fs::path p =
+        fs::path(::testing::TempDir()) / ("bushing_fmu_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(p);
     fs::create_directories(p);
+    madeDirs().push_back(p);
     return p;
 }
 
