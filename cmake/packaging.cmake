@@ -51,6 +51,16 @@ add_custom_command(
 add_custom_target(bushing_changelog ALL DEPENDS "${_changelog}")
 install(FILES "${_changelog}" DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 
+# ---- the FMU export's binaries (fmu/): bushing-cli and the designer pack them into each FMU,
+# found beside the installed programs (fmu/src/fmu_export.cpp) ----
+if(TARGET bushing_fmu_binary)
+  install(TARGETS bushing_fmu_binary LIBRARY DESTINATION "${BUSHING_FMU_INSTALL_DIR}/linux64")
+  if(BUSHING_BUILD_WIN64)
+    install(FILES "${BUSHING_WIN64_DIR}/bushing_fmu.dll"
+            DESTINATION "${BUSHING_FMU_INSTALL_DIR}/win64")
+  endif()
+endif()
+
 # ---- the .deb ----
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME ${BUSHING_PACKAGE_NAME})

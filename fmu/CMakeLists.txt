@@ -37,8 +37,16 @@ target_include_directories(bushing_fmu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(bushing_fmu PUBLIC bushing_core
                       PRIVATE bushing_fmu_model PkgConfig::LIBZIP PkgConfig::TINYXML2
                               bushing_warnings)
+# The binaries the exporter packs: installed (cmake/packaging.cmake) in
+# <libdir>/bushing-designer/fmu/{linux64,win64}, found from the running program's bin/
+# first; the build tree's next.
+set(BUSHING_FMU_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/bushing-designer/fmu"
+    CACHE INTERNAL "where the FMU's binaries are installed, under the prefix")
+file(RELATIVE_PATH _fmu_reldir "/prefix/${CMAKE_INSTALL_BINDIR}"
+     "/prefix/${BUSHING_FMU_INSTALL_DIR}")
 target_compile_definitions(bushing_fmu PRIVATE
-  BUSHING_FMU_LINUX64_BINARY="$<TARGET_FILE:bushing_fmu_binary>")
+  BUSHING_FMU_LINUX64_BINARY="$<TARGET_FILE:bushing_fmu_binary>"
+  BUSHING_FMU_INSTALL_RELDIR="${_fmu_reldir}")
 add_dependencies(bushing_fmu bushing_fmu_binary)
 if(BUSHING_BUILD_WIN64)  # adams/CMakeLists.txt: the MinGW-w64 build, bushing_fmu.dll included
   target_compile_definitions(bushing_fmu PRIVATE

@@ -172,6 +172,7 @@ endif()
 if(BUSHING_BUILD_UI)
   add_test(NAME package.deb
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.sh ${PROJECT_BINARY_DIR}
-                   ${PROJECT_VERSION})
+                   ${PROJECT_VERSION} $<TARGET_EXISTS:bushing_fmu>
+                   $<BOOL:${BUSHING_BUILD_WIN64}>)
   set_tests_properties(package.deb PROPERTIES LABELS package TIMEOUT 600 RUN_SERIAL ON)
 endif()

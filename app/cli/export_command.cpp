@@ -64,6 +64,10 @@ int exportFmu(const Args& a, const Design& d, const std::string& outPath, std::o
     }
     out << "wrote " << outPath << " (fmu, FMI 2.0 Model Exchange and Co-Simulation, "
         << unitSystemName(o.units) << ")\n";
+    // where the binaries came from: the installation's (beside this program) or the build's
+    out << "binaries: linux64 from " << o.linux64Binary;
+    if (!o.win64Binary.empty()) out << ", win64 from " << o.win64Binary;
+    out << "\n";
     return 0;
 }
 

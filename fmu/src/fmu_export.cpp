@@ -13,6 +13,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "bushing/core/design/calibration.hpp"
 #include "bushing/core/export/datasheet.hpp"  // derivedParameters
@@ -26,16 +28,64 @@ namespace bushing::fmu {
 
 using core::InputError;
 
+namespace {
+
+// The folders the binaries are looked for in, in order: the running program's installation
+// (the executable's folder, then BUSHING_FMU_INSTALL_RELDIR: bin/../lib/.../fmu), then the
+// build tree's (the build's own, where the program was built and runs from the build tree).
+std::vector<std::string> binaryCandidates(const std::string& platform, const std::string& file,
+                                          const char* buildTreePath) {
+    std::vector<std::string> paths;
+#if defined(__linux__) && defined(BUSHING_FMU_INSTALL_RELDIR)
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec && exe.has_parent_path())
+        paths.push_back((exe.parent_path() / BUSHING_FMU_INSTALL_RELDIR / platform / file)
+                            .lexically_normal()
+                            .string());
+#else
+    (void)platform;
+    (void)file;
+#endif
+    if (buildTreePath && *buildTreePath) paths.emplace_back(buildTreePath);
+    return paths;
+}
+
+std::string firstExisting(const std::vector<std::string>& paths) {
+    for (const std::string& p : paths) {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(p, ec)) return p;
+    }
+    return {};
+}
+
+std::vector<std::string> linux64Candidates() {
+    return binaryCandidates("linux64", "bushing_fmu.so", BUSHING_FMU_LINUX64_BINARY);
+}
+std::vector<std::string> win64Candidates() {
+#if defined(BUSHING_FMU_WIN64_BINARY)
+    return binaryCandidates("win64", "bushing_fmu.dll", BUSHING_FMU_WIN64_BINARY);
+#else
+    return binaryCandidates("win64", "bushing_fmu.dll", nullptr);
+#endif
+}
+
+}  // namespace
+
 std::string FmuOptions::defaultLinux64Binary() {
-    return BUSHING_FMU_LINUX64_BINARY;
+    return firstExisting(linux64Candidates());
 }
 
 std::string FmuOptions::defaultWin64Binary() {
-#if defined(BUSHING_FMU_WIN64_BINARY)
-    return BUSHING_FMU_WIN64_BINARY;
-#else
-    return {};
-#endif
+    return firstExisting(win64Candidates());
+}
+
+std::vector<std::string> FmuOptions::linux64SearchPaths() {
+    return linux64Candidates();
+}
+
+std::vector<std::string> FmuOptions::win64SearchPaths() {
+    return win64Candidates();
 }
 
 namespace {
@@ -356,6 +406,15 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
          documentationHtml(d, m, fmuVariables(m), !o.datasheetPdf.empty())},
     };
     if (!o.datasheetPdf.empty()) texts.push_back({"documentation/datasheet.pdf", o.datasheetPdf});
+    if (o.linux64Binary.empty()) {
+        std::string searched;
+        for (const std::string& p : FmuOptions::linux64SearchPaths())
+            searched += (searched.empty() ? "" : ", ") + p;
+        throw InputError("", 0, 0, "",
+                         "the FMU's linux64 binary (bushing_fmu.so) is neither installed with "
+                         "this program nor in its build tree: looked for " +
+                             (searched.empty() ? std::string("nothing") : searched));
+    }
     std::vector<std::pair<std::string, std::string>> files = {
         {"binaries/linux64/" + id + ".so", o.linux64Binary}};
     if (!o.win64Binary.empty()) files.push_back({"binaries/win64/" + id + ".dll", o.win64Binary});

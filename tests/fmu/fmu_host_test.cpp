@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "bushing/core/design/design.hpp"
+#include "bushing/core/support/errors.hpp"
 #include "bushing/core/support/units.hpp"
 #include "bushing/fmu/fmu_export.hpp"
 #include "fmi2_api.h"
@@ -419,6 +420,37 @@ TEST(FmuExport, ModelDescriptionFollowsTheSchemaRules) {
 }
 
 class FmuCoSimulation : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+// The binaries are looked for beside the running program's installation first
+// (bin/../lib/.../bushing-designer/fmu/linux64), then in the build tree; without one the
+// export names every path it looked at and writes nothing.
+TEST(FmuBinaries, AreLookedForInTheInstallationThenTheBuildTree) {
+    const std::vector<std::string> paths = fmu::FmuOptions::linux64SearchPaths();
+    ASSERT_EQ(paths.size(), 2u);
+    const fs::path exe = fs::read_symlink("/proc/self/exe");
+    EXPECT_EQ(paths[0].rfind(exe.parent_path().parent_path().string() + "/", 0), 0u) << paths[0];
+    EXPECT_NE(paths[0].find("/bushing-designer/fmu/linux64/bushing_fmu.so"), std::string::npos)
+        << paths[0];
+    EXPECT_TRUE(fs::is_regular_file(paths[1])) << paths[1];        // the build's own
+    EXPECT_EQ(fmu::FmuOptions::defaultLinux64Binary(), paths[1]);  // nothing installed here
+}
+
+TEST(FmuBinaries, AMissingBinaryIsRefusedNamingThePathsSearched) {
+    const fs::path dir = freshDir("missing");
+    fmu::FmuOptions o;
+    o.linux64Binary.clear();  // as defaultLinux64Binary() where neither path has one
+    const fs::path file = dir / "missing.fmu";
+    try {
+        fmu::writeFmu(core::defaultDesign(), o, file.string());
+        FAIL() << "written without a binary";
+    } catch (const core::InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("linux64 binary"), std::string::npos) << what;
+        for (const std::string& p : fmu::FmuOptions::linux64SearchPaths())
+            EXPECT_NE(what.find(p), std::string::npos) << what;
+    }
+    EXPECT_FALSE(fs::exists(file));
+}
 
 TEST_P(FmuCoSimulation, FollowsTheCliSimulationOfTheSameHistory) {
     const auto [which, varying] = GetParam();

@@ -5,6 +5,7 @@
 // binary reads), resources/design.json (the design it came from), documentation/index.html
 // (the design's summary). The README's "FMU export" section documents the variables.
 #include <string>
+#include <vector>
 
 #include "bushing/core/design/design.hpp"
 #include "bushing/core/export/par_list.hpp"
@@ -17,11 +18,14 @@ struct FmuOptions {
     core::UnitSystem units = core::UnitSystem::MNS;
     // NAME: the binaries' file name; empty: the output file's stem, made an identifier.
     std::string modelIdentifier;
-    // The FMU binary built with the project (fmu/, target bushing_fmu_binary): the build's
-    // own by default.
+    // binaries/linux64/NAME.so: the FMU binary built with the project (fmu/, target
+    // bushing_fmu_binary). By default the one installed with the running program
+    // (<bin>/../lib/.../bushing-designer/fmu/linux64/bushing_fmu.so, cmake/packaging.cmake),
+    // else the build tree's; empty when neither is there (writeFmu then names the paths
+    // it looked at, linux64SearchPaths).
     std::string linux64Binary = defaultLinux64Binary();
-    // binaries/win64/NAME.dll (the MinGW-w64 build, adams/windows): the build's own when it
-    // made one; left out when empty.
+    // binaries/win64/NAME.dll (the MinGW-w64 build, adams/windows): found as the linux64
+    // one (fmu/win64/bushing_fmu.dll); left out when empty.
     std::string win64Binary = defaultWin64Binary();
     // generationDateAndTime (ISO 8601, UTC); empty: now.
     std::string timestamp;
@@ -29,8 +33,13 @@ struct FmuOptions {
     // caller drew it (the UI library draws it: bushing-cli passes its bytes); empty: none.
     std::string datasheetPdf;
 
+    // The first of the search paths that is a file, or "".
     static std::string defaultLinux64Binary();
-    static std::string defaultWin64Binary();  // "" where the build has none
+    static std::string defaultWin64Binary();
+    // Where the binaries are looked for, in order: the running program's installation
+    // (/proc/self/exe's folder and BUSHING_FMU_INSTALL_RELDIR), then the build tree.
+    static std::vector<std::string> linux64SearchPaths();
+    static std::vector<std::string> win64SearchPaths();
 };
 
 // modelDescription.xml of `d` (the FMI 2.0 schema's elements and attributes).
