@@ -88,16 +88,19 @@ inline const FieldInstance::State& FieldInstance::baseFor(double t) {
 // The coefficients of a step of length h: the cached ones when h is their step size; to
 // first order about them when h is within the tolerance (kStepTolerance, the header says
 // why that is exact to round-off), kept for the next step of the same size (a grid's
-// rounding alternates between two or three sizes); else computed afresh and cached.
+// rounding alternates between two sizes, and a t that crossed a power of two between two
+// others: two are kept, the older replaced); else computed afresh and cached.
 inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
     // this instance's own storage, should it be a copy
     cached_.decays = cachedDecays_.data();
-    near_.decays = nearDecays_.data();
-    // chosen without a branch: on a grid the two sizes come in no pattern a branch
-    // predictor learns (a mispredicted branch on one call in five cost 2 ns a call)
-    // (an index, not a conditional: GCC turns `h == near_.hS ? &near_ : &cached_` into one)
-    const core::StepCoefficients* const both[2] = {&cached_, &near_};
-    const core::StepCoefficients* kept = both[h == near_.hS];
+    near_[0].decays = nearDecays_[0].data();
+    near_[1].decays = nearDecays_[1].data();
+    // chosen without a branch: on a grid the sizes come in no pattern a branch predictor
+    // learns (a mispredicted branch on one call in five cost 2 ns a call); an index, not a
+    // conditional, which GCC compiles to a branch
+    const core::StepCoefficients* const kept3[3] = {&cached_, &near_[0], &near_[1]};
+    const core::StepCoefficients* kept =
+        kept3[static_cast<int>(h == near_[0].hS) + 2 * static_cast<int>(h == near_[1].hS)];
     if (h == kept->hS) [[likely]]
         return *kept;
     const double dh = h - cached_.hS;
@@ -121,16 +124,21 @@ inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
             kd += br[i].kNPerMm * cachedDecays_[i];
         }
         tangentSlope_ = (kd - cached_.networkTangentNPerMm) / h;
-        near_ = cached_;
-        near_.hS = 0.0;  // none yet
-        near_.decays = nearDecays_.data();
+        for (int k = 0; k < 2; ++k) {
+            near_[k] = cached_;
+            near_[k].hS = 0.0;  // none yet
+            near_[k].decays = nearDecays_[k].data();
+        }
         return cached_;
     }
+    const int k = olderNear_;
+    olderNear_ = 1 - k;
+    double* decays = nearDecays_[k].data();
     for (int i = 0; i < branches_; ++i)
-        nearDecays_[i] = decayBases_[i] + (decayOffsets_[i] - decaySlopes_[i] * dh);
-    near_.hS = h;
-    near_.networkTangentNPerMm = cached_.networkTangentNPerMm + tangentSlope_ * dh;
-    return near_;
+        decays[i] = decayBases_[i] + (decayOffsets_[i] - decaySlopes_[i] * dh);
+    near_[k].hS = h;
+    near_[k].networkTangentNPerMm = cached_.networkTangentNPerMm + tangentSlope_ * dh;
+    return near_[k];
 }
 
 // The step from `base` to (t, x) into `next` (base itself for a set-up pass's relaxed

@@ -134,9 +134,11 @@ class FieldInstance {
     // decay_i = base_i + offset_i at the cached size: (1, expm1) near 1, else (0, decay)
     std::array<double, kMaxBranches> decayBases_{}, decayOffsets_{};
     double tangentSlope_ = 0.0;
-    // what a step near cached_.hS is handed (decays in nearDecays_; hS 0: none)
-    core::StepCoefficients near_{};
-    std::array<double, kMaxBranches> nearDecays_{};
+    // what the last two step sizes near cached_.hS are handed (decays in nearDecays_; hS 0:
+    // none), and the one a third replaces
+    std::array<core::StepCoefficients, 2> near_{};
+    std::array<std::array<double, kMaxBranches>, 2> nearDecays_{};
+    int olderNear_ = 0;
     std::array<double, kMaxBranches> decayRates_{};  // 1/tau_i = k_i/c_i [1/s]
     double stepTolerance_ = kStepTolerance;          // 0 for a hydro-bushing
     // the model keeps a fluid column or a frequency estimate (State::extra): else a step
