@@ -1,6 +1,7 @@
 #include "field_instance.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <type_traits>
@@ -67,6 +68,10 @@ FieldInstance::FieldInstance(core::ParList decoded)
       branches_(static_cast<int>(model_.branchCount())) {
     if (model_.branchCount() > static_cast<std::size_t>(kMaxBranches))
         throw InputError("", 0, 0, "USER(19)", "too many Maxwell branches for the solver library");
+    const auto& br = model_.parameters().viscous.branches;
+    for (std::size_t i = 0; i < br.size(); ++i) decayRates_[i] = br[i].kNPerMm / br[i].cNsPerMm;
+    if (model_.hasHydro()) stepTolerance_ = 0.0;
+    usesExtra_ = model_.hasHydro() || model_.parameters().variableFrequency;
 }
 
 // The common path's helpers are inline: the library is position-independent, where GCC
@@ -80,10 +85,60 @@ inline const FieldInstance::State& FieldInstance::baseFor(double t) {
     return ring_[ringHead_];
 }
 
+// The coefficients of a step of length h: the cached ones when h is their step size; to
+// first order about them when h is within the tolerance (kStepTolerance, the header says
+// why that is exact to round-off), kept for the next step of the same size (a grid's
+// rounding alternates between two sizes, and a t that crossed a power of two between two
+// others: two are kept, the older replaced); else computed afresh and cached.
 inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
-    if (h != cached_.hS) cached_ = model_.stepCoefficients(h, cachedDecays_.data());
-    cached_.decays = cachedDecays_.data();  // this instance's own storage, should it be a copy
-    return cached_;
+    // this instance's own storage, should it be a copy
+    cached_.decays = cachedDecays_.data();
+    near_[0].decays = nearDecays_[0].data();
+    near_[1].decays = nearDecays_[1].data();
+    // chosen without a branch: on a grid the sizes come in no pattern a branch predictor
+    // learns (a mispredicted branch on one call in five cost 2 ns a call); an index, not a
+    // conditional, which GCC compiles to a branch
+    const core::StepCoefficients* const kept3[3] = {&cached_, &near_[0], &near_[1]};
+    const core::StepCoefficients* kept =
+        kept3[static_cast<int>(h == near_[0].hS) + 2 * static_cast<int>(h == near_[1].hS)];
+    if (h == kept->hS) [[likely]]
+        return *kept;
+    const double dh = h - cached_.hS;
+    if (!(std::abs(dh) <= stepTolerance_ * cached_.hS)) [[unlikely]] {
+        cached_ = model_.stepCoefficients(h, cachedDecays_.data());
+        cached_.decays = cachedDecays_.data();
+        // -d decay_i/dh = decay_i / tau_i; d tangent/dh = (sum_i k_i decay_i - tangent) / h.
+        // A decay near 1 is taken as 1 + (expm1 - slope dh): a slow branch's update
+        // F d + c v (1 - d) turns an ulp of d into c v 1.1e-16 (its c v is the largest force
+        // of the network), so its first-order decay is rounded once, from an exact offset,
+        // as exp rounds the decay itself; a decay below 1/2 as d - slope dh.
+        double kd = 0.0;
+        const auto& br = model_.parameters().viscous.branches;
+        for (int i = 0; i < branches_; ++i) {
+            decaySlopes_[i] = cachedDecays_[i] * decayRates_[i];
+            const bool nearOne = cachedDecays_[i] >= 0.5;
+            decayBases_[i] = nearOne ? 1.0 : 0.0;
+            decayOffsets_[i] = nearOne
+                                   ? std::expm1(-h * br[i].kNPerMm / br[i].cNsPerMm)  // as exp's
+                                   : cachedDecays_[i];
+            kd += br[i].kNPerMm * cachedDecays_[i];
+        }
+        tangentSlope_ = (kd - cached_.networkTangentNPerMm) / h;
+        for (int k = 0; k < 2; ++k) {
+            near_[k] = cached_;
+            near_[k].hS = 0.0;  // none yet
+            near_[k].decays = nearDecays_[k].data();
+        }
+        return cached_;
+    }
+    const int k = olderNear_;
+    olderNear_ = 1 - k;
+    double* decays = nearDecays_[k].data();
+    for (int i = 0; i < branches_; ++i)
+        decays[i] = decayBases_[i] + (decayOffsets_[i] - decaySlopes_[i] * dh);
+    near_[k].hS = h;
+    near_[k].networkTangentNPerMm = cached_.networkTangentNPerMm + tangentSlope_ * dh;
+    return near_[k];
 }
 
 // The step from `base` to (t, x) into `next` (base itself for a set-up pass's relaxed
@@ -95,7 +150,7 @@ inline double FieldInstance::stepFrom(const State& base, State& next, double t, 
     const core::StepCoefficients* c = h > 0.0 ? &coefficientsFor(h) : nullptr;
     if (&next != &base) {
         next.friction = base.friction;
-        next.extra = base.extra;
+        if (usesExtra_) next.extra = base.extra;  // else stepInPlace leaves it alone
     }
     const double f = model_.stepInPlace(next.friction, base.branch.data(), next.branch.data(),
                                         next.extra, baseX, x, v, c, dflag ? &dFdx : nullptr);

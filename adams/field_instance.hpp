@@ -31,6 +31,28 @@ class FieldInstance {
     static constexpr int kMaxBranches = 41;
     static constexpr int kHistory = 16;
 
+    // The step coefficients are keyed on the step size to a relative tolerance. A host on
+    // a grid t0 + k h hands over steps that differ in their last bits (t = 1000 s + k 1e-3 s:
+    // two sizes 1.1e-10 apart, mixed), and recomputing every exponential for those doubles
+    // the cost of a call. A step h = h_c + dh within kStepTolerance of the cached size h_c
+    // takes each branch decay d = exp(-h/tau) to first order about the cached one,
+    //   d(h) = d(h_c) (1 - dh/tau) + r,   |r| <= d(h_c) (dh/tau)^2 / 2,
+    // the network tangent likewise, and its own h in the velocity dx/h. The force's
+    // sensitivity to the decay is dF_i/dd = F_i - c_i v, so a step errs by
+    // (F_i - c_i v) r <= (|F_i| x + k_i |dx|) x d 1e-14 / 2 (x = h/tau, |dh| <= 1e-7 h),
+    // at most 3e-15 of the branch's force (x^2 e^-x <= 0.54) and of its spring's force
+    // change, and a slow branch's (x << 1) builds up over 1/x steps to x of that: far below
+    // 1e-12 of peak. The decay itself is rounded once, from an exact offset (expm1 for a
+    // decay near 1), as exp rounds it: a slow branch's c v is the largest force of the
+    // network (5e5 N at tau = 1600 s in the default design), and an ulp of its decay would
+    // otherwise add up (tests/adams/fiesub_time_grid_test.cpp: 1.7e-16 of peak from fresh
+    // coefficients over 2e5 steps, on the grid and across the tolerance; sharing the decays
+    // as they are gives 3.5e-12 on the grid). A grid's steps differ by up to 2 ulp(t) <=
+    // 4.4e-16 t, so 1e-7 covers t up to 2.3e8 h (63 hours at h = 1 ms, 2300 s at 10 us); a
+    // step further off is computed afresh. A hydro-bushing's fluid-column matrices are
+    // keyed exactly (tolerance 0).
+    static constexpr double kStepTolerance = 1e-7;
+
     // Throws InputError for a bad par-list.
     FieldInstance(const double* par, int npar);
 
@@ -104,9 +126,24 @@ class FieldInstance {
     int ringHead_ = 0;   // index of the newest
     bool hasPending_ = false;
     State scratch_{};  // the state of a call that stores nothing (iflag != 0)
-    // the coefficients of the last step size (decays in cachedDecays_)
+    // the coefficients computed at the step size cached_.hS (decays in cachedDecays_), the
+    // decays' slopes -d decay/dh = decay / tau there and the network tangent's
     core::StepCoefficients cached_{};
     std::array<double, kMaxBranches> cachedDecays_{};
+    std::array<double, kMaxBranches> decaySlopes_{};
+    // decay_i = base_i + offset_i at the cached size: (1, expm1) near 1, else (0, decay)
+    std::array<double, kMaxBranches> decayBases_{}, decayOffsets_{};
+    double tangentSlope_ = 0.0;
+    // what the last two step sizes near cached_.hS are handed (decays in nearDecays_; hS 0:
+    // none), and the one a third replaces
+    std::array<core::StepCoefficients, 2> near_{};
+    std::array<std::array<double, kMaxBranches>, 2> nearDecays_{};
+    int olderNear_ = 0;
+    std::array<double, kMaxBranches> decayRates_{};  // 1/tau_i = k_i/c_i [1/s]
+    double stepTolerance_ = kStepTolerance;          // 0 for a hydro-bushing
+    // the model keeps a fluid column or a frequency estimate (State::extra): else a step
+    // does not copy it
+    bool usesExtra_ = false;
 };
 
 }  // namespace bushing::adams

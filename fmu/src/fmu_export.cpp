@@ -13,9 +13,12 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "bushing/core/design/calibration.hpp"
 #include "bushing/core/export/datasheet.hpp"  // derivedParameters
+#include "bushing/core/support/atomic_file.hpp"
 #include "bushing/core/support/errors.hpp"
 #include "bushing/core/support/issue.hpp"
 #include "bushing/core/support/number_format.hpp"
@@ -25,16 +28,64 @@ namespace bushing::fmu {
 
 using core::InputError;
 
+namespace {
+
+// The folders the binaries are looked for in, in order: the running program's installation
+// (the executable's folder, then BUSHING_FMU_INSTALL_RELDIR: bin/../lib/.../fmu), then the
+// build tree's (the build's own, where the program was built and runs from the build tree).
+std::vector<std::string> binaryCandidates(const std::string& platform, const std::string& file,
+                                          const char* buildTreePath) {
+    std::vector<std::string> paths;
+#if defined(__linux__) && defined(BUSHING_FMU_INSTALL_RELDIR)
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec && exe.has_parent_path())
+        paths.push_back((exe.parent_path() / BUSHING_FMU_INSTALL_RELDIR / platform / file)
+                            .lexically_normal()
+                            .string());
+#else
+    (void)platform;
+    (void)file;
+#endif
+    if (buildTreePath && *buildTreePath) paths.emplace_back(buildTreePath);
+    return paths;
+}
+
+std::string firstExisting(const std::vector<std::string>& paths) {
+    for (const std::string& p : paths) {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(p, ec)) return p;
+    }
+    return {};
+}
+
+std::vector<std::string> linux64Candidates() {
+    return binaryCandidates("linux64", "bushing_fmu.so", BUSHING_FMU_LINUX64_BINARY);
+}
+std::vector<std::string> win64Candidates() {
+#if defined(BUSHING_FMU_WIN64_BINARY)
+    return binaryCandidates("win64", "bushing_fmu.dll", BUSHING_FMU_WIN64_BINARY);
+#else
+    return binaryCandidates("win64", "bushing_fmu.dll", nullptr);
+#endif
+}
+
+}  // namespace
+
 std::string FmuOptions::defaultLinux64Binary() {
-    return BUSHING_FMU_LINUX64_BINARY;
+    return firstExisting(linux64Candidates());
 }
 
 std::string FmuOptions::defaultWin64Binary() {
-#if defined(BUSHING_FMU_WIN64_BINARY)
-    return BUSHING_FMU_WIN64_BINARY;
-#else
-    return {};
-#endif
+    return firstExisting(win64Candidates());
+}
+
+std::vector<std::string> FmuOptions::linux64SearchPaths() {
+    return linux64Candidates();
+}
+
+std::vector<std::string> FmuOptions::win64SearchPaths() {
+    return win64Candidates();
 }
 
 namespace {
@@ -355,6 +406,15 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
          documentationHtml(d, m, fmuVariables(m), !o.datasheetPdf.empty())},
     };
     if (!o.datasheetPdf.empty()) texts.push_back({"documentation/datasheet.pdf", o.datasheetPdf});
+    if (o.linux64Binary.empty()) {
+        std::string searched;
+        for (const std::string& p : FmuOptions::linux64SearchPaths())
+            searched += (searched.empty() ? "" : ", ") + p;
+        throw InputError("", 0, 0, "",
+                         "the FMU's linux64 binary (bushing_fmu.so) is neither installed with "
+                         "this program nor in its build tree: looked for " +
+                             (searched.empty() ? std::string("nothing") : searched));
+    }
     std::vector<std::pair<std::string, std::string>> files = {
         {"binaries/linux64/" + id + ".so", o.linux64Binary}};
     if (!o.win64Binary.empty()) files.push_back({"binaries/win64/" + id + ".dll", o.win64Binary});
@@ -362,17 +422,31 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
         if (!std::filesystem::is_regular_file(file))
             throw InputError(file, 0, 0, "", "the FMU binary for " + entry + " is not there");
 
-    const std::string tmp = path + ".tmp";
-    int err = 0;
-    zip_t* z = zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
-    if (!z)
-        throw InputError(tmp, 0, 0, "",
-                         "cannot create the FMU (libzip error " + std::to_string(err) + ")");
+    // the zip built in memory, then written by the project's atomic writer (a temporary of
+    // its own beside the target, flushed, renamed): a failure at any point leaves no file
+    // or the previous one, never a half-written FMU
+    zip_error_t error;
+    zip_error_init(&error);
+    zip_source_t* archive = zip_source_buffer_create(nullptr, 0, 0, &error);
+    if (!archive) {
+        const std::string msg = zip_error_strerror(&error);
+        zip_error_fini(&error);
+        throw InputError(path, 0, 0, "", "cannot build the FMU: " + msg);
+    }
+    zip_source_keep(archive);  // it outlives the archive's zip_close: the bytes are read off it
+    zip_t* z = zip_open_from_source(archive, ZIP_TRUNCATE, &error);
+    if (!z) {
+        const std::string msg = zip_error_strerror(&error);
+        zip_error_fini(&error);
+        zip_source_free(archive);
+        throw InputError(path, 0, 0, "", "cannot build the FMU: " + msg);
+    }
+    zip_error_fini(&error);
     auto check = [&](bool ok, const std::string& what) {
         if (ok) return;
         const std::string msg = what + ": " + zip_strerror(z);
         zip_discard(z);
-        std::filesystem::remove(tmp);
+        zip_source_free(archive);
         throw InputError(path, 0, 0, "", msg);
     };
     for (const auto& [entry, text] : texts) {
@@ -394,15 +468,24 @@ void writeFmu(const core::Design& d, const FmuOptions& o, const std::string& pat
     if (zip_close(z) != 0) {
         const std::string msg = zip_strerror(z);
         zip_discard(z);
-        std::filesystem::remove(tmp);
-        throw InputError(path, 0, 0, "", "cannot write the FMU: " + msg);
+        zip_source_free(archive);
+        throw InputError(path, 0, 0, "", "cannot build the FMU: " + msg);
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp);
-        throw InputError(path, 0, 0, "", "cannot write the FMU: " + ec.message());
+    std::string bytes;
+    bool read = zip_source_open(archive) == 0;
+    if (read) {
+        read = zip_source_seek(archive, 0, SEEK_END) == 0;
+        const zip_int64_t size = read ? zip_source_tell(archive) : -1;
+        read = size >= 0 && zip_source_seek(archive, 0, SEEK_SET) == 0;
+        if (read) {
+            bytes.resize(static_cast<std::size_t>(size));
+            read = zip_source_read(archive, bytes.data(), static_cast<zip_uint64_t>(size)) == size;
+        }
+        zip_source_close(archive);
     }
+    zip_source_free(archive);
+    if (!read) throw InputError(path, 0, 0, "", "cannot build the FMU: the archive is unreadable");
+    core::writeFileAtomically(path, bytes);
 }
 
 }  // namespace bushing::fmu
