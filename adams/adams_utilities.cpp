@@ -17,6 +17,7 @@ ADAMS_UTILITY void c_adams_unserialize_integers(int* data, int count);
 ADAMS_UTILITY void c_adams_serialize_doubles(const double* data, int count);
 ADAMS_UTILITY void c_adams_unserialize_doubles(double* data, int count);
 ADAMS_UTILITY void c_gtaray(int id, double* array, int* number, int* istat);
+ADAMS_UTILITY void c_akispl(double xval, double zval, int id, int iord, double* array, int* errflg);
 #endif
 
 namespace bushing::adams {
@@ -62,6 +63,7 @@ AdamsUtilities find() {
     lookUp(modules, "c_adams_serialize_doubles", u.serializeDoubles);
     lookUp(modules, "c_adams_unserialize_doubles", u.unserializeDoubles);
     lookUp(modules, "c_gtaray", u.gtaray);
+    lookUp(modules, "c_akispl", u.akispl);
     return u;
 }
 #else
@@ -72,7 +74,8 @@ AdamsUtilities find() {
             &c_adams_unserialize_integers,
             &c_adams_serialize_doubles,
             &c_adams_unserialize_doubles,
-            &c_gtaray};
+            &c_gtaray,
+            &c_akispl};
 }
 #endif
 

@@ -9,9 +9,11 @@
 namespace bushing::adams {
 
 namespace {
-// c_gtaray takes no capacity: room for any ARRAY a par-list can be (20 constants) and far
-// beyond, so that a user's larger ARRAY is reported rather than written past the buffer.
-constexpr int kMaxArrayValues = 4096;
+// c_gtaray takes no capacity: room for any ARRAY a par-list can be (a table of
+// kMaxTablePoints: 4025 constants) and beyond, so that a user's larger ARRAY is reported
+// rather than written past the buffer.
+constexpr int kMaxArrayValues = 8192;
+static_assert(core::kParListTableHead + 2 * core::kMaxTablePoints < kMaxArrayValues);
 }  // namespace
 
 std::vector<double> resolveParList(const double* par, int npar) {
@@ -34,9 +36,10 @@ std::vector<double> resolveParList(const double* par, int npar) {
     if (istat != 0)
         throw std::runtime_error(array + " cannot be read (c_gtaray status " +
                                  std::to_string(istat) + "): is it in the dataset?");
-    if (number <= 0 || number > core::kMaxUserConstants)
+    const int most = core::kParListTableHead + 2 * core::kMaxTablePoints;
+    if (number <= 0 || number > most)
         throw std::runtime_error(array + " holds " + std::to_string(number) +
-                                 " values, a par-list 1 to 30");
+                                 " values, a par-list 1 to " + std::to_string(most));
     values.resize(static_cast<std::size_t>(number));
     return values;
 }

@@ -1,8 +1,11 @@
 #include "field_instance.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 
 namespace bushing::adams {
@@ -41,9 +44,17 @@ std::string summaryOf(const core::ParList& p) {
               << m.hydro.dampingNsPerMm << " " << F << " s/" << L;
             break;
         default:
-            o << "K " << m.elastic.kNPerMm << " " << F << "/" << L << ", Kmax "
-              << m.elastic.kmaxNPerMm << " " << F << "/" << L << ", Ffmax " << m.friction.ffmaxN
-              << " " << F << ", friction x2 " << m.friction.x2Mm << " " << L << ", alpha "
+            if (m.elastic.kind == core::ElasticKind::Table)
+                o << "elastic table of " << m.elastic.table.size() << " points"
+                  << (p.splineId > 0 ? " (SPLINE/" + std::to_string(p.splineId) + ")" : "")
+                  << ", Ffmax " << m.friction.ffmaxN;
+            else
+                o << (m.elastic.kind == core::ElasticKind::PolynomialAsymmetric ? "asymmetric, "
+                                                                                : "")
+                  << "K " << m.elastic.kNPerMm << " " << F << "/" << L << ", Kmax "
+                  << m.elastic.kmaxNPerMm << " " << F << "/" << L << ", Ffmax "
+                  << m.friction.ffmaxN;
+            o << " " << F << ", friction x2 " << m.friction.x2Mm << " " << L << ", alpha "
               << m.viscousLaw.alpha << ", "
               << (m.variableFrequency
                       ? std::string("variable-frequency branch")
@@ -62,6 +73,7 @@ constexpr int kHeaderInts = 9;
 
 FieldInstance::FieldInstance(core::ParList decoded)
     : summary_(summaryOf(decoded)),
+      splineId_(decoded.splineId),
       model_(std::move(decoded.modelUnits.values)),
       direction_(core::directionIndex(decoded.direction)),
       branches_(static_cast<int>(model_.branchCount())) {
@@ -101,7 +113,36 @@ inline double FieldInstance::stepFrom(const State& base, State& next, double t, 
                                         next.extra, baseX, x, v, c, dflag ? &dFdx : nullptr);
     next.timeS = std::max(t, base.timeS);
     next.x = x;
+    if (spline_) [[unlikely]]
+        return f + splineCorrection(x, dflag, dFdx);
     return f;
+}
+
+// The SPLINE's elastic force in place of the model's own (the rest of the step is the
+// model's): their difference, and the tangents' into dFdx.
+double FieldInstance::splineCorrection(double x, bool dflag, double& dFdx) const {
+    double own = 0.0, ownTangent = 0.0;
+    own = dflag ? model_.elastic().forceN(x, ownTangent) : model_.elastic().forceN(x);
+    double value[3] = {}, slope[3] = {};
+    int err = 0;
+    spline_(x, 0.0, splineId_, 0, value, &err);
+    if (dflag && err == 0) spline_(x, 0.0, splineId_, 1, slope, &err);
+    if (err != 0) return std::numeric_limits<double>::quiet_NaN();  // never a silent number
+    if (dflag) dFdx += slope[0] - ownTangent;
+    return value[0] - own;
+}
+
+void FieldInstance::readElasticFromSpline(SplineUtility akispl) {
+    if (splineId_ <= 0 || !akispl) return;
+    double value[3] = {};
+    int err = 0;
+    akispl(0.0, 0.0, splineId_, 0, value, &err);
+    if (err != 0 || !std::isfinite(value[0]))
+        throw std::runtime_error("SPLINE/" + std::to_string(splineId_) +
+                                 " (the elastic table's) cannot be read through c_akispl: is "
+                                 "it in the dataset?");
+    spline_ = akispl;
+    summary_ += ", elastic force from SPLINE/" + std::to_string(splineId_) + " (c_akispl)";
 }
 
 void FieldInstance::saveOne(const StateSink& sink, const State& s) const {

@@ -55,6 +55,18 @@ class FieldInstance {
     void saveState(const StateSink& sink) const;
     void loadState(const StateSource& source);
 
+    // A table curve's SPLINE (par-list layout 2, USER(22)): from this call on the elastic
+    // force and its tangent are SPLINE/splineId()'s, read through the Adams spline utility
+    // (c_akispl's signature) at each evaluation, in place of the library's own interpolation
+    // of the par-list's points (the designer's). Throws std::runtime_error when the utility
+    // reports an error for the SPLINE; does nothing when the par-list names none. An error
+    // at a later evaluation gives NaN outputs.
+    using SplineUtility = void (*)(double xval, double zval, int id, int iord, double* array,
+                                   int* errflg);
+    void readElasticFromSpline(SplineUtility akispl);
+    int splineId() const { return splineId_; }
+    bool readsSpline() const { return spline_ != nullptr; }
+
     // One line of what the par-list decoded to: model, routine, direction, units and the
     // key numbers in the par-list's units (the library's first-call report).
     const std::string& summary() const { return summary_; }
@@ -89,12 +101,15 @@ class FieldInstance {
     const core::StepCoefficients& coefficientsFor(double h);
     double stepFrom(const State& base, State& next, double t, double x, double v, bool dflag,
                     double& dFdx);
+    double splineCorrection(double x, bool dflag, double& dFdx) const;
 
     static constexpr int kStateWords = static_cast<int>((sizeof(State) + 7) / 8);
     void saveOne(const StateSink& sink, const State& s) const;
     void loadOne(const StateSource& source, State& s) const;
 
     std::string summary_;
+    int splineId_ = 0;
+    SplineUtility spline_ = nullptr;
     core::Model model_;
     int direction_;
     int branches_;

@@ -130,7 +130,10 @@ bool samePar(const Slot& s, const double* par, int npar) {
                 // USER(0, id): the par-list is ARRAY/id (array_parlist.hpp)
                 const std::vector<double> list = bushing::adams::resolveParList(par, npar);
                 fresh->instance.emplace(list.data(), static_cast<int>(list.size()));
+                // a table's SPLINE, through Adams' c_akispl where it is present
+                fresh->instance->readElasticFromSpline(bushing::adams::adamsUtilities().akispl);
             } catch (const std::exception& e) {
+                fresh->instance.reset();  // (a SPLINE it cannot read: no instance either)
                 fresh->error = e.what();
             }
             if (slot) {

@@ -111,7 +111,7 @@ endif()
 
 add_executable(adams_tests adams/adams_export_test.cpp adams/adams_rig_test.cpp
                            adams/array_parlist_test.cpp adams/fiesub_harness_test.cpp
-                           adams/fiesub_kernel_test.cpp)
+                           adams/fiesub_kernel_test.cpp adams/elastic_kinds_export_test.cpp)
 # exports the test's c_gtaray to the dlopen'ed library, as the Adams solver exports its utilities
 set_target_properties(adams_tests PROPERTIES ENABLE_EXPORTS ON)
 # The harness is a pure dlopen client of the FIESUB library, as a solver is.
@@ -122,6 +122,17 @@ target_compile_definitions(adams_tests PRIVATE
   BUSHING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BUSHING_FIESUB_PATH="$<TARGET_FILE:bushing_fiesub>")
 gtest_discover_tests(adams_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adams)
+# The FIESUB library with a table's SPLINE read through c_akispl, which this executable
+# exports beside c_gtaray (its own process: the library binds the utilities once)
+add_executable(adams_spline_tests adams/fiesub_spline_test.cpp)
+set_target_properties(adams_spline_tests PROPERTIES ENABLE_EXPORTS ON)
+target_link_libraries(adams_spline_tests PRIVATE bushing_core bushing_warnings GTest::gtest_main
+                                                 ${CMAKE_DL_LIBS})
+add_dependencies(adams_spline_tests bushing_fiesub)
+target_include_directories(adams_spline_tests PRIVATE ${PROJECT_SOURCE_DIR}/adams)
+target_compile_definitions(adams_spline_tests PRIVATE
+  BUSHING_FIESUB_PATH="$<TARGET_FILE:bushing_fiesub>")
+gtest_discover_tests(adams_spline_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS adams)
 add_subdirectory(adams)  # the README's Adams library recipe (needs bushing_fiesub built)
 
 # FIESUB from several threads (dlopen, as a solver); scripts/setup.sh also builds and runs

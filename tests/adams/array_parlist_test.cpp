@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include "adams_test_support.hpp"
 #include "bushing/core/export/adams.hpp"
 #include "bushing/core/support/units.hpp"
+#include "elastic_kinds_support.hpp"
 #include "fiesub.h"
 
 using namespace bushing::core;
@@ -141,4 +143,131 @@ TEST(ParListArray, AMissingArrayIsALoudError) {
     EXPECT_TRUE(std::isnan(out[0]));
     EXPECT_NE(std::string(lib.lastError(55)).find("ARRAY/123 cannot be read"), std::string::npos)
         << lib.lastError(55);
+}
+
+// ---- the elastic curve kinds (par-list layout 2), without an Adams spline utility ----
+// (this executable exports c_gtaray only: the library interpolates a table's points itself)
+
+// A table: the par-list (the points, the scales, the SPLINE id) is longer than USER(...)
+// takes, so the FIELD is in the ARRAY form even when not asked; the SPLINE is written beside
+// it with the FIELD's id; the library's forces equal the core's on the same history to
+// round-off (its own Steffen interpolation of the par-list's points is the designer's).
+TEST(ElasticKindsExport, TableWithoutTheSplineUtilityIsTheCoresCurve) {
+    auto& lib = test::fiesubLibrary();
+    ASSERT_NE(lib.handle, nullptr) << dlerror();
+    const Design d = test::tableDesign();
+    for (UnitSystem u : {UnitSystem::MmNS, UnitSystem::MNS}) {
+        SCOPED_TRACE(unitSystemName(u));
+        const test::ExportedStatements e = test::exported(d, u, 140);
+        const AdmStatement& field = e.field();
+        ASSERT_EQ(field.userConstants, (std::vector<double>{kParListInArray, 140.0}));
+        ASSERT_TRUE(e.splines.count(140)) << "no SPLINE/140";
+        const std::vector<double>& par = e.arrays.at(140);
+        EXPECT_EQ(par[0], kParListVersionKinds);
+        EXPECT_EQ(par[20], 3.0);    // kind: table
+        EXPECT_EQ(par[21], 140.0);  // the SPLINE's id
+        EXPECT_EQ(par[24], 10.0);   // points
+        EXPECT_EQ(par.size(), static_cast<std::size_t>(kParListTableHead + 20));
+        const ParList decoded = decodeParList(par.data(), static_cast<int>(par.size()));
+        EXPECT_EQ(decoded.splineId, 140);
+        const ElasticParameters back = designUnitParameters(decoded).elastic;
+        EXPECT_EQ(back.kind, ElasticKind::Table);
+        EXPECT_EQ(back.scalePos, 1.1);
+        EXPECT_EQ(back.scaleNeg, 0.9);
+        for (std::size_t i = 0; i < back.table.size(); ++i) {
+            const ElasticPoint& want = d.directions.at(Direction::X).elastic.table[i];
+            EXPECT_NEAR(back.table[i].deflectionMm, want.deflectionMm, 1e-15 * 6.0);
+            EXPECT_NEAR(back.table[i].forceN, want.forceN, 1e-15 * 6400.0);
+        }
+        arrays() = e.arrays;
+        lib.reset();
+        double peak = 0.0;
+        // through the preloaded zero, past the table's last point (its end-slope line)
+        const double worst = test::worstLibraryVsCore(d, field, u, 0.5, 6.0, 3.0, &peak);
+        EXPECT_LE(worst, u == UnitSystem::MmNS ? 1e-15 : 1e-12) << "peak " << peak << " N";
+        RecordProperty(u == UnitSystem::MmNS ? "worst_mm" : "worst_m", std::to_string(worst));
+        std::cout << "table, no c_akispl, " << unitSystemName(u)
+                  << ": worst |library - core| = " << worst << " of the peak " << peak << " N\n";
+        EXPECT_GT(peak, 6000.0);  // the stiff side was reached
+        EXPECT_STREQ(lib.lastError(140), "");
+    }
+}
+
+// The asymmetric polynomial: 26 constants, in USER(...) itself (at most 30); the library's
+// forces equal the core's to round-off, and differ from the symmetric curve's on the
+// negative side (the negative constants are read, not the positive ones mirrored).
+TEST(ElasticKindsExport, AsymmetricPolynomialInTheUserListIsTheCoresCurve) {
+    auto& lib = test::fiesubLibrary();
+    ASSERT_NE(lib.handle, nullptr) << dlerror();
+    const Design d = test::asymmetricDesign();
+    for (UnitSystem u : {UnitSystem::MmNS, UnitSystem::MNS}) {
+        SCOPED_TRACE(unitSystemName(u));
+        const test::ExportedStatements e = test::exported(d, u, 150);
+        const AdmStatement& field = e.field();
+        ASSERT_EQ(field.userConstants.size(), static_cast<std::size_t>(kParListLengthAsymmetric));
+        EXPECT_LE(kParListLengthAsymmetric, kMaxUserConstants);
+        EXPECT_TRUE(e.arrays.empty());
+        EXPECT_TRUE(e.splines.empty());
+        EXPECT_EQ(field.userConstants[0], kParListVersionKinds);
+        EXPECT_EQ(field.userConstants[20], 2.0);
+        const ModelParameters back = designUnitParameters(
+            decodeParList(field.userConstants.data(), kParListLengthAsymmetric));
+        const ElasticParameters& want = d.directions.at(Direction::X).elastic;
+        EXPECT_EQ(back.elastic.kind, ElasticKind::PolynomialAsymmetric);
+        EXPECT_NEAR(back.elastic.x1NegMm, want.x1NegMm, 1e-15);
+        EXPECT_NEAR(back.elastic.c2NegNPerMm3, want.c2NegNPerMm3, 1e-13);
+        EXPECT_NEAR(back.elastic.kmaxNegNPerMm, want.kmaxNegNPerMm, 1e-12);
+        lib.reset();
+        const double worst = test::worstLibraryVsCore(d, field, u, 0.0, 4.0, 5.0);
+        EXPECT_LE(worst, u == UnitSystem::MmNS ? 1e-15 : 1e-12);
+        std::cout << "asymmetric, " << unitSystemName(u) << ": worst |library - core| = " << worst
+                  << " of the peak\n";
+        EXPECT_STREQ(lib.lastError(150), "");
+    }
+    // the symmetric design's loop is another: the asymmetric one is not mirrored
+    Design sym = d;
+    sym.directions.at(Direction::X).elastic.kind = ElasticKind::Polynomial;
+    const test::ExportedStatements e = test::exported(d, UnitSystem::MmNS, 151);
+    lib.reset();
+    EXPECT_GT(test::worstLibraryVsCore(sym, e.field(), UnitSystem::MmNS, 0.0, 4.0, 5.0), 0.05);
+}
+
+// Layout 2's checks: a kind code, a point count, the table's order; layout 1 as before.
+TEST(ElasticKindsExport, DecodeRejectsBadLayoutTwoLists) {
+    const DirectionDesign r = test::tableDesign().directions.at(Direction::X);
+    const std::vector<double> par = encodeParList(calibrate(r).parameters, r.routine, Direction::X,
+                                                  UnitSystem::MmNS, BushingType::Rubber, 7);
+    EXPECT_NO_THROW(decodeParList(par.data(), static_cast<int>(par.size())));
+    auto expectRefused = [](std::vector<double> bad, const std::string& key) {
+        try {
+            decodeParList(bad.data(), static_cast<int>(bad.size()));
+            ADD_FAILURE() << "accepted, expected an error at " << key;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+        }
+    };
+    auto bad = par;
+    bad[20] = 4.0;  // no such kind
+    expectRefused(bad, "USER(21)");
+    bad = par;
+    bad[24] = 11.0;  // a point count the list does not hold
+    expectRefused(bad, "USER(0)");
+    bad = par;
+    std::swap(bad[kParListTableHead + 2], bad[kParListTableHead + 3]);  // deflections out of order
+    expectRefused(bad, "USER(" + std::to_string(kParListTableHead + 4) + ")");
+    bad = par;
+    bad[kParListTableHead + 10 + 5] = bad[kParListTableHead + 10 + 4];  // a flat force
+    expectRefused(bad, "USER(" + std::to_string(kParListTableHead + 10 + 6) + ")");
+    bad = par;
+    bad[22] = 0.0;  // a scale
+    expectRefused(bad, "USER(23)");
+    bad = par;
+    bad.resize(kParListLength);  // version 2 without its kind
+    expectRefused(bad, "USER(0)");
+    // a symmetric polynomial is still layout 1, 20 constants
+    const DirectionDesign poly = defaultDesign().directions.at(Direction::X);
+    const std::vector<double> v1 =
+        encodeParList(calibrate(poly).parameters, poly.routine, Direction::X, UnitSystem::MmNS);
+    EXPECT_EQ(v1.size(), static_cast<std::size_t>(kParListLength));
+    EXPECT_EQ(v1[0], kParListVersion);
 }

@@ -126,7 +126,26 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
                     << fortranNumber(x == 0.0 ? 0.0 : k * x * travel) << "\n";
             continue;
         }
-        const std::vector<double> xs = linSpace(-dirs[i].travel, dirs[i].travel, points);
+        std::vector<double> xs = linSpace(-dirs[i].travel, dirs[i].travel, points);
+        const ElasticParameters& e = dirs[i].p.elastic;
+        if (e.kind == ElasticKind::Table) {
+            // the table's own points inside the travel, so that the curve passes through
+            // them (with the side scales applied) and through its force at zero (a preload)
+            for (const ElasticPoint& t : e.table)
+                if (std::abs(t.deflectionMm) < dirs[i].travel) xs.push_back(t.deflectionMm);
+            std::sort(xs.begin(), xs.end());
+            xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+            const double f0 = ElasticCurve(e).forceN(0.0);
+            out << "$ elastic table of " << e.table.size() << " points (scales "
+                << fortranNumber(e.scaleNeg) << " negative, " << fortranNumber(e.scalePos)
+                << " positive side)"
+                << (f0 != 0.0 ? ", force " + fortranNumber(f0) + (rot ? " N*mm" : " N") +
+                                    " at zero deflection (a preload)"
+                              : std::string())
+                << "\n";
+        } else if (e.kind == ElasticKind::PolynomialAsymmetric) {
+            out << "$ elastic curve polynomial-asymmetric (each side its own)\n";
+        }
         const std::vector<double> fs = staticBackboneForceN(dirs[i].p, xs);
         for (std::size_t k = 0; k < xs.size(); ++k)
             out << " " << fortranNumber(xs[k]) << "  " << fortranNumber(fs[k] == 0.0 ? 0.0 : fs[k])

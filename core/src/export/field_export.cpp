@@ -29,6 +29,26 @@ std::string utcTimestampNow() {
     return buf;
 }
 
+namespace {
+
+// A value list (ARRAY's NUMBERS, SPLINE's X and Y): a break leaves the line without its
+// comma, the next line's leading comma separates the values (NUMBERS=r1[,r2,...]).
+void writeValueList(std::ostream& out, const std::string& head, const std::vector<double>& v) {
+    std::string line = head;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string tok = fortranNumber(v[i]);
+        if (line.size() + 2 + tok.size() > 80) {
+            out << line << "\n";
+            line = ", " + tok;
+        } else {
+            line += (line.back() == ' ' ? "" : ", ") + tok;
+        }
+    }
+    out << line << "\n";
+}
+
+}  // namespace
+
 std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) {
     if (const std::string errs = calibrationErrors(d); !errs.empty())
         throw InputError("", 0, 0, "", "the design has errors, export refused: " + errs);
@@ -119,23 +139,35 @@ std::string exportFieldStatements(const Design& d, const FieldExportOptions& o) 
         if (const std::string assumed = assumedInputsText(r, isRotational(direction));
             !assumed.empty())
             out << commentBlock("ASSUMED" + assumed.substr(std::string("assumed").size()));
+        // a table curve: its SPLINE statement (the FIELD's id) beside the FIELD
+        const bool table = r.type == BushingType::Rubber && r.elastic.kind == ElasticKind::Table;
         const std::vector<double> par =
-            encodeParList(cal.parameters, r.routine, direction, o.units, r.type);
-        if (o.parListInArray) {
-            // a value list: a break leaves the line without its comma, the next line's
-            // leading comma separates the values (the ARRAY statement's NUMBERS=r1[,r2,...])
+            encodeParList(cal.parameters, r.routine, direction, o.units, r.type, table ? id : 0);
+        // a list longer than USER(...) takes (a table) goes in the ARRAY form
+        const bool inArray =
+            o.parListInArray || par.size() > static_cast<std::size_t>(kMaxUserConstants);
+        if (r.type == BushingType::Rubber && r.elastic.kind != ElasticKind::Polynomial)
+            out << commentBlock(
+                "elastic curve " + std::string(elasticKindName(r.elastic.kind)) +
+                (table ? ": " + std::to_string(r.elastic.table.size()) +
+                             " points (USER par-list layout v2: kind 3, SPLINE id, scales, the "
+                             "points); SPLINE/" +
+                             std::to_string(id) +
+                             " is the same curve sampled densely (read through c_akispl in "
+                             "Adams); the par-list is in ARRAY/" +
+                             std::to_string(id) + " (more than 30 constants)"
+                       : " (USER par-list layout v2: kind 2, then x1, x2, c1, c2, Kmax of the "
+                         "negative side)"));
+        if (table) {
+            const SplineSamples sp = tableSplineSamples(cal.parameters.elastic, direction, o.units);
+            out << "SPLINE/" << id << "\n";
+            writeValueList(out, ", X = ", sp.x);
+            writeValueList(out, ", Y = ", sp.y);
+        }
+        if (inArray) {
             out << "ARRAY/" << id << ", IC, SIZE = " << par.size() << "\n";
-            std::string line = ", NUMBERS = ";
-            for (std::size_t i = 0; i < par.size(); ++i) {
-                const std::string tok = fortranNumber(par[i]);
-                if (line.size() + 2 + tok.size() > 80) {
-                    out << line << "\n";
-                    line = ", " + tok;
-                } else {
-                    line += (line.back() == ' ' ? "" : ", ") + tok;
-                }
-            }
-            out << line << "\nFIELD/" << id << "\n, I = " << o.iMarker << "\n, J = " << o.jMarker
+            writeValueList(out, ", NUMBERS = ", par);
+            out << "FIELD/" << id << "\n, I = " << o.iMarker << "\n, J = " << o.jMarker
                 << "\n, FUNCTION = USER(" << fortranNumber(kParListInArray) << ", " << id
                 << ")\\\n, ROUTINE = " << o.library << "::" << o.routine << "\n";
             ++id;

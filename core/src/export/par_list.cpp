@@ -43,6 +43,15 @@ ModelParameters toDesignUnits(ModelParameters p, const Scales& s) {
     e.c1NPerMm3 /= c3;
     e.c2NPerMm3 /= c3;
     e.kmaxNPerMm /= k;
+    e.x1NegMm *= n;
+    e.x2NegMm *= n;
+    e.c1NegNPerMm3 /= c3;
+    e.c2NegNPerMm3 /= c3;
+    e.kmaxNegNPerMm /= k;
+    for (ElasticPoint& t : e.table) {
+        t.deflectionMm *= n;
+        t.forceN /= s.f;
+    }
     p.friction.ffmaxN /= s.f;
     p.friction.x2Mm *= n;
     p.viscousLaw.bNsAlphaPerMm /= k;
@@ -70,7 +79,7 @@ std::string unitSystemName(UnitSystem u) {
 }
 
 std::vector<double> encodeParList(const ModelParameters& p, Routine routine, Direction direction,
-                                  UnitSystem units, BushingType type) {
+                                  UnitSystem units, BushingType type, int splineId) {
     const Scales s = scalesFor(direction, units);
     const double n = s.perModelLength;
     const double k = s.f * n, c3 = s.f * n * n * n;
@@ -90,32 +99,115 @@ std::vector<double> encodeParList(const ModelParameters& p, Routine routine, Dir
                 p.hydro.kBulgeNPerMm * k,
                 p.hydro.massNs2PerMm * k,
                 p.hydro.dampingNsPerMm * k};
-    if (p.elastic.kind != ElasticKind::Polynomial)
-        throw InputError("", 0, 0, "elastic.kind",
-                         "the FIELD par-list carries the symmetric polynomial curve only; a " +
-                             std::string(elasticKindName(p.elastic.kind)) +
-                             " curve cannot be exported to FIESUB yet");
     const double routineCode = static_cast<double>(static_cast<int>(routine) + 1);
-    return {static_cast<double>(kParListVersion),
-            1.0,
-            routineCode,
-            directionCode,
-            static_cast<double>(static_cast<int>(units)),
-            p.elastic.kNPerMm * k,
-            p.elastic.x1Mm / n,
-            p.elastic.x2Mm / n,
-            p.elastic.c1NPerMm3 * c3,
-            p.elastic.c2NPerMm3 * c3,
-            p.elastic.kmaxNPerMm * k,
-            p.friction.ffmaxN * s.f,
-            p.friction.x2Mm / n,
-            p.viscousLaw.alpha,
-            p.viscousLaw.bNsAlphaPerMm * k,
-            p.realization.fLowHz,
-            p.realization.fHighHz,
-            p.realization.anchorHz,
-            static_cast<double>(p.realization.branchCount),
-            p.realization.tauMargin};
+    const ElasticParameters& e = p.elastic;
+    if (e.kind == ElasticKind::Table &&
+        !(e.table.size() >= 3 && e.table.size() <= static_cast<std::size_t>(kMaxTablePoints)))
+        throw InputError("", 0, 0, "elastic.table",
+                         "the FIELD par-list carries 3 to " + std::to_string(kMaxTablePoints) +
+                             " table points, the table has " + std::to_string(e.table.size()));
+    if (splineId < 0) throw InputError("", 0, 0, "", "the SPLINE id must not be negative");
+    std::vector<double> out = {
+        static_cast<double>(e.kind == ElasticKind::Polynomial ? kParListVersion
+                                                              : kParListVersionKinds),
+        1.0,
+        routineCode,
+        directionCode,
+        static_cast<double>(static_cast<int>(units)),
+        p.elastic.kNPerMm * k,
+        p.elastic.x1Mm / n,
+        p.elastic.x2Mm / n,
+        p.elastic.c1NPerMm3 * c3,
+        p.elastic.c2NPerMm3 * c3,
+        p.elastic.kmaxNPerMm * k,
+        p.friction.ffmaxN * s.f,
+        p.friction.x2Mm / n,
+        p.viscousLaw.alpha,
+        p.viscousLaw.bNsAlphaPerMm * k,
+        p.realization.fLowHz,
+        p.realization.fHighHz,
+        p.realization.anchorHz,
+        static_cast<double>(p.realization.branchCount),
+        p.realization.tauMargin};
+    if (e.kind == ElasticKind::PolynomialAsymmetric) {
+        out.insert(out.end(), {2.0, e.x1NegMm / n, e.x2NegMm / n, e.c1NegNPerMm3 * c3,
+                               e.c2NegNPerMm3 * c3, e.kmaxNegNPerMm * k});
+    } else if (e.kind == ElasticKind::Table) {
+        out.insert(out.end(), {3.0, static_cast<double>(splineId), e.scalePos, e.scaleNeg,
+                               static_cast<double>(e.table.size())});
+        for (const ElasticPoint& t : e.table) out.push_back(t.deflectionMm / n);
+        for (const ElasticPoint& t : e.table) out.push_back(t.forceN * s.f);
+    }
+    return out;
+}
+
+SplineSamples tableSplineSamples(const ElasticParameters& e, Direction direction,
+                                 UnitSystem units) {
+    if (e.kind != ElasticKind::Table || e.table.size() < 2)
+        throw InputError("", 0, 0, "elastic.table", "a SPLINE is written for a table curve only");
+    const Scales s = scalesFor(direction, units);
+    const ElasticCurve curve(e);
+    const double lo = e.table.front().deflectionMm, hi = e.table.back().deflectionMm;
+    // the cubic pieces: between the table's points and zero (where the side scales meet)
+    std::vector<double> breaks{lo};
+    for (double k : curve.kinksMm())
+        if (k > lo && k < hi) breaks.push_back(k);
+    breaks.push_back(hi);
+    breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+    const double peak = std::max(std::abs(curve.forceN(lo)), std::abs(curve.forceN(hi)));
+    const double tol = kSplineSampleTolerance * peak;
+    std::vector<double> xs;
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+        const double a = breaks[i], b = breaks[i + 1], h = b - a;
+        // F'' at the piece's ends from its values and one-sided slopes (a cubic Hermite)
+        const double eps = 1e-9 * h;
+        const double d = (curve.forceN(b) - curve.forceN(a)) / h;
+        const double s0 = curve.tangentNPerMm(a + eps), s1 = curve.tangentNPerMm(b - eps);
+        const double f2 = std::max(std::abs(6.0 * d - 4.0 * s0 - 2.0 * s1),
+                                   std::abs(-6.0 * d + 2.0 * s0 + 4.0 * s1)) /
+                          h;
+        const double m = tol > 0.0 ? std::ceil(std::sqrt(f2 * h * h / (8.0 * tol))) : 1.0;
+        const int steps = static_cast<int>(std::clamp(m, 2.0, 512.0));
+        for (int k = 0; k < steps; ++k) xs.push_back(a + h * k / steps);
+    }
+    xs.push_back(hi);
+    // where the side scales differ, the slope jumps at zero: there a C1 interpolant departs
+    // from the corner by about step x jump over the samples next to it, so they close in
+    // geometrically until that is below the tolerance
+    for (std::size_t i = 1; i + 1 < breaks.size(); ++i) {
+        const double k = breaks[i], eps = 1e-9 * (breaks[i + 1] - breaks[i - 1]);
+        const double jump = std::abs(curve.tangentNPerMm(k + eps) - curve.tangentNPerMm(k - eps));
+        const auto at = std::lower_bound(xs.begin(), xs.end(), k);
+        double step = std::min(*(at + 1) - k, k - *(at - 1));
+        for (int n = 0; n < 60 && step * jump > tol; ++n) {
+            step *= 0.5;
+            xs.push_back(k - step);
+            xs.push_back(k + step);
+        }
+    }
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    // the end lines beyond the points
+    const double span = hi - lo;
+    auto offsets = [&](double step) {  // from one sample step, doubling, to 10 spans
+        std::vector<double> d;
+        for (; step < 10.0 * span; step *= 2.0) d.push_back(step);
+        d.push_back(10.0 * span);
+        return d;
+    };
+    const std::vector<double> left = offsets(xs[1] - xs[0]),
+                              right = offsets(xs[xs.size() - 1] - xs[xs.size() - 2]);
+    std::vector<double> all;
+    for (auto it = left.rbegin(); it != left.rend(); ++it) all.push_back(lo - *it);
+    all.insert(all.end(), xs.begin(), xs.end());
+    for (double d : right) all.push_back(hi + d);
+    xs = std::move(all);
+    SplineSamples out;
+    for (double x : xs) {
+        out.x.push_back(x / s.perModelLength);
+        out.y.push_back(curve.forceN(x) * s.f);
+    }
+    return out;
 }
 
 ParList decodeParList(const double* par, int npar) {
@@ -132,24 +224,47 @@ ParList decodeParList(const double* par, int npar) {
     for (int i = 0; i < npar; ++i)
         if (par[i] != 0.0 && !(std::abs(par[i]) >= 1e-30 && std::abs(par[i]) <= 1e30))
             fail(i + 1, "magnitude outside 1e-30 .. 1e30");
-    const int model = par[1] == 2.0 ? 2 : par[1] == 3.0 ? 3 : 1;
-    const int expected = model == 2   ? kParListLengthLinear
-                         : model == 3 ? kParListLengthHydro
-                                      : kParListLength;
-    if (npar != expected)
-        fail(0, "expected " + std::to_string(expected) + " constants for model code " +
-                    std::to_string(model) + " (layout version 1), got " + std::to_string(npar));
     auto integer = [&](int i, int lo, int hi) {
         const double v = par[i - 1];
         if (v != std::floor(v) || v < lo || v > hi)
             fail(i, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
         return static_cast<int>(v);
     };
-    if (integer(1, 1, 1000) != kParListVersion)
+    const int model = par[1] == 2.0 ? 2 : par[1] == 3.0 ? 3 : 1;
+    // layout 2: the rubber model with an asymmetric polynomial or a table (USER(21))
+    const bool kinds = par[0] == kParListVersionKinds && model == 1;
+    const int version = kinds ? kParListVersionKinds : kParListVersion;
+    int expected = model == 2   ? kParListLengthLinear
+                   : model == 3 ? kParListLengthHydro
+                                : kParListLength;
+    int kind = 1, points = 0;
+    if (kinds) {
+        if (npar < kParListLength + 1)
+            fail(0, "expected at least " + std::to_string(kParListLength + 1) +
+                        " constants for layout version 2, got " + std::to_string(npar));
+        kind = integer(kParListLength + 1, 2, 3);
+        if (kind == 2) {
+            expected = kParListLengthAsymmetric;
+        } else {
+            if (npar < kParListTableHead)
+                fail(0, "expected at least " + std::to_string(kParListTableHead) +
+                            " constants for a table curve (layout version 2), got " +
+                            std::to_string(npar));
+            points = integer(kParListTableHead, 3, kMaxTablePoints);
+            expected = kParListTableHead + 2 * points;
+        }
+    }
+    if (npar != expected)
+        fail(0, "expected " + std::to_string(expected) + " constants for model code " +
+                    std::to_string(model) + " (layout version " + std::to_string(version) +
+                    "), got " + std::to_string(npar));
+    if (integer(1, 1, 1000) != version)
         // (formatNumber, not the writers' fortranNumber: the decoder, which the FIESUB
         // library links, reaches no writer, so no design file or CSV code comes with it)
         fail(1, "layout version " + formatNumber(par[0]) +
-                    " is not readable by this library (it reads 1)");
+                    (par[0] == kParListVersionKinds
+                         ? " is for the rubber model (model code 1)"
+                         : " is not readable by this library (it reads 1 and 2)"));
     integer(2, 1, 3);
     ParList out;
     out.direction = kAllDirections[static_cast<std::size_t>(integer(4, 1, 6) - 1)];
@@ -184,10 +299,46 @@ ParList decodeParList(const double* par, int npar) {
         return out;
     }
     out.routine = static_cast<Routine>(integer(3, 1, 6) - 1);
-    p.elastic = {positive(6),    nonNegative(7),  positive(8),
-                 nonNegative(9), nonNegative(10), positive(11)};
-    if (!(p.elastic.x1Mm < p.elastic.x2Mm)) fail(7, "x1 must be below x2");
-    if (p.elastic.kmaxNPerMm < p.elastic.kNPerMm) fail(11, "Kmax must not be below K");
+    if (kind == 3) {
+        // a table: 6-11 are carried, not used (the design does not require them)
+        p.elastic = {par[5], par[6], par[7], par[8], par[9], par[10]};
+        p.elastic.kind = ElasticKind::Table;
+        out.splineId = integer(22, 0, 2147483647);
+        p.elastic.scalePos = positive(23);
+        p.elastic.scaleNeg = positive(24);
+        const int x0 = kParListTableHead, f0 = kParListTableHead + points;
+        for (int i = 0; i < points; ++i) {
+            if (i > 0 && !(par[x0 + i] > par[x0 + i - 1]))
+                fail(x0 + i + 1, "the table's deflections must increase strictly");
+            if (i > 0 && !(par[f0 + i] > par[f0 + i - 1]))
+                fail(f0 + i + 1, "the table's forces must increase strictly");
+            p.elastic.table.push_back({par[x0 + i], par[f0 + i]});
+        }
+    } else {
+        p.elastic = {positive(6),    nonNegative(7),  positive(8),
+                     nonNegative(9), nonNegative(10), positive(11)};
+        if (!(p.elastic.x1Mm < p.elastic.x2Mm)) fail(7, "x1 must be below x2");
+        if (p.elastic.kmaxNPerMm < p.elastic.kNPerMm) fail(11, "Kmax must not be below K");
+        if (kind == 2) {
+            p.elastic.kind = ElasticKind::PolynomialAsymmetric;
+            p.elastic.x1NegMm = nonNegative(22);
+            p.elastic.x2NegMm = positive(23);
+            p.elastic.c1NegNPerMm3 = nonNegative(24);
+            p.elastic.c2NegNPerMm3 = nonNegative(25);
+            p.elastic.kmaxNegNPerMm = positive(26);
+            if (!(p.elastic.x1NegMm < p.elastic.x2NegMm))
+                fail(22, "x1 of the negative side must be below its x2");
+            if (p.elastic.kmaxNegNPerMm < p.elastic.kNPerMm)
+                fail(26, "Kmax of the negative side must not be below K");
+        } else {
+            // a symmetric polynomial: the negative side is the positive one
+            p.elastic.x1NegMm = p.elastic.x1Mm;
+            p.elastic.x2NegMm = p.elastic.x2Mm;
+            p.elastic.c1NegNPerMm3 = p.elastic.c1NPerMm3;
+            p.elastic.c2NegNPerMm3 = p.elastic.c2NPerMm3;
+            p.elastic.kmaxNegNPerMm = p.elastic.kmaxNPerMm;
+        }
+    }
     p.friction = {positive(12), positive(13)};
     p.viscousLaw = {positive(14), nonNegative(15)};
     if (p.viscousLaw.alpha > 1.0) fail(14, "alpha must not exceed 1");
