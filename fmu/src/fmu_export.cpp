@@ -45,17 +45,6 @@ FmuModel modelOf(const core::Design& d, core::UnitSystem units) {
     m.directions = core::modelledDirections(d);
     if (m.directions.empty())
         throw InputError("", 0, 0, "directions", "no direction is modelled: nothing to export");
-    // resources/model.txt holds the inputs of the table, not an elastic curve's kind or
-    // points: refused rather than run as the symmetric polynomial
-    for (const auto& [dir, dd] : m.directions)
-        if (dd.type == core::BushingType::Rubber &&
-            dd.elastic.kind != core::ElasticKind::Polynomial)
-            throw InputError(
-                "", 0, 0, std::string("directions.") + core::directionName(dir) + ".elastic.kind",
-                "the FMU carries the symmetric polynomial elastic curve only; a " +
-                    std::string(core::elasticKindName(dd.elastic.kind)) +
-                    " curve cannot be exported to an FMU yet (the FIELD + SPLINE "
-                    "and .bus exports carry it)");
     std::string errors;
     for (const auto& [dir, dd] : m.directions)
         for (const auto& issue : core::calibrate(dd).issues)

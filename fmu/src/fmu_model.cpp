@@ -113,7 +113,12 @@ std::vector<FmuVariable> fmuVariables(const FmuModel& m) {
 
 std::string modelResourceText(const FmuModel& m) {
     std::ostringstream o;
-    o << "bushing-fmu-model 1\n";
+    // format 2: an elastic curve of another kind than the symmetric polynomial (its kind
+    // and a table's points); a model without one is written as format 1, as before
+    bool kinds = false;
+    for (const auto& [dir, dd] : m.directions)
+        kinds = kinds || dd.elastic.kind != core::ElasticKind::Polynomial;
+    o << "bushing-fmu-model " << (kinds ? 2 : 1) << "\n";
     o << "units " << core::unitSystemName(m.units) << "\n";
     for (std::size_t i = 0; i < m.directions.size(); ++i) {
         const auto& [dir, dd] = m.directions[i];
@@ -124,6 +129,12 @@ std::string modelResourceText(const FmuModel& m) {
         o << "states " << st.branches << " " << (st.hydro ? 1 : 0) << "\n";
         for (const core::InputDef& in : core::designInputs())
             o << "input " << in.key << " " << number17(in.get(dd)) << "\n";
+        if (dd.elastic.kind != core::ElasticKind::Polynomial)
+            o << "elastic-kind " << core::elasticKindName(dd.elastic.kind) << "\n";
+        if (dd.elastic.kind == core::ElasticKind::Table)
+            for (const core::ElasticPoint& t : dd.elastic.table)
+                o << "elastic-point " << number17(t.deflectionMm) << " " << number17(t.forceN)
+                  << "\n";
     }
     o << "end\n";
     return o.str();
@@ -136,8 +147,8 @@ FmuModel parseModelResource(const std::string& text) {
     auto bad = [](const std::string& what) {
         return InputError("resources/model.txt", 0, 0, "", what);
     };
-    if (!(in >> word >> format) || word != "bushing-fmu-model" || format != 1)
-        throw bad("not a model resource of format 1");
+    if (!(in >> word >> format) || word != "bushing-fmu-model" || (format != 1 && format != 2))
+        throw bad("not a model resource of format 1 or 2");
     FmuModel m;
     core::DirectionDesign* current = nullptr;
     while (in >> word) {
@@ -176,6 +187,17 @@ FmuModel parseModelResource(const std::string& text) {
             const core::InputDef* def = core::findInput(key);
             if (!current || !def) throw bad("input " + key + " out of place or unknown");
             def->set(*current, std::strtod(value.c_str(), nullptr));
+        } else if (word == "elastic-kind" && format == 2) {
+            in >> value;
+            const auto kind = core::elasticKindFromName(value);
+            if (!current || !kind) throw bad("bad elastic-kind line '" + value + "'");
+            current->elastic.kind = *kind;
+        } else if (word == "elastic-point" && format == 2) {
+            std::string xv, fv;
+            in >> xv >> fv;
+            if (!current || fv.empty()) throw bad("bad elastic-point line");
+            current->elastic.table.push_back(
+                {std::strtod(xv.c_str(), nullptr), std::strtod(fv.c_str(), nullptr)});
         } else {
             throw bad("unexpected '" + word + "'");
         }

@@ -432,6 +432,44 @@ TEST(FmuCoSimulation, MillimetreUnitsGiveTheSameForces) {
     EXPECT_LT(dev.worst, 1e-3 * dev.peak);
 }
 
+// Elastic curve kinds (issue 24): a table (preloaded, scaled per side) and an asymmetric
+// polynomial travel in resources/model.txt (format 2) and simulate as the CLI does; the
+// table's side scales are the FMU's parameters.
+TEST(FmuCoSimulation, TableAndAsymmetricCurvesFollowTheCli) {
+    core::Design table;
+    table.name = "table";
+    core::DirectionDesign x = core::defaultDesign().directions.at(core::Direction::X);
+    x.elastic.kind = core::ElasticKind::Table;
+    x.elastic.table = {{-6.0, -2900.0}, {-4.0, -1500.0}, {-2.5, -820.0}, {-1.0, -300.0},
+                       {0.0, 40.0},     {0.8, 420.0},    {2.0, 1150.0},  {3.0, 2050.0},
+                       {4.0, 3600.0},   {5.0, 6400.0}};
+    x.elastic.scalePos = 1.1;
+    x.elastic.scaleNeg = 0.9;
+    table.directions[core::Direction::X] = x;
+    core::Design asym = table;
+    asym.name = "asymmetric";
+    core::DirectionDesign& a = asym.directions.at(core::Direction::X);
+    a.elastic.kind = core::ElasticKind::PolynomialAsymmetric;
+    a.elastic.x1NegMm = 1.5;
+    a.elastic.c2NegNPerMm3 = 60.0;
+    a.elastic.kmaxNegNPerMm = 1800.0;
+    for (const core::Design* d : {&table, &asym}) {
+        SCOPED_TRACE(d->name);
+        const Fmu f = exportFmu(*d, "kinds_" + d->name);
+        ASSERT_NE(f.binary->handle, nullptr) << dlerror();
+        const std::string model = readFile(f.dir / "resources/model.txt");
+        EXPECT_NE(model.find("bushing-fmu-model 2\n"), std::string::npos);
+        EXPECT_NE(
+            model.find("elastic-kind " + std::string(core::elasticKindName(
+                                             d->directions.at(core::Direction::X).elastic.kind))),
+            std::string::npos);
+        const Deviation dev = coSimulate(f, *d, sineAboutPreload(), true, 1000.0);
+        EXPECT_LT(dev.worst, 1e-3 * dev.peak) << "worst " << dev.worst << " N of " << dev.peak;
+        std::printf("%s curve: worst deviation %.3g of peak %.1f N\n", d->name.c_str(),
+                    dev.worst / dev.peak, dev.peak);
+    }
+}
+
 TEST(FmuCoSimulation, ACalibrationParameterActsAsTheSameChangeInTheDesign) {
     core::Design changed = core::defaultDesign();
     changed.directions.at(core::Direction::X).calibration.kDynNPerMm *= 1.2;
