@@ -138,11 +138,10 @@ std::string exportBusFile(const Design& d, const BusExportOptions& o) {
             const double f0 = ElasticCurve(e).forceN(0.0);
             out << "$ elastic table of " << e.table.size() << " points (scales "
                 << fortranNumber(e.scaleNeg) << " negative, " << fortranNumber(e.scalePos)
-                << " positive side)"
-                << (f0 != 0.0 ? ", force " + fortranNumber(f0) + (rot ? " N*mm" : " N") +
-                                    " at zero deflection (a preload)"
-                              : std::string())
-                << "\n";
+                << " positive side)\n";
+            if (f0 != 0.0)
+                out << "$ force " << fortranNumber(f0) << (rot ? " N*mm" : " N")
+                    << " at zero deflection (a preload)\n";
         } else if (e.kind == ElasticKind::PolynomialAsymmetric) {
             out << "$ elastic curve polynomial-asymmetric (each side its own)\n";
         }

@@ -330,13 +330,6 @@ ParList decodeParList(const double* par, int npar) {
                 fail(22, "x1 of the negative side must be below its x2");
             if (p.elastic.kmaxNegNPerMm < p.elastic.kNPerMm)
                 fail(26, "Kmax of the negative side must not be below K");
-        } else {
-            // a symmetric polynomial: the negative side is the positive one
-            p.elastic.x1NegMm = p.elastic.x1Mm;
-            p.elastic.x2NegMm = p.elastic.x2Mm;
-            p.elastic.c1NegNPerMm3 = p.elastic.c1NPerMm3;
-            p.elastic.c2NegNPerMm3 = p.elastic.c2NPerMm3;
-            p.elastic.kmaxNegNPerMm = p.elastic.kmaxNPerMm;
         }
     }
     p.friction = {positive(12), positive(13)};
