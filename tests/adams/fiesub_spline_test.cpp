@@ -186,3 +186,37 @@ TEST(FiesubSpline, AMissingSplineIsALoudError) {
     EXPECT_NE(std::string(lib.lastError(80)).find("SPLINE/80"), std::string::npos)
         << lib.lastError(80);
 }
+
+// The partial dF/dx with the SPLINE: the spline's slope (c_akispl, iord 1) in place of the
+// model's elastic tangent, consistent with the forces' finite differences (iflag 1 probes,
+// which store nothing), on both sides of zero and beyond the table.
+TEST(FiesubSpline, PartialsMatchFiniteDifferences) {
+    auto& lib = test::fiesubLibrary();
+    ASSERT_NE(lib.handle, nullptr) << dlerror();
+    const test::ExportedStatements e = test::exported(test::tableDesign(), UnitSystem::MmNS, 90);
+    serve(e);
+    lib.reset();
+    const AdmStatement& f = e.field();
+    sAdamsField fie{f.id, static_cast<int>(f.userConstants.size()), f.userConstants.data(), 1, 2};
+    double disp[6] = {}, velo[6] = {}, field[6], dfd[36], dfv[36];
+    double t = 0.0;
+    for (int i = 0; i <= 100; ++i) {
+        t = i * 1e-3;
+        disp[0] = 0.5 * std::sin(2 * kPi * 2.0 * t);
+        velo[0] = 0.5 * 2 * kPi * 2.0 * std::cos(2 * kPi * 2.0 * t);
+        lib.c(&fie, t, disp, velo, 0, 0, field, dfd, dfv);
+    }
+    for (double x : {-3.3, -0.4, 0.3, 2.7, 5.5}) {
+        const double tn = t + 1e-3, v = velo[0];
+        double d0[6] = {x, 0, 0, 0, 0, 0}, v0[6] = {v, 0, 0, 0, 0, 0};
+        lib.c(&fie, tn, d0, v0, 1, 1, field, dfd, dfv);
+        const double jx = dfd[0];
+        const double h = 1e-6;
+        double fp[6], fm[6], s1[36], s2[36];
+        double dp[6] = {x + h, 0, 0, 0, 0, 0}, dm[6] = {x - h, 0, 0, 0, 0, 0};
+        lib.c(&fie, tn, dp, v0, 0, 1, fp, s1, s2);
+        lib.c(&fie, tn, dm, v0, 0, 1, fm, s1, s2);
+        EXPECT_NEAR(jx, (fp[0] - fm[0]) / (2 * h), 1e-4 * std::abs(jx)) << "x " << x;
+        EXPECT_LT(jx, 0.0);
+    }
+}
