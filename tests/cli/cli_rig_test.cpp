@@ -181,3 +181,35 @@ TEST(CliRig, LayoutArrayPutsTheParListsInArrays) {
     r = cli("export " + rigDesign() + " --format adams-bus --layout array --out -");
     EXPECT_EQ(r.code, 2);
 }
+
+// A table curve (issue 24) through the CLI: adams-field writes the SPLINE and the ARRAY
+// (forced: the list is longer than USER takes) even with --layout user; adams-bus and
+// adams-rig take it.
+TEST(CliRig, TableCurveExportsToFieldSplineBusAndRig) {
+    const fs::path design = dir() / "rig-table.json";
+    {
+        bushing::core::Design d = bushing::core::defaultDesign();
+        bushing::core::ElasticParameters& e = d.directions.at(bushing::core::Direction::X).elastic;
+        e.kind = bushing::core::ElasticKind::Table;
+        e.table = {{-4.0, -3000.0}, {-1.0, -620.0}, {0.0, 0.0}, {1.0, 610.0}, {4.0, 3300.0}};
+        std::ofstream(design) << bushing::core::designToJson(d);
+    }
+    CliRun r = cli("export " + design.string() + " --format adams-field --layout user --out -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("\nSPLINE/1\n, X = "), std::string::npos);
+    EXPECT_NE(r.out.find("\nARRAY/1, IC, SIZE = 35\n, NUMBERS = 2, 1, 1, 1, 1,"), std::string::npos)
+        << r.out;
+    // y is the same as x (the default design's): its own SPLINE; z is a symmetric
+    // polynomial, layout 1 in USER as before
+    EXPECT_NE(r.out.find("\nSPLINE/2\n, X = "), std::string::npos);
+    EXPECT_NE(r.out.find("\nFIELD/3\n, I = 1\n, J = 2\n, FUNCTION = USER(1, 1, 1, 3,"),
+              std::string::npos);
+    r = cli("export " + design.string() + " --format adams-bus --out -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("$ elastic table of 5 points"), std::string::npos);
+    const fs::path base = dir() / "rig-table";
+    r = cli("export " + design.string() +
+            " --format adams-rig --amplitude 1 --frequency 10 --out " + base.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(slurp(base.string() + ".adm").find("\nSPLINE/"), std::string::npos);
+}
