@@ -111,10 +111,17 @@ extern "C" __attribute__((visibility("default"))) void c_akispl(double xval, dou
 
 // The SPLINE's samples: Akima's spline of them is the core's curve (scales, preload, end
 // lines) to kSplineSampleTolerance x 10 of the table's peak, over 3 spans beyond the table.
+// Also without a point at zero, where the side scales' corner falls inside a cubic piece.
 TEST(FiesubSpline, AkimaOfTheSplineIsTheCoresCurve) {
-    const Design d = test::tableDesign();
-    for (UnitSystem u : {UnitSystem::MmNS, UnitSystem::MNS}) {
-        SCOPED_TRACE(unitSystemName(u));
+    Design noZero = test::tableDesign();
+    auto& points = noZero.directions.at(Direction::X).elastic.table;
+    points.erase(points.begin() + 4);  // (0, 40)
+    for (const auto& [d, u] :
+         {std::pair{test::tableDesign(), UnitSystem::MmNS},
+          std::pair{test::tableDesign(), UnitSystem::MNS}, std::pair{noZero, UnitSystem::MmNS}}) {
+        SCOPED_TRACE(unitSystemName(u) + ", " +
+                     std::to_string(d.directions.at(Direction::X).elastic.table.size()) +
+                     " points");
         const test::ExportedStatements e = test::exported(d, u, 60);
         ASSERT_TRUE(e.splines.count(60));
         const auto& [xs, ys] = e.splines.at(60);

@@ -174,6 +174,7 @@ SplineSamples tableSplineSamples(const ElasticParameters& e, Direction direction
     // where the side scales differ, the slope jumps at zero: there a C1 interpolant departs
     // from the corner by about step x jump over the samples next to it, so they close in
     // geometrically until that is below the tolerance
+    std::vector<double> closer;
     for (std::size_t i = 1; i + 1 < breaks.size(); ++i) {
         const double k = breaks[i], eps = 1e-9 * (breaks[i + 1] - breaks[i - 1]);
         const double jump = std::abs(curve.tangentNPerMm(k + eps) - curve.tangentNPerMm(k - eps));
@@ -181,10 +182,11 @@ SplineSamples tableSplineSamples(const ElasticParameters& e, Direction direction
         double step = std::min(*(at + 1) - k, k - *(at - 1));
         for (int n = 0; n < 60 && step * jump > tol; ++n) {
             step *= 0.5;
-            xs.push_back(k - step);
-            xs.push_back(k + step);
+            closer.push_back(k - step);
+            closer.push_back(k + step);
         }
     }
+    xs.insert(xs.end(), closer.begin(), closer.end());
     std::sort(xs.begin(), xs.end());
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
     // the end lines beyond the points
