@@ -121,8 +121,8 @@ inline double FieldInstance::stepFrom(const State& base, State& next, double t, 
 // The SPLINE's elastic force in place of the model's own (the rest of the step is the
 // model's): their difference, and the tangents' into dFdx.
 double FieldInstance::splineCorrection(double x, bool dflag, double& dFdx) const {
-    double own = 0.0, ownTangent = 0.0;
-    own = dflag ? model_.elastic().forceN(x, ownTangent) : model_.elastic().forceN(x);
+    double ownTangent = 0.0;
+    const double own = dflag ? model_.elastic().forceN(x, ownTangent) : model_.elastic().forceN(x);
     double value[3] = {}, slope[3] = {};
     int err = 0;
     spline_(x, 0.0, splineId_, 0, value, &err);
