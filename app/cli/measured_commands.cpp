@@ -235,6 +235,18 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     // a stiffness table alone does not give the elastic curve, and the kv fit reads its law
     // off the table: both start from the built-in design
     const bool fromData = !a.opt("design") && hasLoops && objective != "kv";
+    StartDesignOptions startOptions;
+    if (auto e = a.opt("elastic")) {
+        const std::optional<StartElastic> kind = startElasticFromName(*e);
+        if (!kind)
+            throw UsageError(
+                "--elastic: expected table, polynomial or polynomial-asymmetric, got '" + *e + "'");
+        if (a.opt("design"))
+            throw UsageError(
+                "--elastic: the start design's curve kind is the given design's (--design); "
+                "--elastic reads the curve off the data");
+        startOptions.elastic = *kind;
+    }
     if (!a.opt("design") && !fromData)
         out << "start design: the built-in design ("
             << (hasLoops ? "the kv fit reads its law off the stiffness points"
@@ -249,7 +261,7 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
                                  "' (expected x, y, z, rx, ry or rz)");
             direction = *dir;
         }
-        const StartDesign s = startDesignFromData(data);
+        const StartDesign s = startDesignFromData(data, startOptions);
         design.directions.clear();
         design.sameAs.clear();
         design.directions[direction] = s.design;
@@ -270,7 +282,14 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         // keeps the best; the report says how many starts reached it)
         if (hasLoops && objective != "kv") {
             try {
-                prob.otherStarts.push_back(startDesignFromData(data).design);
+                // of the given design's curve kind, so that the inputs it shares with the
+                // given design (the only ones a further start gives) mean the same
+                const ElasticKind k = prob.start.elastic.kind;
+                startOptions.elastic = k == ElasticKind::Table ? StartElastic::Table
+                                       : k == ElasticKind::Polynomial
+                                           ? StartElastic::Polynomial
+                                           : StartElastic::PolynomialAsymmetric;
+                prob.otherStarts.push_back(startDesignFromData(data, startOptions).design);
             } catch (const InputError&) {
                 // (data a start cannot be read off: the given design alone)
             }
@@ -301,6 +320,8 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         prob.free = parseFree(*f);
         notInformed.clear();
     }
+    // the inputs or routine named for this start: the alternative curve's fit is not tried
+    if (a.opt("free") || a.opt("routine")) prob.alternatives.clear();
     if (objective == "kv") return fitKelvinVoigt(a, design, designName, direction, prob.start, out);
     if (objective != "stiffness" && objective != "force" && objective != "combined")
         throw UsageError("--objective: expected combined, stiffness, force or kv");
@@ -413,6 +434,9 @@ std::vector<CommandSpec> measuredCommands() {
            "what is fitted (default combined); kv: the fractional Kelvin-Voigt law by\n"
            "eq 4.9 with friction, applied as routine fractional-kv"},
           {"amplitude", "X0", "kv: the amplitude whose stiffness points are fitted"},
+          {"elastic", "table|polynomial|polynomial-asymmetric",
+           "the elastic curve read off the data (default: the quasi-static loop's centre\n"
+           "line as a table when it reaches as far as the tests, else polynomial)"},
           directionOption(),
           {"max-evaluations", "N",
            "the evaluation budget (default " + std::to_string(FitProblem{}.maxEvaluations) + ")"},

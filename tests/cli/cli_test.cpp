@@ -334,15 +334,53 @@ TEST(Cli, FitOfAQuasiStaticTestWritesWhereEachInputCameFrom) {
     }
     EXPECT_GT(moved, 0);
     EXPECT_EQ(x.originOf("calibration.amplitude"), core::InputOrigin::ReadOffData);
+    // the loop informs the curve: the default start reads its centre line as a table
+    EXPECT_EQ(x.elastic.kind, core::ElasticKind::Table);
 
+    // (the FIELD export does not carry a table yet: the parametric curve's fit is exported)
+    const fs::path poly = dir() / "qs-fitted-polynomial.json";
+    r = cli("fit " + loop + " --elastic polynomial --out " + poly.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(core::loadDesign(poly.string()).directions.at(core::Direction::X).elastic.kind,
+              core::ElasticKind::Polynomial);
     const fs::path adm = dir() / "qs-fitted.adm";
-    r = cli("export " + out.string() + " --format adams-field --out " + adm.string());
+    r = cli("export " + poly.string() + " --format adams-field --out " + adm.string());
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string field = slurp(adm);
     EXPECT_NE(field.find("! ASSUMED, not informed by the measured data: K_dyn = "),
               std::string::npos)
         << field;
     EXPECT_NE(field.find("phi_dyn ="), std::string::npos);
+}
+
+// A design with a table curve fitted again from it (fit --design): the table's points come
+// back unchanged (the fit scales its sides), the kind stays, and the file checks. --elastic
+// names a kind only where the curve is read off the data, and an unknown kind is refused.
+TEST(Cli, TableDesignRoundTripsThroughFitDesign) {
+    namespace core = bushing::core;
+    const std::string loop =
+        std::string(BUSHING_SOURCE_DIR) + "/resources/examples/rig/subframe_qs_single_loop.csv";
+    const fs::path first = dir() / "table-first.json", second = dir() / "table-second.json";
+    CliRun r = cli("fit " + loop + " --elastic table --out " + first.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = cli("fit " + loop + " --design " + first.string() + " --out " + second.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_EQ(cli("check " + second.string()).code, 0);
+    const core::ElasticParameters a =
+        core::loadDesign(first.string()).directions.at(core::Direction::X).elastic;
+    const core::ElasticParameters b =
+        core::loadDesign(second.string()).directions.at(core::Direction::X).elastic;
+    ASSERT_EQ(b.kind, core::ElasticKind::Table);
+    EXPECT_EQ(a.table, b.table);
+    EXPECT_GT(b.scalePos, 0.0);
+    EXPECT_GT(b.scaleNeg, 0.0);
+    r = cli("fit " + loop + " --design " + first.string() + " --elastic polynomial");
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.err.find("--elastic"), std::string::npos) << r.err;
+    r = cli("fit " + loop + " --elastic spline");
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.err.find("expected table, polynomial or polynomial-asymmetric"), std::string::npos)
+        << r.err;
 }
 
 // fit --objective kv: eq 4.9 (with friction) on the shipped table's 0.5 mm points, applied

@@ -18,6 +18,7 @@
 
 #include "bushing/core/design/inputs.hpp"
 #include "bushing/core/design/validity.hpp"
+#include "bushing/core/fit/start_design.hpp"
 #include "bushing/core/model/elastic.hpp"
 #include "bushing/core/model/simulation.hpp"
 #include "bushing/core/support/units.hpp"
@@ -670,8 +671,56 @@ double fitObjective(const FitProblem& problem, const DirectionDesign& d,
     return res(d, r) ? sumOfSquares(r) : HUGE_VAL;
 }
 
+namespace {
+FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& data,
+                 ProgressSink* sink);
+}  // namespace
+
 FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& data,
                     ProgressSink* sink) {
+    if (problem.alternatives.empty()) return fitOne(problem, data, sink);
+    FitProblem main = problem;
+    main.alternatives.clear();
+    std::vector<const FitProblem*> all = {&main};
+    for (const FitProblem& a : problem.alternatives) all.push_back(&a);
+    FitResult best;
+    bool have = false;
+    int evaluations = 0;
+    std::string tried;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        const FitProblem* p = all[i];
+        if (sink && sink->cancelRequested()) break;
+        FitProblem one = *p;
+        one.alternatives.clear();
+        // the same objective, limits and search settings as the problem (else the objectives
+        // would not compare)
+        one.objective = problem.objective;
+        one.limits = problem.limits;
+        one.maxEvaluations = problem.maxEvaluations;
+        one.spaceFillingPoints = problem.spaceFillingPoints;
+        one.seed = problem.seed;
+        FitResult r = fitOne(one, data, sink);
+        evaluations += r.evaluations;
+        const std::string name = p->label.empty() ? "problem " + std::to_string(i + 1) : p->label;
+        tried += (tried.empty() ? "" : ", ") + name + " " +
+                 (r.ok ? "objective " + num(r.objectiveEnd) : std::string("no valid design"));
+        const bool better = !have || (r.ok && (!best.ok || r.objectiveEnd < best.objectiveEnd));
+        if (better) {
+            best = std::move(r);
+            best.alternativesStage = name;
+            have = true;
+        }
+        if (best.cancelled) break;
+    }
+    best.alternativesStage = "tried " + tried + ": kept the " + best.alternativesStage;
+    best.status += "; " + best.alternativesStage;
+    best.evaluations = evaluations;
+    return best;
+}
+
+namespace {
+FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& data,
+                 ProgressSink* sink) {
     std::size_t tests = 0;
     for (const auto& d : data) tests += d.loops.size() + d.table.size();
     if (tests == 0) throw InputError("", 0, 0, "", "no measured tests to fit");
@@ -979,6 +1028,54 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     }
     out.status = status;
 
+    // the table refinements: the table corrected to its loop, the fit run again from there
+    const MeasuredLoop* tableLoop = nullptr;
+    if (!problem.tableLoop.empty())
+        for (const MeasuredData& md : data)
+            for (const MeasuredLoop& l : md.loops)
+                if (l.name == problem.tableLoop && !tableLoop) tableLoop = &l;
+    if (tableLoop && out.ok && out.outcome == FitOutcome::Converged &&
+        out.design.elastic.kind == ElasticKind::Table) {
+        int kept = 0;
+        const double first = out.objectiveEnd;
+        for (int i = 0; i < kTableRefinements; ++i) {
+            FitProblem again = problem;
+            again.start = tableCorrectedToLoop(out.design, *tableLoop);
+            again.tableLoop.clear();
+            again.optionalFree.clear();
+            again.optionalStart.clear();
+            again.otherStarts.clear();
+            again.free = res.free;
+            again.maxEvaluations = problem.maxEvaluations - out.evaluations;
+            if (again.maxEvaluations < 1) break;
+            FitResult r2 = fitDesign(again, data, sink);
+            const bool better =
+                r2.ok && r2.objectiveEnd < (1.0 - kTableRefinementGain) * out.objectiveEnd;
+            const bool last =
+                r2.ok && r2.objectiveEnd < out.objectiveEnd && r2.outcome == FitOutcome::Converged;
+            if (!better && !last) {
+                out.evaluations += r2.evaluations;
+                break;
+            }
+            r2.evaluations += out.evaluations;
+            r2.objectiveStart = out.objectiveStart;
+            r2.before = out.before;
+            r2.loopsBefore = out.loopsBefore;
+            r2.startNotes.insert(r2.startNotes.begin(), out.startNotes.begin(),
+                                 out.startNotes.end());
+            r2.starts = out.starts;
+            r2.startsAtOptimum = out.startsAtOptimum;
+            out = std::move(r2);
+            ++kept;
+            if (!better || out.outcome != FitOutcome::Converged) break;
+        }
+        out.tableStage =
+            "table corrected to " + problem.tableLoop + " " + std::to_string(kept) +
+            " time(s), the fit run again from each" +
+            (kept ? ": the objective fell from " + num(first) + " to " + num(out.objectiveEnd)
+                  : std::string(": no correction lowered the objective"));
+        out.status += "; " + out.tableStage;
+    }
     // the second stage: the optional inputs freed too, from the first stage's design
     if (!problem.optionalFree.empty() && out.ok && out.outcome == FitOutcome::Converged) {
         FitProblem second = problem;
@@ -1020,6 +1117,7 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     if (sink) sink->progress(1.0, "done");
     return out;
 }
+}  // namespace
 
 KelvinVoigtFit fitFractionalKelvinVoigt(const std::vector<StiffnessPoint>& points,
                                         KelvinVoigtForm form) {

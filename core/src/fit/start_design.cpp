@@ -10,6 +10,7 @@
 #include "bushing/core/design/inputs.hpp"
 #include "bushing/core/model/berg_friction.hpp"
 #include "bushing/core/model/elastic.hpp"
+#include "bushing/core/model/model.hpp"
 #include "bushing/core/support/units.hpp"
 #include "line_search.hpp"
 #include "support/issue_text.hpp"
@@ -46,6 +47,8 @@ constexpr double kStiffnessSpan = 10.0;
 constexpr double kLengthLow = 0.01, kLengthHigh = 3.0;
 constexpr double kCubicLow = 1e-4, kCubicHigh = 100.0;
 constexpr double kStartSpan = 3.0;
+// A table's side scales are fitted within this factor of 1.
+constexpr double kTableScaleSpan = 2.0;
 
 // The quasi-static reference: of the loop tests at the lowest frequencies (within a factor
 // kSameRateSpan of the lowest), the largest-amplitude one. Its viscous forces are the
@@ -86,26 +89,39 @@ struct Branches {
     double loopCentreMm = 0.0, amplitudeMm = 0.0;
 };
 
-Branches loopBranches(const MeasuredLoop& l) {
-    Branches b;
+// A loop's steady samples split into its loading (x rising) and unloading branches, by the
+// direction of motion of the reconstructed (noise-free) excitation.
+struct BranchSamples {
+    std::vector<double> ux, uf, dx, df;
+    double lo = 0.0, hi = 0.0;  // the excitation's extremes
+};
+BranchSamples splitBranches(const MeasuredLoop& l) {
+    BranchSamples b;
     const auto& px = l.periodDisplacementMm;
     const std::size_t np = px.size() - 1;
     const auto [pmn, pmx] = std::minmax_element(px.begin(), px.end());
-    b.loopCentreMm = 0.5 * (*pmn + *pmx);
-    b.amplitudeMm = 0.5 * (*pmx - *pmn);
-    std::vector<double> ux, uf, dx, df;
+    b.lo = *pmn;
+    b.hi = *pmx;
     const double period = 1.0 / l.frequencyHz;
     for (std::size_t k = l.steadyBegin; k <= l.steadyEnd && k < l.timeS.size(); ++k) {
         double ph = std::fmod(l.timeS[k] - l.steadyBeginS, period) / period;
         if (ph < 0.0) ph += 1.0;
         const std::size_t i =
             std::min(static_cast<std::size_t>(ph * static_cast<double>(np)), np - 1);
-        // the direction of motion from the reconstructed (noise-free) excitation
         const double slope = px[(i + 1) % np] - px[i == 0 ? np - 1 : i - 1];
-        (slope >= 0.0 ? ux : dx).push_back(l.displacementMm[k]);
-        (slope >= 0.0 ? uf : df).push_back(l.forceN[k]);
+        (slope >= 0.0 ? b.ux : b.dx).push_back(l.displacementMm[k]);
+        (slope >= 0.0 ? b.uf : b.df).push_back(l.forceN[k]);
     }
-    const double lo = *pmn, hi = *pmx, w = (hi - lo) / kBins;
+    return b;
+}
+
+Branches loopBranches(const MeasuredLoop& l) {
+    Branches b;
+    const BranchSamples bs = splitBranches(l);
+    const std::vector<double>&ux = bs.ux, &uf = bs.uf, &dx = bs.dx, &df = bs.df;
+    const double lo = bs.lo, hi = bs.hi, w = (hi - lo) / kBins;
+    b.loopCentreMm = 0.5 * (lo + hi);
+    b.amplitudeMm = 0.5 * (hi - lo);
     auto at = [&](const std::vector<double>& xs, const std::vector<double>& fs, double xc,
                   double& out) {
         double s0 = 0, s1 = 0, s2 = 0, t0 = 0, t1 = 0;
@@ -177,14 +193,23 @@ FrictionParameters fitFriction(const Branches& b) {
     return p;
 }
 
-// F(x) = sgn(x) (K|x| + c1 <|x| - x1>^3 + c2 <|x| - x2>^3) fitted to (x, e) by non-negative
-// least squares in (K, c1, c2) for each (x1, x2) on a grid (K > 0 always in the set).
-ElasticParameters fitElastic(const std::vector<double>& x, const std::vector<double>& e,
-                             double umax) {
-    const std::size_t n = x.size();
+// One side of the polynomial, g(u) = K u + c1 <u - x1>^3 + c2 <u - x2>^3 for u = |x| >= 0,
+// fitted to (u, g) by non-negative least squares in (K, c1, c2) for each (x1, x2) on a grid
+// (K > 0 always in the set); with kFixed > 0, K is held there and only (c1, c2) are fitted.
+// Kmax 25 % above the steepest tangent reached within u <= umax.
+struct SideFit {
+    double k = 0.0;
+    ElasticSide side{};
+};
+SideFit fitSide(const std::vector<double>& u, const std::vector<double>& g, double umax,
+                double kFixed = 0.0) {
+    const std::size_t n = u.size();
     auto cube = [](double v) { return v > 0.0 ? v * v * v : 0.0; };
-    ElasticParameters best;
+    SideFit best;
+    best.k = kFixed;
+    best.side = {umax * 1.5, umax * 3.0, 0.0, 0.0, 0.0};
     double bestE = HUGE_VAL;
+    const bool fixedK = kFixed > 0.0;
     for (int i1 = 1; i1 <= 19; ++i1) {
         const double x1 = umax * 0.05 * i1;
         for (int i2 = 1; i2 <= 20; ++i2) {
@@ -192,42 +217,90 @@ ElasticParameters fitElastic(const std::vector<double>& x, const std::vector<dou
             Eigen::MatrixXd a(static_cast<Eigen::Index>(n), 3);
             Eigen::VectorXd y(static_cast<Eigen::Index>(n));
             for (std::size_t k = 0; k < n; ++k) {
-                const double s = x[k] < 0.0 ? -1.0 : 1.0, u = std::abs(x[k]);
                 const auto r = static_cast<Eigen::Index>(k);
-                a(r, 0) = x[k];
-                a(r, 1) = s * cube(u - x1);
-                a(r, 2) = s * cube(u - x2);
-                y(r) = e[k];
+                a(r, 0) = u[k];
+                a(r, 1) = cube(u[k] - x1);
+                a(r, 2) = cube(u[k] - x2);
+                y(r) = g[k] - (fixedK ? kFixed * u[k] : 0.0);
             }
-            for (int mask = 1; mask < 8; mask += 2) {  // K always in
+            for (int mask = fixedK ? 0 : 1; mask < 8; mask += 2) {  // K in unless held
                 std::vector<Eigen::Index> cols;
                 for (int c = 0; c < 3; ++c)
                     if (mask & (1 << c)) cols.push_back(c);
-                Eigen::MatrixXd as(a.rows(), static_cast<Eigen::Index>(cols.size()));
-                for (std::size_t c = 0; c < cols.size(); ++c)
-                    as.col(static_cast<Eigen::Index>(c)) = a.col(cols[c]);
-                const Eigen::VectorXd sol = as.colPivHouseholderQr().solve(y);
-                if ((sol.array() < 0.0).any() || !(sol(0) > 0.0)) continue;
-                const double err = (as * sol - y).squaredNorm();
-                if (err < bestE) {
-                    bestE = err;
-                    double coef[3] = {0.0, 0.0, 0.0};
+                double coef[3] = {kFixed, 0.0, 0.0};
+                double err = y.squaredNorm();
+                if (!cols.empty()) {
+                    Eigen::MatrixXd as(a.rows(), static_cast<Eigen::Index>(cols.size()));
+                    for (std::size_t c = 0; c < cols.size(); ++c)
+                        as.col(static_cast<Eigen::Index>(c)) = a.col(cols[c]);
+                    const Eigen::VectorXd sol = as.colPivHouseholderQr().solve(y);
+                    if ((sol.array() < 0.0).any()) continue;
+                    if (!fixedK && !(sol(0) > 0.0)) continue;
+                    err = (as * sol - y).squaredNorm();
                     for (std::size_t c = 0; c < cols.size(); ++c)
                         coef[cols[c]] = sol(static_cast<Eigen::Index>(c));
-                    best.kNPerMm = coef[0];
-                    best.x1Mm = x1;
-                    best.x2Mm = x2;
-                    best.c1NPerMm3 = coef[1];
-                    best.c2NPerMm3 = coef[2];
+                }
+                if (err < bestE) {
+                    bestE = err;
+                    best.k = fixedK ? kFixed : coef[0];
+                    best.side = {x1, x2, coef[1], coef[2], 0.0};
                 }
             }
         }
     }
-    const auto tangent = [&](double u) {
-        return best.kNPerMm + 3.0 * best.c1NPerMm3 * std::pow(std::max(u - best.x1Mm, 0.0), 2) +
-               3.0 * best.c2NPerMm3 * std::pow(std::max(u - best.x2Mm, 0.0), 2);
-    };
-    best.kmaxNPerMm = kKmaxMargin * std::max(tangent(umax), best.kNPerMm);
+    const ElasticSide& b = best.side;
+    const double tangent = best.k + 3.0 * b.c1NPerMm3 * std::pow(std::max(umax - b.x1Mm, 0.0), 2) +
+                           3.0 * b.c2NPerMm3 * std::pow(std::max(umax - b.x2Mm, 0.0), 2);
+    best.side.kmaxNPerMm = kKmaxMargin * std::max(tangent, best.k);
+    return best;
+}
+
+void setPositive(ElasticParameters& p, const ElasticSide& s) {
+    p.x1Mm = s.x1Mm;
+    p.x2Mm = s.x2Mm;
+    p.c1NPerMm3 = s.c1NPerMm3;
+    p.c2NPerMm3 = s.c2NPerMm3;
+    p.kmaxNPerMm = s.kmaxNPerMm;
+}
+void setNegative(ElasticParameters& p, const ElasticSide& s) {
+    p.x1NegMm = s.x1Mm;
+    p.x2NegMm = s.x2Mm;
+    p.c1NegNPerMm3 = s.c1NPerMm3;
+    p.c2NegNPerMm3 = s.c2NPerMm3;
+    p.kmaxNegNPerMm = s.kmaxNPerMm;
+}
+
+// F(x) = sgn(x) (K|x| + c1 <|x| - x1>^3 + c2 <|x| - x2>^3) fitted to (x, e), symmetrised
+// (both sides' points on |x|); asymmetric: K from that fit, then each side's hardening
+// fitted to its own points with K held (a side with fewer than 3 points keeps the
+// symmetric fit's).
+ElasticParameters fitElastic(const std::vector<double>& x, const std::vector<double>& e,
+                             double umax, bool asymmetric) {
+    std::vector<double> u, g;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        u.push_back(std::abs(x[k]));
+        g.push_back(x[k] < 0.0 ? -e[k] : e[k]);
+    }
+    const SideFit sym = fitSide(u, g, umax);
+    ElasticParameters best;
+    best.kNPerMm = sym.k;
+    setPositive(best, sym.side);
+    setNegative(best, sym.side);
+    if (!asymmetric) return best;
+    best.kind = ElasticKind::PolynomialAsymmetric;
+    for (const int sign : {1, -1}) {
+        std::vector<double> us, gs;
+        double reach = 0.0;
+        for (std::size_t k = 0; k < x.size(); ++k)
+            if ((sign > 0) == (x[k] >= 0.0)) {
+                us.push_back(u[k]);
+                gs.push_back(g[k]);
+                reach = std::max(reach, u[k]);
+            }
+        if (us.size() < 3 || !(reach > 0.0)) continue;
+        const SideFit side = fitSide(us, gs, reach, sym.k);
+        (sign > 0 ? setPositive : setNegative)(best, side.side);
+    }
     return best;
 }
 
@@ -266,30 +339,194 @@ SpringPotFit fitSpringPot(const std::vector<double>& omega,
 }
 
 // The elastic curve and friction read off one loop's branches, and the share of the
-// curve's force at its reach (the largest displacement) that is hardening.
+// curve's force at its reach (the largest displacement on each side) that is hardening.
 struct ElasticReading {
     ElasticParameters elastic;
     FrictionParameters friction;
     double reachMm = 0.0, hardening = 0.0;
+    double hardeningPos = 0.0, hardeningNeg = 0.0;  // per side (polynomial-asymmetric)
 };
-ElasticReading readElastic(const Branches& br) {
+ElasticReading readElastic(const Branches& br, bool asymmetric) {
     ElasticReading out;
     out.friction = fitFriction(br);
     std::vector<double> ex, ef;
+    double reachPos = 0.0, reachNeg = 0.0;
     for (std::size_t i = 0; i < br.xMm.size(); ++i) {
         ex.push_back(br.xMm[i]);
         ef.push_back(
             br.centreN[i] -
             out.friction.ffmaxN *
                 bergShares(out.friction.x2Mm, br.amplitudeMm, br.xMm[i] - br.loopCentreMm).odd);
+        (br.xMm[i] >= 0.0 ? reachPos : reachNeg) =
+            std::max(br.xMm[i] >= 0.0 ? reachPos : reachNeg, std::abs(br.xMm[i]));
     }
-    for (double v : ex) out.reachMm = std::max(out.reachMm, std::abs(v));
-    out.elastic = fitElastic(ex, ef, out.reachMm);
+    out.reachMm = std::max(reachPos, reachNeg);
+    out.elastic = fitElastic(ex, ef, out.reachMm, asymmetric);
     const ElasticCurve curve(out.elastic);
-    out.hardening = out.reachMm > 0.0 ? 1.0 - out.elastic.kNPerMm * out.reachMm /
-                                                  std::max(curve.forceN(out.reachMm), 1e-300)
-                                      : 0.0;
+    const auto share = [&](double reach, double sign) {
+        return reach > 0.0 ? 1.0 - out.elastic.kNPerMm * reach /
+                                       std::max(sign * curve.forceN(sign * reach), 1e-300)
+                           : 0.0;
+    };
+    out.hardening = share(out.reachMm, 1.0);
+    out.hardeningPos = asymmetric ? share(reachPos, 1.0) : out.hardening;
+    out.hardeningNeg = asymmetric ? share(reachNeg, -1.0) : out.hardening;
+    if (asymmetric) out.hardening = std::max(out.hardeningPos, out.hardeningNeg);
     return out;
+}
+
+// The weighted (tricube) local quadratic regression of the samples (xs, fs) within h of xc,
+// at xc; linear with fewer than 5 samples there, false with fewer than 2.
+bool localQuadratic(const std::vector<double>& xs, const std::vector<double>& fs, double xc,
+                    double h, double& out) {
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d y = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+        const double t = (xs[k] - xc) / h;
+        if (std::abs(t) >= 1.0) continue;
+        const double w = std::pow(1.0 - std::pow(std::abs(t), 3.0), 3.0);
+        const Eigen::Vector3d b(1.0, t, t * t);
+        a += w * b * b.transpose();
+        y += w * fs[k] * b;
+        ++n;
+    }
+    if (n < 2) return false;
+    if (n >= 5) {
+        const Eigen::Vector3d c = a.ldlt().solve(y);
+        if (c.allFinite()) {
+            out = c(0);
+            return true;
+        }
+    }
+    const Eigen::Vector2d c = a.topLeftCorner<2, 2>().ldlt().solve(y.head<2>());
+    if (!c.allFinite()) return false;
+    out = c(0);
+    return true;
+}
+
+// Pool-adjacent-violators: the non-decreasing sequence nearest to f in least squares.
+std::vector<double> isotonic(const std::vector<double>& f) {
+    std::vector<double> level, weight;
+    std::vector<std::size_t> count;
+    for (double v : f) {
+        level.push_back(v);
+        weight.push_back(1.0);
+        count.push_back(1);
+        while (level.size() > 1 && level[level.size() - 2] >= level.back()) {
+            const std::size_t j = level.size() - 2;
+            level[j] =
+                (level[j] * weight[j] + level.back() * weight.back()) / (weight[j] + weight.back());
+            weight[j] += weight.back();
+            count[j] += count.back();
+            level.pop_back();
+            weight.pop_back();
+            count.pop_back();
+        }
+    }
+    std::vector<double> out;
+    for (std::size_t j = 0; j < level.size(); ++j) out.insert(out.end(), count[j], level[j]);
+    return out;
+}
+
+// A loop's centre line (the mean of its branches) at deflection x: the local quadratic
+// regression of each branch's samples within h (at least ~7 samples a branch, so noise
+// averages out, and a quadratic does not flatten the steep ends as a local line would); at a
+// turning point (`tip`), where the branches meet, the mean of its own samples (those within
+// a quarter sample spacing, else the nearest), whose mean deflection goes to xOut.
+struct CentreLine {
+    const BranchSamples& bs;
+    double ds = 0.0;  // sample spacing on a branch
+    explicit CentreLine(const BranchSamples& b) : bs(b) {
+        const std::size_t perBranch =
+            std::max<std::size_t>(std::min(bs.ux.size(), bs.dx.size()), 1);
+        ds = (bs.hi - bs.lo) / static_cast<double>(perBranch);
+    }
+    bool at(double x, double spacing, double& out) const {
+        const double h = std::max(0.6 * spacing, 3.5 * ds);
+        double fu = 0.0, fd = 0.0;
+        if (!localQuadratic(bs.ux, bs.uf, x, h, fu) || !localQuadratic(bs.dx, bs.df, x, h, fd))
+            return false;
+        out = 0.5 * (fu + fd);
+        return true;
+    }
+    double tip(double xt, double& xOut) const {
+        double sx = 0.0, sf = 0.0, nearest = HUGE_VAL, nx = xt, nf = 0.0;
+        int count = 0;
+        for (int branch = 0; branch < 2; ++branch) {
+            const std::vector<double>& xs = branch ? bs.dx : bs.ux;
+            const std::vector<double>& fs = branch ? bs.df : bs.uf;
+            for (std::size_t k = 0; k < xs.size(); ++k) {
+                const double d = std::abs(xs[k] - xt);
+                if (d <= 0.25 * ds) {
+                    sx += xs[k];
+                    sf += fs[k];
+                    ++count;
+                }
+                if (d < nearest) nearest = d, nx = xs[k], nf = fs[k];
+            }
+        }
+        xOut = count ? sx / count : nx;
+        return count ? sf / count : nf;
+    }
+};
+
+// Points made a table: deflections strictly increasing (a turning point's mean deflection
+// may lie inside its neighbour), then the forces made strictly increasing by isotonic
+// regression, points it pools merged into one at their mean deflection.
+std::vector<ElasticPoint> monotoneTable(const std::vector<double>& px,
+                                        const std::vector<double>& pf) {
+    std::vector<double> qx, qf;
+    const double span = px.empty() ? 0.0 : std::abs(px.back() - px.front());
+    for (std::size_t k = 0; k < px.size(); ++k)
+        if (qx.empty() || px[k] > qx.back() + 1e-9 * span) {
+            qx.push_back(px[k]);
+            qf.push_back(pf[k]);
+        }
+    const std::vector<double> mono = isotonic(qf);
+    std::vector<ElasticPoint> out;
+    for (std::size_t k = 0; k < qx.size();) {
+        std::size_t e = k;
+        double sx = 0.0;
+        while (e < qx.size() && mono[e] == mono[k]) sx += qx[e++];
+        out.push_back({sx / static_cast<double>(e - k), mono[k]});
+        k = e;
+    }
+    return out;
+}
+
+// The reference loop's centre line less the friction element's share of it, as a table:
+// kStartTablePoints deflections over the loop's range, half uniform and half Chebyshev
+// spacing (denser towards the turning points, where a bump stop bends the curve most), the
+// turning points' own samples at the ends (CentreLine), made strictly increasing
+// (monotoneTable).
+std::vector<ElasticPoint> centreLineTable(const MeasuredLoop& l, const FrictionParameters& fr) {
+    const BranchSamples bs = splitBranches(l);
+    const CentreLine centre(bs);
+    const double lo = bs.lo, hi = bs.hi, c = 0.5 * (lo + hi), a = 0.5 * (hi - lo);
+    constexpr int n = kStartTablePoints;
+    std::vector<double> xs(n);
+    for (int j = 0; j < n; ++j) {
+        const double t = static_cast<double>(j) / (n - 1);
+        xs[static_cast<std::size_t>(j)] = c + a * 0.5 * ((2.0 * t - 1.0) - std::cos(kPi * t));
+    }
+    const auto friction = [&](double x) {
+        const double u = std::clamp(x - c, -a, a);
+        return fr.ffmaxN > 0.0 ? fr.ffmaxN * bergShares(fr.x2Mm, a, u).odd : 0.0;
+    };
+    std::vector<double> px, pf;
+    for (int j = 0; j < n; ++j) {
+        const auto J = static_cast<std::size_t>(j);
+        double x = xs[J], f = 0.0;
+        if (j == 0 || j == n - 1) {
+            f = centre.tip(xs[J], x);
+        } else if (!centre.at(x, xs[J + 1] - xs[J - 1], f)) {
+            continue;
+        }
+        px.push_back(x);
+        pf.push_back(f - friction(x));
+    }
+    return monotoneTable(px, pf);
 }
 
 FreeInput spanning(const std::string& key, double lo, double hi, double start) {
@@ -302,6 +539,27 @@ FreeInput spanning(const std::string& key, double lo, double hi, double start) {
 
 }  // namespace
 
+std::string_view startElasticName(StartElastic e) {
+    switch (e) {
+        case StartElastic::Auto:
+            return "auto";
+        case StartElastic::Table:
+            return "table";
+        case StartElastic::Polynomial:
+            return "polynomial";
+        case StartElastic::PolynomialAsymmetric:
+            return "polynomial-asymmetric";
+    }
+    return "auto";
+}
+
+std::optional<StartElastic> startElasticFromName(std::string_view s) {
+    for (StartElastic e : {StartElastic::Auto, StartElastic::Table, StartElastic::Polynomial,
+                           StartElastic::PolynomialAsymmetric})
+        if (s == startElasticName(e)) return e;
+    return std::nullopt;
+}
+
 FitProblem StartDesign::problem() const {
     FitProblem p;
     p.start = design;
@@ -312,21 +570,76 @@ FitProblem StartDesign::problem() const {
     // (x1, c1, x2, c2 and the cap Kmax) in a second stage, from onsets at 0.6 and 0.9 of the
     // largest amplitude with 2 % of the force there and the cap at kOptionalKmax K, and keeps
     // it only when it pays (kOptionalGain).
-    const auto notFreed = [&](const char* key) {
+    const auto notFreed = [&](const std::string& key) {
         return std::find(notInformed.begin(), notInformed.end(), key) != notInformed.end();
     };
+    p.label = std::string(elasticKindName(design.elastic.kind)) + " curve";
+    if (design.elastic.kind == ElasticKind::Table) {
+        p.tableLoop = referenceTest;
+        // the table's shape is the reference loop's alone and the fit can only scale it; the
+        // polynomial read off the same loop is fitted too, whole, and the lower objective
+        // kept: where the other tests (other amplitudes, rates) ask for a curve the table
+        // cannot take, the polynomial can follow them (see alternativeStart)
+        if (alternative) {
+            StartDesign poly = *alternative;
+            poly.alternative.reset();
+            p.alternatives.push_back(poly.problem());
+        }
+    }
     const double a = largestAmplitudeMm, k = design.elastic.kNPerMm;
-    if (a > 0.0 && k > 0.0 && notFreed("elastic.x1") && notFreed("elastic.c1") &&
-        notFreed("elastic.x2") && notFreed("elastic.c2")) {
-        const double q = k / (a * a), c1 = 0.02 * k * a / std::pow(0.4 * a, 3.0);
-        p.optionalFree = {{"elastic.x1", kLengthLow * a, kLengthHigh * a},
-                          {"elastic.c1", kCubicLow * q, kCubicHigh * q},
-                          {"elastic.x2", kLengthLow * a, 2.0 * kLengthHigh * a},
-                          {"elastic.c2", kCubicLow * q, kCubicHigh * q},
-                          {"elastic.kmax", k, kStiffnessSpan * kOptionalKmax * k}};
-        p.optionalStart = {0.6 * a, c1, 0.9 * a, c1, kOptionalKmax * k};
+    if (!(a > 0.0 && k > 0.0) || design.elastic.kind == ElasticKind::Table) return p;
+    const double q = k / (a * a), c1 = 0.02 * k * a / std::pow(0.4 * a, 3.0);
+    // polynomial-asymmetric: each side whose hardening the loops did not show, the negative
+    // side's keys after the positive side's
+    for (const std::string& suffix : {std::string(), std::string("_neg")}) {
+        if (!suffix.empty() && design.elastic.kind != ElasticKind::PolynomialAsymmetric) break;
+        const std::string x1 = "elastic.x1" + suffix, c1k = "elastic.c1" + suffix,
+                          x2 = "elastic.x2" + suffix, c2k = "elastic.c2" + suffix,
+                          kmax = "elastic.kmax" + suffix;
+        if (!(notFreed(x1) && notFreed(c1k) && notFreed(x2) && notFreed(c2k))) continue;
+        const std::vector<FreeInput> side = {{x1, kLengthLow * a, kLengthHigh * a},
+                                             {c1k, kCubicLow * q, kCubicHigh * q},
+                                             {x2, kLengthLow * a, 2.0 * kLengthHigh * a},
+                                             {c2k, kCubicLow * q, kCubicHigh * q},
+                                             {kmax, k, kStiffnessSpan * kOptionalKmax * k}};
+        p.optionalFree.insert(p.optionalFree.end(), side.begin(), side.end());
+        for (double v : {0.6 * a, c1, 0.9 * a, c1, kOptionalKmax * k}) p.optionalStart.push_back(v);
     }
     return p;
+}
+
+DirectionDesign tableCorrectedToLoop(const DirectionDesign& d, const MeasuredLoop& loop) {
+    if (d.elastic.kind != ElasticKind::Table || d.elastic.table.size() < 3) return d;
+    const CalibrationResult cal = calibrate(d);
+    if (!cal.ok()) return d;
+    std::vector<double> err;
+    modelResponse(Model(cal.parameters), loop, &err);
+    MeasuredLoop e = loop;  // the loop with its steady samples' force error for force
+    for (std::size_t k = e.steadyBegin, i = 0; k <= e.steadyEnd && k < e.timeS.size(); ++k, ++i)
+        e.forceN[k] = i < err.size() ? err[i] : 0.0;
+    const BranchSamples bs = splitBranches(e);
+    const CentreLine centre(bs);
+    const ElasticCurve curve(d.elastic);
+    const std::vector<ElasticPoint>& t = d.elastic.table;
+    std::vector<double> px, pf;
+    for (std::size_t j = 0; j < t.size(); ++j) {
+        const double x = t[j].deflectionMm;
+        double corr = 0.0, xt = x;
+        if (std::abs(x - bs.lo) <= centre.ds || std::abs(x - bs.hi) <= centre.ds) {
+            corr = centre.tip(std::abs(x - bs.lo) < std::abs(x - bs.hi) ? bs.lo : bs.hi, xt);
+        } else if (x > bs.lo && x < bs.hi) {
+            const double spacing =
+                t[std::min(j + 1, t.size() - 1)].deflectionMm - t[j == 0 ? 0 : j - 1].deflectionMm;
+            if (!centre.at(x, spacing, corr)) corr = 0.0;
+        }
+        px.push_back(x);
+        pf.push_back(curve.forceN(x) - corr);
+    }
+    DirectionDesign out = d;
+    out.elastic.table = monotoneTable(px, pf);
+    out.elastic.scalePos = out.elastic.scaleNeg = 1.0;
+    if (out.elastic.table.size() < 3) return d;
+    return out;
 }
 
 bool dataInformDynamics(const std::vector<MeasuredData>& data) {
@@ -338,7 +651,8 @@ bool dataInformDynamics(const std::vector<MeasuredData>& data) {
     return false;
 }
 
-StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
+StartDesign startDesignFromData(const std::vector<MeasuredData>& data,
+                                const StartDesignOptions& options) {
     StartDesign out;
     std::string why;
     const MeasuredLoop* ref = referenceLoop(data, why);
@@ -370,59 +684,115 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
     out.notes.push_back("reference loop: " + ref->name + " (" + why + "), x0 = " +
                         num(ref->amplitudeMm) + " mm, " + num(ref->frequencyHz) + " Hz");
 
+    // the kind of curve: a table when the quasi-static reference reaches as far as the tests
+    // do (beyond its ends a table continues as straight lines), else the polynomial, whose
+    // hardening a larger loop informs
+    const bool quasiStatic = ref->frequencyHz < kQuasiStaticMaxHz;
+    const bool coversTests = out.largestAmplitudeMm <= kFartherReach * br.amplitudeMm;
+    StartElastic kind = options.elastic;
+    if (kind == StartElastic::Auto)
+        kind = quasiStatic && coversTests ? StartElastic::Table : StartElastic::Polynomial;
+    const bool table = kind == StartElastic::Table;
+    const bool asymmetric = kind == StartElastic::PolynomialAsymmetric;
+
     // friction from the half-width, then the elastic curve from the centre line less the
     // friction element's share of it
-    const ElasticReading ref0 = readElastic(br);
+    const ElasticReading ref0 = readElastic(br, asymmetric);
     const FrictionParameters fr = ref0.friction;
     DirectionDesign& d = out.design;
     d.type = BushingType::Rubber;
     d.routine = Routine::Exact;
     d.elastic = ref0.elastic;
     double hardening = ref0.hardening;
-    out.notes.push_back("elastic curve from the loop's centre line: K = " + num(d.elastic.kNPerMm) +
-                        " N/mm, hardening from x1 = " + num(d.elastic.x1Mm) + " mm (c1 = " +
-                        num(d.elastic.c1NPerMm3) + " N/mm^3) and x2 = " + num(d.elastic.x2Mm) +
-                        " mm (c2 = " + num(d.elastic.c2NPerMm3) +
-                        " N/mm^3), Kmax = " + num(d.elastic.kmaxNPerMm) + " N/mm");
+    double hardeningPos = ref0.hardeningPos, hardeningNeg = ref0.hardeningNeg;
+    if (table) {
+        d.elastic.kind = ElasticKind::Table;
+        d.elastic.table = centreLineTable(*ref, fr);
+        d.elastic.scalePos = d.elastic.scaleNeg = 1.0;
+        const ElasticPoint &first = d.elastic.table.front(), &last = d.elastic.table.back();
+        out.notes.push_back(
+            "elastic curve: the loop's centre line as a table of " +
+            std::to_string(d.elastic.table.size()) + " points from " + num(first.deflectionMm) +
+            " mm (" + num(first.forceN) + " N) to " + num(last.deflectionMm) + " mm (" +
+            num(last.forceN) + " N), the fit scales each side" +
+            (quasiStatic ? std::string()
+                         : " (the reference loop is not quasi-static: its viscous stiffening is "
+                           "in the table)") +
+            (coversTests ? std::string()
+                         : "; beyond the loop's range the table continues as straight lines, "
+                           "where larger tests reach"));
+    } else if (asymmetric) {
+        out.notes.push_back(
+            "elastic curve from the loop's centre line (polynomial-asymmetric): K = " +
+            num(d.elastic.kNPerMm) + " N/mm; x > 0: x1 = " + num(d.elastic.x1Mm) +
+            " mm (c1 = " + num(d.elastic.c1NPerMm3) + " N/mm^3), x2 = " + num(d.elastic.x2Mm) +
+            " mm (c2 = " + num(d.elastic.c2NPerMm3) + " N/mm^3), Kmax = " +
+            num(d.elastic.kmaxNPerMm) + " N/mm; x < 0: x1 = " + num(d.elastic.x1NegMm) +
+            " mm (c1 = " + num(d.elastic.c1NegNPerMm3) + " N/mm^3), x2 = " +
+            num(d.elastic.x2NegMm) + " mm (c2 = " + num(d.elastic.c2NegNPerMm3) +
+            " N/mm^3), Kmax = " + num(d.elastic.kmaxNegNPerMm) + " N/mm");
+    } else {
+        out.notes.push_back(
+            "elastic curve from the loop's centre line: K = " + num(d.elastic.kNPerMm) +
+            " N/mm, hardening from x1 = " + num(d.elastic.x1Mm) +
+            " mm (c1 = " + num(d.elastic.c1NPerMm3) + " N/mm^3) and x2 = " + num(d.elastic.x2Mm) +
+            " mm (c2 = " + num(d.elastic.c2NPerMm3) +
+            " N/mm^3), Kmax = " + num(d.elastic.kmaxNPerMm) + " N/mm");
+    }
     out.notes.push_back("friction from the loop's half-width: Ffmax = " + num(fr.ffmaxN) +
                         " N, x2 = " + num(fr.x2Mm) + " mm (Berg's law)");
     // a faster test that reaches farther: its centre line's bending (relative, so its viscous
     // stiffening cancels) gives the hardening beyond the reference's reach
     if (const MeasuredLoop* big = largestLoop(data);
-        big && big != ref && big->amplitudeMm > kFartherReach * br.amplitudeMm) {
+        !table && big && big != ref && big->amplitudeMm > kFartherReach * br.amplitudeMm) {
         const Branches bb = loopBranches(*big);
         if (bb.xMm.size() >= 6) {
-            const ElasticReading far = readElastic(bb);
+            const ElasticReading far = readElastic(bb, asymmetric);
             if (far.hardening > std::max(hardening, kHardeningShare) && far.elastic.kNPerMm > 0.0) {
                 const double scale = d.elastic.kNPerMm / far.elastic.kNPerMm;
-                d.elastic.x1Mm = far.elastic.x1Mm;
-                d.elastic.x2Mm = far.elastic.x2Mm;
-                d.elastic.c1NPerMm3 = far.elastic.c1NPerMm3 * scale;
-                d.elastic.c2NPerMm3 = far.elastic.c2NPerMm3 * scale;
-                d.elastic.kmaxNPerMm =
-                    std::max(far.elastic.kmaxNPerMm * scale, kKmaxMargin * d.elastic.kNPerMm);
+                const double k = d.elastic.kNPerMm;
+                auto scaled = [&](ElasticSide sd) {
+                    sd.c1NPerMm3 *= scale;
+                    sd.c2NPerMm3 *= scale;
+                    sd.kmaxNPerMm = std::max(sd.kmaxNPerMm * scale, kKmaxMargin * k);
+                    return sd;
+                };
+                setPositive(d.elastic, scaled(positiveSide(far.elastic)));
+                setNegative(d.elastic, scaled(negativeSide(far.elastic)));
                 hardening = far.hardening;
+                hardeningPos = far.hardeningPos;
+                hardeningNeg = far.hardeningNeg;
                 out.notes.push_back("hardening from the largest loop, " + big->name + " (x0 = " +
                                     num(big->amplitudeMm) + " mm): x1 = " + num(d.elastic.x1Mm) +
                                     " mm (c1 = " + num(d.elastic.c1NPerMm3) + " N/mm^3), x2 = " +
                                     num(d.elastic.x2Mm) + " mm (c2 = " + num(d.elastic.c2NPerMm3) +
-                                    " N/mm^3), scaled to the reference's K");
+                                    " N/mm^3)" + (asymmetric ? " on x > 0 (and x < 0 alike)" : "") +
+                                    ", scaled to the reference's K");
             }
         }
     }
-    const bool beyondLinear = hardening > kHardeningShare;
-    if (!beyondLinear) {
-        // the hardening is not informed: its onsets go beyond the tests (the curve is linear
-        // where the data are), not at the grid's first onsets inside them, where x0 would
-        // "reach the hardening" of a curve that has none
-        // (and none: its coefficients, under 1 % of the force where the data are, zero)
-        const double reach = std::max(out.largestAmplitudeMm, br.amplitudeMm);
-        d.elastic.x1Mm = std::max(d.elastic.x1Mm, kUninformedOnset1 * reach);
-        d.elastic.x2Mm = std::max(d.elastic.x2Mm, kUninformedOnset2 * reach);
-        d.elastic.c1NPerMm3 = 0.0;
-        d.elastic.c2NPerMm3 = 0.0;
-        d.elastic.kmaxNPerMm = std::max(d.elastic.kmaxNPerMm, kKmaxMargin * d.elastic.kNPerMm);
+    const double reach = std::max(out.largestAmplitudeMm, br.amplitudeMm);
+    // the hardening is not informed: its onsets go beyond the tests (the curve is linear
+    // where the data are), not at the grid's first onsets inside them, where x0 would
+    // "reach the hardening" of a curve that has none (and none: its coefficients, under 1 %
+    // of the force where the data are, zero)
+    const auto uninformed = [&](ElasticSide sd) {
+        sd.x1Mm = std::max(sd.x1Mm, kUninformedOnset1 * reach);
+        sd.x2Mm = std::max(sd.x2Mm, kUninformedOnset2 * reach);
+        sd.c1NPerMm3 = 0.0;
+        sd.c2NPerMm3 = 0.0;
+        sd.kmaxNPerMm = std::max(sd.kmaxNPerMm, kKmaxMargin * d.elastic.kNPerMm);
+        return sd;
+    };
+    const bool beyondLinear = !table && !asymmetric && hardening > kHardeningShare;
+    const bool beyondLinearPos = asymmetric && hardeningPos > kHardeningShare;
+    const bool beyondLinearNeg = asymmetric && hardeningNeg > kHardeningShare;
+    if (!table && !asymmetric && !beyondLinear) {
+        setPositive(d.elastic, uninformed(positiveSide(d.elastic)));
+        setNegative(d.elastic, positiveSide(d.elastic));
     }
+    if (asymmetric && !beyondLinearPos) setPositive(d.elastic, uninformed(positiveSide(d.elastic)));
+    if (asymmetric && !beyondLinearNeg) setNegative(d.elastic, uninformed(negativeSide(d.elastic)));
     const ElasticCurve curve(d.elastic);
 
     // the viscous law from what sine tests and table rows have beyond elastic + friction
@@ -535,25 +905,40 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
         stiff("calibration.k_dyn");
         out.free.push_back({"calibration.phase_dyn_deg", 0.2, 45.0});
     }
-    stiff("elastic.k");
-    if (beyondLinear) {
-        length("elastic.x1");
-        length("elastic.x2");
-        cubic("elastic.c1");
-        cubic("elastic.c2");
-        stiff("elastic.kmax");
+    if (table) {
+        // the table is the data's own curve: the fit scales each side by a factor within
+        // kTableScaleSpan of 1 (a load cell's or the friction's share of the centre line
+        // mis-read by more than that is not a scale)
+        out.free.push_back({"elastic.scale_pos", 1.0 / kTableScaleSpan, kTableScaleSpan});
+        out.free.push_back({"elastic.scale_neg", 1.0 / kTableScaleSpan, kTableScaleSpan});
+    } else {
+        stiff("elastic.k");
     }
+    const auto freeSide = [&](const std::string& suffix) {
+        length("elastic.x1" + suffix);
+        length("elastic.x2" + suffix);
+        cubic("elastic.c1" + suffix);
+        cubic("elastic.c2" + suffix);
+        stiff("elastic.kmax" + suffix);
+    };
+    if (beyondLinear || beyondLinearPos) freeSide("");
+    if (beyondLinearNeg) freeSide("_neg");
     for (const std::string& key : routineInputs(d.routine)) {
-        if (isTestCondition(key)) continue;
+        if (isTestCondition(key) || !inputUsed(d, key)) continue;
         const bool freed = std::any_of(out.free.begin(), out.free.end(),
                                        [&](const FreeInput& f) { return f.key == key; });
         if (!freed) out.notInformed.push_back(key);
     }
-    if (!beyondLinear)
+    if (!table && !beyondLinear && !beyondLinearPos && !beyondLinearNeg)
         out.notes.push_back("the tests stay in the linear part of the elastic curve (hardening " +
                             num(100.0 * hardening) +
                             " % of the force at the largest displacement): its hardening is not "
                             "informed");
+    else if (asymmetric && beyondLinearPos != beyondLinearNeg)
+        out.notes.push_back(std::string("the tests stay in the linear part of the elastic curve "
+                                        "on the ") +
+                            (beyondLinearPos ? "negative" : "positive") +
+                            " side: its hardening there is not informed");
     // where each input came from: read off the data, except the calibration frequency (where
     // the dynamic points are stated, as entered) and what the data do not inform (assumed)
     const std::string dynamicNote =
@@ -573,6 +958,13 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data) {
                         key == "calibration.k_dyn" || key == "calibration.phase_dyn_deg"
                             ? dynamicNote
                             : "not informed by the measured data: the start value is kept");
+    }
+    if (options.elastic == StartElastic::Auto && table) {
+        out.alternative = std::make_shared<const StartDesign>(
+            startDesignFromData(data, {StartElastic::Polynomial}));
+        out.notes.push_back(
+            "the fit tries the polynomial curve read off the same loop as well "
+            "and keeps the lower objective");
     }
     return out;
 }

@@ -129,7 +129,10 @@ TEST(InputOrigins, StartAndFitOfAQuasiStaticTestSayWhatTheDataDidNotInform) {
               std::string::npos);
     EXPECT_EQ(s.design.originOf("calibration.k_qs"), InputOrigin::ReadOffData);
     EXPECT_EQ(s.design.originOf("calibration.amplitude"), InputOrigin::ReadOffData);
-    EXPECT_EQ(s.design.originOf("elastic.k"), InputOrigin::ReadOffData);
+    // (a table curve: its side scales; K is the polynomial's)
+    EXPECT_EQ(s.design.originOf(s.design.elastic.kind == ElasticKind::Table ? "elastic.scale_pos"
+                                                                            : "elastic.k"),
+              InputOrigin::ReadOffData);
     EXPECT_EQ(s.design.originOf("calibration.frequency_hz"), InputOrigin::Entered);
 
     const FitResult r = fitDesign(s.problem(), data);

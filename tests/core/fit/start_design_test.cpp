@@ -116,7 +116,12 @@ TEST(RecordForms, LessThanOneLoopIsRefusedWithWhatIsMissing) {
 
 // A quasi-static loop of a known bushing (the tool's own model: a recovery test) gives back
 // its elastic curve and friction element in the start design.
-TEST(StartDesign, RecoversTheElasticCurveAndFrictionOfAKnownBushing) {
+class StartKindTest : public ::testing::TestWithParam<StartElastic> {};
+
+// Each kind of curve the start reads off the loop: the table (the default here: the loop is
+// quasi-static and the only test), the polynomial and the asymmetric polynomial (which on a
+// symmetric bushing gives both sides alike).
+TEST_P(StartKindTest, RecoversTheElasticCurveAndFrictionOfAKnownBushing) {
     DirectionDesign truth = test::defaultRubber();
     truth.elastic = {1500.0, 1.2, 2.2, 300.0, 2000.0, 20000.0};
     truth.calibration.kQsNPerMm = 2000.0;
@@ -126,17 +131,24 @@ TEST(StartDesign, RecoversTheElasticCurveAndFrictionOfAKnownBushing) {
     const Model m(cal.parameters);
     const double a = 3.0, period = 4.0 * a / (10.0 / 60.0);
     const MeasuredData d = importMeasured(record(m, period, a, true, 3.75, 1.0), "qs.csv");
-    const StartDesign s = startDesignFromData({d});
+    const StartDesign s = startDesignFromData({d}, {GetParam()});
+    const ElasticKind want = GetParam() == StartElastic::Polynomial ? ElasticKind::Polynomial
+                             : GetParam() == StartElastic::PolynomialAsymmetric
+                                 ? ElasticKind::PolynomialAsymmetric
+                                 : ElasticKind::Table;
+    EXPECT_EQ(s.design.elastic.kind, want);
+    EXPECT_FALSE(hasErrors(validate(s.design)));
     // the centre line holds the elastic curve plus the viscous network's storage stiffness
     // at the test's rate (the start design neglects viscous forces in a quasi-static loop)
     const double w = hzToRadPerS(1.0 / period);
     const double storage = m.equivalentStiffnessNPerMm(w, a).real() -
                            elasticFirstHarmonicNPerMm(ElasticCurve(truth.elastic), a) -
                            bergFirstHarmonicNPerMm(cal.parameters.friction, a).real();
-    const ElasticCurve got(s.design.elastic), want(truth.elastic);
-    for (double u : {0.5, 1.5, 2.0, 2.5, 2.9}) {
+    const ElasticCurve got(s.design.elastic), curve(truth.elastic);
+    for (double u : {0.5, 1.5, 2.0, 2.5, 2.9, 3.0}) {
         SCOPED_TRACE(u);
-        EXPECT_TRUE(test::relNear(got.forceN(u), want.forceN(u) + storage * u, 0.02));
+        EXPECT_TRUE(test::relNear(got.forceN(u), curve.forceN(u) + storage * u, 0.02));
+        EXPECT_TRUE(test::relNear(got.forceN(-u), curve.forceN(-u) - storage * u, 0.02));
     }
     // friction recovered through the calibration points read off the start model
     const CalibrationResult startCal = calibrate(s.design);
@@ -151,9 +163,94 @@ TEST(StartDesign, RecoversTheElasticCurveAndFrictionOfAKnownBushing) {
     };
     EXPECT_FALSE(freed("calibration.k_dyn"));
     EXPECT_FALSE(freed("calibration.phase_dyn_deg"));
-    EXPECT_TRUE(freed("elastic.c2"));  // the loop goes beyond the linear part
+    // the loop goes beyond the linear part: the polynomials free their hardening, a table
+    // its side scales (and nothing it does not read)
+    EXPECT_EQ(freed("elastic.c2"), want != ElasticKind::Table);
+    EXPECT_EQ(freed("elastic.c2_neg"), want == ElasticKind::PolynomialAsymmetric);
+    EXPECT_EQ(freed("elastic.scale_pos"), want == ElasticKind::Table);
+    EXPECT_EQ(freed("elastic.scale_neg"), want == ElasticKind::Table);
+    EXPECT_EQ(freed("elastic.k"), want != ElasticKind::Table);
+    for (const FreeInput& f : s.free) EXPECT_TRUE(inputUsed(s.design, f.key)) << f.key;
     EXPECT_NE(std::find(s.notInformed.begin(), s.notInformed.end(), "calibration.k_dyn"),
               s.notInformed.end());
+}
+INSTANTIATE_TEST_SUITE_P(Kinds, StartKindTest,
+                         ::testing::Values(StartElastic::Auto, StartElastic::Polynomial,
+                                           StartElastic::PolynomialAsymmetric));
+
+// The centre line of an asymmetric bushing's loop (soft towards x < 0, hardening late
+// there): the table follows each side, and so does the asymmetric polynomial, which frees
+// each side's hardening; the symmetric polynomial cannot.
+TEST(StartDesign, AsymmetricCurveIsReadPerSide) {
+    DirectionDesign truth = test::defaultRubber();
+    truth.elastic = {1500.0, 1.2, 2.2, 300.0, 2000.0, 20000.0};
+    truth.elastic.kind = ElasticKind::PolynomialAsymmetric;
+    truth.elastic.x1NegMm = 2.0;
+    truth.elastic.x2NegMm = 2.6;
+    truth.elastic.c1NegNPerMm3 = 100.0;
+    truth.elastic.c2NegNPerMm3 = 500.0;
+    truth.elastic.kmaxNegNPerMm = 20000.0;
+    truth.calibration.kQsNPerMm = 2000.0;
+    truth.calibration.kDynNPerMm = 2450.0;
+    const CalibrationResult cal = calibrate(truth);
+    ASSERT_TRUE(cal.ok()) << (cal.issues.empty() ? "" : formatIssue(cal.issues.front()));
+    const Model m(cal.parameters);
+    const double a = 3.0, period = 4.0 * a / (10.0 / 60.0);
+    const MeasuredData d = importMeasured(record(m, period, a, true, 3.75, 1.0), "qs.csv");
+    const double w = hzToRadPerS(1.0 / period);
+    const double storage = m.equivalentStiffnessNPerMm(w, a).real() -
+                           elasticFirstHarmonicNPerMm(ElasticCurve(truth.elastic), a) -
+                           bergFirstHarmonicNPerMm(cal.parameters.friction, a).real();
+    const ElasticCurve curve(truth.elastic);
+    auto worst = [&](const ElasticCurve& got) {
+        double e = 0.0;
+        for (double u : {1.0, 2.0, 2.5, 2.9, -1.0, -2.0, -2.5, -2.9})
+            e = std::max(e, std::abs(got.forceN(u) / (curve.forceN(u) + storage * u) - 1.0));
+        return e;
+    };
+    const StartDesign table = startDesignFromData({d});
+    const StartDesign asym = startDesignFromData({d}, {StartElastic::PolynomialAsymmetric});
+    const StartDesign sym = startDesignFromData({d}, {StartElastic::Polynomial});
+    ASSERT_EQ(table.design.elastic.kind, ElasticKind::Table);
+    ASSERT_EQ(asym.design.elastic.kind, ElasticKind::PolynomialAsymmetric);
+    std::printf(
+        "asymmetric curve: worst relative force error table %.4f, asymmetric %.4f, "
+        "symmetric %.4f\n",
+        worst(ElasticCurve(table.design.elastic)), worst(ElasticCurve(asym.design.elastic)),
+        worst(ElasticCurve(sym.design.elastic)));
+    EXPECT_LT(worst(ElasticCurve(table.design.elastic)), 0.02);
+    EXPECT_LT(worst(ElasticCurve(asym.design.elastic)), 0.03);
+    EXPECT_GT(worst(ElasticCurve(sym.design.elastic)), 0.05);
+    const auto freed = [&](const StartDesign& s, const std::string& k) {
+        return std::any_of(s.free.begin(), s.free.end(),
+                           [&](const FreeInput& f) { return f.key == k; });
+    };
+    EXPECT_TRUE(freed(asym, "elastic.c1_neg"));
+    EXPECT_TRUE(freed(asym, "elastic.kmax_neg"));
+    EXPECT_TRUE(freed(asym, "elastic.c2"));
+}
+
+// The table read off a noisy rig loop: within the issue's resolution, strictly increasing
+// in deflection and force (what validity requires), over the loop's whole range, and the
+// start design it gives is valid and calibrates.
+TEST(StartDesign, TableFromARigLoopIsMonotoneAndSpansTheLoop) {
+    const auto data = importMeasuredFile(std::string(BUSHING_SOURCE_DIR) +
+                                         "/resources/examples/rig/subframe_qs_single_loop.csv");
+    const StartDesign s = startDesignFromData({data});
+    const ElasticParameters& e = s.design.elastic;
+    ASSERT_EQ(e.kind, ElasticKind::Table);
+    ASSERT_GE(e.table.size(), 15u);
+    ASSERT_LE(e.table.size(), 40u);
+    for (std::size_t k = 1; k < e.table.size(); ++k) {
+        EXPECT_GT(e.table[k].deflectionMm, e.table[k - 1].deflectionMm) << k;
+        EXPECT_GT(e.table[k].forceN, e.table[k - 1].forceN) << k;
+    }
+    const MeasuredLoop& l = data.loops.at(0);
+    const auto [mn, mx] = std::minmax_element(l.displacementMm.begin(), l.displacementMm.end());
+    EXPECT_LT(std::abs(e.table.front().deflectionMm - *mn), 0.02 * (*mx - *mn));
+    EXPECT_LT(std::abs(e.table.back().deflectionMm - *mx), 0.02 * (*mx - *mn));
+    EXPECT_FALSE(hasErrors(validate(s.design)));
+    EXPECT_TRUE(calibrate(s.design).ok());
 }
 
 std::vector<MeasuredData> rigFiles(const std::vector<std::string>& names) {
@@ -176,7 +273,7 @@ void expectPhysical(const FitResult& r) {
 // The issue's case: one recorded quasi-static loop (synthetic, from a model that is not the
 // tool's: tabulated asymmetric static curve, Iwan friction), fitted with every default and
 // judged by simulating the fitted design from rest on the measured displacement.
-TEST(StartDesign, DefaultFitOfARigLoopReachesThreePercentFromRest) {
+TEST(StartDesign, DefaultFitOfARigLoopReachesOnePercentOnItsSteadyLoop) {
     const auto data = rigFiles({"subframe_qs_single_loop.csv"});
     const StartDesign s = startDesignFromData(data);
     const FitResult r = fitDesign(s.problem(), data);
@@ -185,12 +282,16 @@ TEST(StartDesign, DefaultFitOfARigLoopReachesThreePercentFromRest) {
         fromRestRmsForceErrorPct(Model(calibrate(r.design).parameters), data[0].loops[0]);
     std::printf("rig loop: RMS force error from rest %.2f %% of peak (steady %.2f %%)\n", fromRest,
                 r.after.rows.at(0).rmsForceErrorPct);
-    EXPECT_LE(fromRest, 3.0);
-    // the steady loop (what the fit weighs) no worse than the start's, and within 1.6 %
+    EXPECT_LE(fromRest, 1.75);  // 1.58 % (the polynomial's: 1.92 %)
+    // the steady loop (what the fit weighs) no worse than the start's, and within the issue's
+    // 1.0 % (0.966 % with the loop's centre line as a table, scaled and corrected to the
+    // loop; the symmetric polynomial's fit: 1.21 %)
     ASSERT_EQ(r.loopsBefore.size(), 1u);
     ASSERT_EQ(r.loopsAfter.size(), 1u);
     EXPECT_LE(r.loopsAfter[0].steadyRmsPct, r.loopsBefore[0].steadyRmsPct);
-    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, 1.6);
+    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, 1.0);
+    EXPECT_EQ(r.design.elastic.kind, ElasticKind::Table) << r.status;
+    EXPECT_TRUE(r.converged) << r.status;
     // a friction x2 that ends at a physical limit is named as held there
     const double x2 = calibrate(r.design).parameters.friction.x2Mm;
     const bool atLimit = std::abs(x2 / r.limits.minFrictionX2Mm - 1.0) < 0.02 ||
@@ -226,6 +327,16 @@ TEST(StartDesign, SevenTestSetIsFittedAndTheFamilyLimitReported) {
                 meanDk / sines, meanDd / sines);
     EXPECT_LT(meanDk / sines, 2.0);
     EXPECT_LT(meanDd / sines, 1.0);
+    // The steady loops: 0.83 to 1.51 % RMS of peak (the polynomial curve's fit kept, the
+    // table's 0.92 to 1.54 %), not yet within the files' noise (0.3 % of peak): the family
+    // limit below (a loss angle falling with frequency, Iwan friction at 0.5 mm) holds them
+    // there. The bound catches a regression, not the issue's goal.
+    ASSERT_EQ(r.loopsAfter.size(), 7u);
+    double worst = 0.0;
+    for (const LoopFitFigures& l : r.loopsAfter) worst = std::max(worst, l.steadyRmsPct);
+    std::printf("7-test set: worst steady loop %.2f %% of peak; %s\n", worst,
+                r.alternativesStage.c_str());
+    EXPECT_LE(worst, 1.65);
     bool reported = false;
     for (const std::string& l : r.familyLimits)
         reported = reported || l.find("loss angle falls with frequency") != std::string::npos;

@@ -100,8 +100,25 @@ struct FitProblem {
     // than kOptionalGain (e.g. a hardening onset the start could not see in the loops).
     std::vector<FreeInput> optionalFree;
     std::vector<double> optionalStart;
+    // A table curve read off a loop (the name of that loop test; "" for none): after the fit
+    // of `free` has ended, the table is corrected to the loop (start_design.hpp
+    // tableCorrectedToLoop: the centre line of the fitted model's steady-loop force error
+    // taken off its points) and the fit run again from there, up to kTableRefinements
+    // times while each lowers the objective by more than kTableRefinementGain. The table
+    // is read off the loop's centre line with the start's friction; the fit moves the
+    // friction, whose share of the centre line then changes, and the correction gives it
+    // back to the table.
+    std::string tableLoop;
+    // Other problems on the same data, fitted as well (e.g. the start with a parametric
+    // elastic curve beside the one with a tabulated curve): the result with the lowest
+    // objective is returned, its status naming what was tried. Each is fitted with this
+    // problem's objective, limits, budget (each its own) and space-filling settings.
+    std::vector<FitProblem> alternatives;
+    std::string label;  // what this problem is, for that status (e.g. "table curve")
 };
 inline constexpr double kOptionalGain = 0.02;
+inline constexpr int kTableRefinements = 4;
+inline constexpr double kTableRefinementGain = 0.01;
 inline constexpr int kSpaceFillingStarts = 2;
 
 // How a fit ended. Converged only when a tolerance of the solver ended the best start's
@@ -160,6 +177,12 @@ struct FitResult {
     std::vector<std::string> heldByLimit;
     // The second stage (FitProblem::optionalFree): "" when there was none, else what it did.
     std::string optionalStage;
+    // The table refinements (FitProblem::tableLoop): "" when there were none, else how many
+    // were kept and what the objective did.
+    std::string tableStage;
+    // FitProblem::alternatives: "" when there were none, else each problem's objective and
+    // which was kept.
+    std::string alternativesStage;
     DeviationTable before, after;
     std::vector<LoopFitFigures> loopsBefore, loopsAfter;  // one per loop test, data order
     std::vector<FreeInput> free;                          // with the bounds used

@@ -2,11 +2,24 @@
 // A start design read off measured data, so that a fit starts near the measured bushing
 // instead of near an unrelated example, and frees what the data inform.
 //
-//   elastic curve  fitted to the centre line of the quasi-static reference loop (the mean of
-//                  its loading and unloading branches, less the friction element's share of
-//                  it), symmetrised about x = 0: for each pair of onsets (x1, x2) on a grid
-//                  the curve is linear in (K, c1, c2) >= 0 (non-negative least squares);
+//   elastic curve  the centre line of the quasi-static reference loop (the mean of its
+//                  loading and unloading branches, less the friction element's share of it),
+//                  in one of three kinds (StartDesignOptions::elastic):
+//                  table: the centre line itself, sampled at kStartTablePoints deflections
+//                  over the loop's range (denser towards its turning points, where a bump
+//                  stop bends the curve most), each a local quadratic regression of each
+//                  branch's samples, the turning points' own samples at the ends, made
+//                  strictly increasing (isotonic regression); the fit scales each side;
+//                  polynomial: symmetrised about x = 0, for each pair of onsets (x1, x2) on a
+//                  grid the curve is linear in (K, c1, c2) >= 0 (non-negative least squares);
 //                  Kmax 25 % above the steepest tangent reached within the measured range;
+//                  polynomial-asymmetric: K from the symmetric fit, then each side's onsets,
+//                  coefficients and cap fitted to that side alone with K held.
+//                  Auto (the default) takes the table when the reference loop is
+//                  quasi-static and reaches as far as the tests do (no loop test goes more
+//                  than kFartherReach farther, where a table would continue as a straight
+//                  line); otherwise the symmetric polynomial, whose hardening a larger loop
+//                  informs;
 //   friction       Berg's (Ffmax, x2) fitted to the loop's half-width (half the difference
 //                  of the branches, where the elastic curve cancels), whose level at the
 //                  centre sets Ffmax and whose closing towards the turning points sets x2;
@@ -23,7 +36,10 @@
 // The quasi-static reference loop is the largest-amplitude loop test below 1 Hz (else the
 // lowest-frequency loop). Viscous forces are neglected in it (documented choice: at rig
 // speeds of a quasi-static test they are a few percent of the friction force).
+#include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bushing/core/design/direction_design.hpp"
@@ -31,6 +47,24 @@
 #include "bushing/core/measured/measured.hpp"
 
 namespace bushing::core {
+
+// The kind of elastic curve a start design reads off the reference loop.
+enum class StartElastic {
+    Auto,                  // table or polynomial, by the data (see above)
+    Table,                 // the loop's centre line as a table
+    Polynomial,            // the thesis's symmetric polynomial
+    PolynomialAsymmetric,  // the polynomial with each side's own hardening
+};
+// "auto", "table", "polynomial", "polynomial-asymmetric"
+std::string_view startElasticName(StartElastic e);
+std::optional<StartElastic> startElasticFromName(std::string_view s);
+
+// Points of a table read off a loop's centre line (before monotone pooling merges any).
+inline constexpr int kStartTablePoints = 27;
+
+struct StartDesignOptions {
+    StartElastic elastic = StartElastic::Auto;
+};
 
 struct StartDesign {
     DirectionDesign design;
@@ -48,14 +82,28 @@ struct StartDesign {
     double peakForceN = 0.0;          // the largest |force| of any loop test
     double largestAmplitudeMm = 0.0;  // of any test
 
+    // A table start (StartElastic::Auto) keeps the polynomial start read off the same data
+    // here: its fit runs beside the table's (FitProblem::alternatives).
+    std::shared_ptr<const StartDesign> alternative;
+
     // The fit this start implies, as `bushing-cli fit` without --design runs it: this design,
-    // the free inputs above, the Combined objective.
+    // the free inputs above, the Combined objective; a table's refinement to its loop and,
+    // with `alternative`, the polynomial's fit beside it.
     FitProblem problem() const;
 };
 
 // Throws InputError when the data hold no loop test (a table alone cannot give the elastic
 // curve) or the reference loop has too few samples on a branch.
-StartDesign startDesignFromData(const std::vector<MeasuredData>& data);
+StartDesign startDesignFromData(const std::vector<MeasuredData>& data,
+                                const StartDesignOptions& options = {});
+
+// A table design's curve corrected to a loop: each point's force less the centre line (the
+// mean of the branches, as the table was read) of the design's steady-loop force error on
+// `loop` (model - measured), so that the centre line the whole model draws (elastic, the
+// friction's and the viscous network's shares) is the measured one; the side scales folded
+// in (1 after). What the fit's table refinement applies (FitProblem::tableLoop). A design
+// that is not a table or does not calibrate is returned as it is.
+DirectionDesign tableCorrectedToLoop(const DirectionDesign& d, const MeasuredLoop& loop);
 
 // Whether the data inform the dynamic calibration points: a sine test at a frequency above
 // 2 Hz or a stiffness-table row.
