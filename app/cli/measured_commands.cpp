@@ -302,26 +302,30 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     if (auto r = a.opt("routine")) {
         auto routine = routineFromName(*r);
         if (!routine) throw UsageError("--routine: unknown routine '" + *r + "'");
-        prob.start.routine = *routine;
-        if (fromData) {
+        // the start and the fit beside it (the other curve kind's) with that routine
+        const auto withRoutine = [&](FitProblem& p) {
+            p.start.routine = *routine;
+            if (!fromData) return;
             // the data's free inputs the routine reads, plus its own with default bounds
             std::vector<FreeInput> kept;
-            for (const FreeInput& f : prob.free)
-                if (inputUsed(prob.start, f.key)) kept.push_back(f);
-            for (const FreeInput& f : defaultFreeInputs(prob.start)) {
+            for (const FreeInput& f : p.free)
+                if (inputUsed(p.start, f.key)) kept.push_back(f);
+            for (const FreeInput& f : defaultFreeInputs(p.start)) {
                 const bool have = std::any_of(kept.begin(), kept.end(),
                                               [&](const FreeInput& k) { return k.key == f.key; });
                 if (!have) kept.push_back(f);
             }
-            prob.free = kept;
-        }
+            p.free = kept;
+        };
+        withRoutine(prob);
+        for (FitProblem& alt : prob.alternatives) withRoutine(alt);
     }
     if (auto f = a.opt("free")) {
         prob.free = parseFree(*f);
         notInformed.clear();
+        // the inputs named are this start's: the other curve kind's fit is not tried
+        prob.alternatives.clear();
     }
-    // the inputs or routine named for this start: the alternative curve's fit is not tried
-    if (a.opt("free") || a.opt("routine")) prob.alternatives.clear();
     if (objective == "kv") return fitKelvinVoigt(a, design, designName, direction, prob.start, out);
     if (objective != "stiffness" && objective != "force" && objective != "combined")
         throw UsageError("--objective: expected combined, stiffness, force or kv");
