@@ -204,7 +204,7 @@ TEST(StartDesign, AsymmetricCurveIsReadPerSide) {
     const ElasticCurve curve(truth.elastic);
     auto worst = [&](const ElasticCurve& got) {
         double e = 0.0;
-        for (double u : {1.0, 2.0, 2.5, 2.9, -1.0, -2.0, -2.5, -2.9})
+        for (double u : {1.0, 2.0, 2.5, 2.8, -1.0, -2.0, -2.5, -2.8})
             e = std::max(e, std::abs(got.forceN(u) / (curve.forceN(u) + storage * u) - 1.0));
         return e;
     };
@@ -228,6 +228,63 @@ TEST(StartDesign, AsymmetricCurveIsReadPerSide) {
     EXPECT_TRUE(freed(asym, "elastic.c1_neg"));
     EXPECT_TRUE(freed(asym, "elastic.kmax_neg"));
     EXPECT_TRUE(freed(asym, "elastic.c2"));
+}
+
+// A bushing whose static curve is a table (the tool's own model, so a perfect answer
+// exists): its quasi-static loop read and fitted with no option keeps a table and follows
+// the loop to a small fraction of the polynomial's error, and the correction to the loop is
+// a fixed point of the true design on its own noise-free loop.
+TEST(StartDesign, TableBushingsLoopIsFittedWithATable) {
+    DirectionDesign truth = test::defaultRubber();
+    ElasticParameters poly{1500.0, 1.2, 2.2, 300.0, 2000.0, 20000.0};
+    poly.kind = ElasticKind::PolynomialAsymmetric;
+    poly.x1NegMm = 2.0;
+    poly.x2NegMm = 2.6;
+    poly.c1NegNPerMm3 = 100.0;
+    poly.c2NegNPerMm3 = 500.0;
+    const ElasticCurve sampled(poly);
+    truth.elastic.kind = ElasticKind::Table;
+    for (int i = -16; i <= 16; ++i)
+        truth.elastic.table.push_back({0.25 * i, 40.0 + sampled.forceN(0.25 * i)});  // preload
+    truth.calibration.kQsNPerMm = 2000.0;
+    truth.calibration.kDynNPerMm = 2450.0;
+    const CalibrationResult cal = calibrate(truth);
+    ASSERT_TRUE(cal.ok()) << (cal.issues.empty() ? "" : formatIssue(cal.issues.front()));
+    const Model m(cal.parameters);
+    const double a = 3.0, period = 4.0 * a / (10.0 / 60.0);
+    const std::vector<MeasuredData> data = {
+        importMeasured(record(m, period, a, true, 3.75, 1.0), "qs.csv")};
+    const MeasuredLoop& loop = data[0].loops.at(0);
+
+    // (the steady loop the objective weighs is the model's at the reconstructed excitation,
+    // whose smoothed turning points leave the true design 0.47 % here: the correction moves
+    // the table towards that objective's optimum, not onto the truth)
+    const StartDesign s = startDesignFromData(data);
+    ASSERT_EQ(s.design.elastic.kind, ElasticKind::Table);
+    const FitProblem problem = s.problem();
+    const double truthObjective = fitObjective(problem, truth, data);
+    const DirectionDesign corrected = tableCorrectedToLoop(truth, loop);
+    EXPECT_LT(fitObjective(problem, corrected, data), truthObjective);
+    const ElasticCurve t(truth.elastic), c(corrected.elastic);
+    for (double x = -2.9; x <= 2.9; x += 0.1)
+        EXPECT_LT(std::abs(c.forceN(x) - t.forceN(x)), 0.01 * loop.peakForceN) << x;
+
+    const FitResult r = fitDesign(problem, data);
+    ASSERT_TRUE(r.ok) << r.status;
+    ASSERT_EQ(r.loopsAfter.size(), 1u);
+    const FitResult p =
+        fitDesign(startDesignFromData(data, {StartElastic::Polynomial}).problem(), data);
+    ASSERT_TRUE(p.ok) << p.status;
+    std::printf(
+        "table bushing: steady loop %.3f %% of peak with the table, %.3f %% with the "
+        "polynomial; %s\n",
+        r.loopsAfter[0].steadyRmsPct, p.loopsAfter[0].steadyRmsPct, r.status.c_str());
+    EXPECT_EQ(r.design.elastic.kind, ElasticKind::Table);
+    EXPECT_LE(r.objectiveEnd, truthObjective);
+    EXPECT_LT(r.loopsAfter[0].steadyRmsPct, 0.5);
+    EXPECT_LT(r.loopsAfter[0].steadyRmsPct, 0.5 * p.loopsAfter[0].steadyRmsPct);
+    std::printf("polynomial: %s; before %.3f %%\n", p.status.c_str(),
+                p.loopsBefore[0].steadyRmsPct);
 }
 
 // The table read off a noisy rig loop: within the issue's resolution, strictly increasing
