@@ -1037,6 +1037,7 @@ FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& dat
     if (tableLoop && out.ok && out.outcome == FitOutcome::Converged &&
         out.design.elastic.kind == ElasticKind::Table) {
         int kept = 0;
+        bool stillFalling = false;  // the last correction kept still lowered it by the gain
         const double first = out.objectiveEnd;
         for (int i = 0; i < kTableRefinements; ++i) {
             FitProblem again = problem;
@@ -1067,13 +1068,19 @@ FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& dat
             r2.startsAtOptimum = out.startsAtOptimum;
             out = std::move(r2);
             ++kept;
+            stillFalling = better;
             if (!better || out.outcome != FitOutcome::Converged) break;
         }
         out.tableStage =
             "table corrected to " + problem.tableLoop + " " + std::to_string(kept) +
             " time(s), the fit run again from each" +
             (kept ? ": the objective fell from " + num(first) + " to " + num(out.objectiveEnd)
-                  : std::string(": no correction lowered the objective"));
+                  : std::string(": no correction lowered the objective")) +
+            (stillFalling && kept == kTableRefinements
+                 ? " (stopped at " + std::to_string(kTableRefinements) +
+                       " corrections, the last still lowering it by more than " +
+                       num(100.0 * kTableRefinementGain) + " %)"
+                 : std::string());
         out.status += "; " + out.tableStage;
     }
     // the second stage: the optional inputs freed too, from the first stage's design

@@ -339,14 +339,14 @@ TEST(StartDesign, DefaultFitOfARigLoopReachesOnePercentOnItsSteadyLoop) {
         fromRestRmsForceErrorPct(Model(calibrate(r.design).parameters), data[0].loops[0]);
     std::printf("rig loop: RMS force error from rest %.2f %% of peak (steady %.2f %%)\n", fromRest,
                 r.after.rows.at(0).rmsForceErrorPct);
-    EXPECT_LE(fromRest, 1.75);  // 1.58 % (the polynomial's: 1.92 %)
+    EXPECT_LE(fromRest, 1.7);  // 1.55 % (the polynomial's: 1.92 %)
     // the steady loop (what the fit weighs) no worse than the start's, and within the issue's
-    // 1.0 % (0.966 % with the loop's centre line as a table, scaled and corrected to the
+    // 1.0 % (0.914 % with the loop's centre line as a table, scaled and corrected to the
     // loop; the symmetric polynomial's fit: 1.21 %)
     ASSERT_EQ(r.loopsBefore.size(), 1u);
     ASSERT_EQ(r.loopsAfter.size(), 1u);
     EXPECT_LE(r.loopsAfter[0].steadyRmsPct, r.loopsBefore[0].steadyRmsPct);
-    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, 1.0);
+    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, 0.95);
     EXPECT_EQ(r.design.elastic.kind, ElasticKind::Table) << r.status;
     EXPECT_TRUE(r.converged) << r.status;
     // a friction x2 that ends at a physical limit is named as held there
@@ -384,16 +384,17 @@ TEST(StartDesign, SevenTestSetIsFittedAndTheFamilyLimitReported) {
                 meanDk / sines, meanDd / sines);
     EXPECT_LT(meanDk / sines, 2.0);
     EXPECT_LT(meanDd / sines, 1.0);
-    // The steady loops: 0.83 to 1.51 % RMS of peak (the polynomial curve's fit kept, the
-    // table's 0.92 to 1.54 %), not yet within the files' noise (0.3 % of peak): the family
-    // limit below (a loss angle falling with frequency, Iwan friction at 0.5 mm) holds them
-    // there. The bound catches a regression, not the goal.
+    // The steady loops: 0.84 to 1.49 % RMS of peak (the table's fit kept, objective 0.00191
+    // against the polynomial's 0.00199), not within the files' noise (0.3 % of peak): the
+    // family limit below (a loss angle falling with frequency, which no routine's viscous law
+    // follows) holds the sine tests there. The bound catches a regression, not the issue's
+    // goal.
     ASSERT_EQ(r.loopsAfter.size(), 7u);
     double worst = 0.0;
     for (const LoopFitFigures& l : r.loopsAfter) worst = std::max(worst, l.steadyRmsPct);
     std::printf("7-test set: worst steady loop %.2f %% of peak; %s\n", worst,
                 r.alternativesStage.c_str());
-    EXPECT_LE(worst, 1.65);
+    EXPECT_LE(worst, 1.6);
     bool reported = false;
     for (const std::string& l : r.familyLimits)
         reported = reported || l.find("loss angle falls with frequency") != std::string::npos;

@@ -60,7 +60,7 @@ std::string_view startElasticName(StartElastic e);
 std::optional<StartElastic> startElasticFromName(std::string_view s);
 
 // Points of a table read off a loop's centre line (before monotone pooling merges any).
-inline constexpr int kStartTablePoints = 27;
+inline constexpr int kStartTablePoints = 35;
 
 struct StartDesignOptions {
     StartElastic elastic = StartElastic::Auto;
