@@ -678,6 +678,42 @@ FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& dat
 
 FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& data,
                     ProgressSink* sink) {
+    if (problem.symmetricFirst && problem.start.elastic.kind == ElasticKind::PolynomialAsymmetric) {
+        FitProblem sym = problem;
+        sym.symmetricFirst = false;
+        sym.alternatives.clear();
+        sym.optionalFree.clear();
+        sym.optionalStart.clear();
+        sym.start.elastic.kind = ElasticKind::Polynomial;
+        for (DirectionDesign& o : sym.otherStarts) o.elastic.kind = ElasticKind::Polynomial;
+        sym.free.clear();
+        for (const FreeInput& f : problem.free)
+            if (!f.key.ends_with("_neg")) sym.free.push_back(f);
+        FitProblem main = problem;
+        main.symmetricFirst = false;
+        int symEvaluations = 0;
+        if (!sym.free.empty()) {
+            const FitResult r = fitOne(sym, data, sink);
+            symEvaluations = r.evaluations;
+            if (r.ok) {
+                DirectionDesign both = r.design;
+                both.elastic.kind = ElasticKind::PolynomialAsymmetric;
+                const ElasticSide pos = positiveSide(both.elastic);
+                both.elastic.x1NegMm = pos.x1Mm;
+                both.elastic.x2NegMm = pos.x2Mm;
+                both.elastic.c1NegNPerMm3 = pos.c1NPerMm3;
+                both.elastic.c2NegNPerMm3 = pos.c2NPerMm3;
+                both.elastic.kmaxNegNPerMm = pos.kmaxNPerMm;
+                main.otherStarts.push_back(both);
+            }
+        }
+        FitResult out = fitDesign(main, data, sink);
+        out.evaluations += symEvaluations;
+        out.startNotes.push_back(
+            "the symmetric curve was fitted first; its optimum, both sides "
+            "alike, is one of the starts");
+        return out;
+    }
     if (problem.alternatives.empty()) return fitOne(problem, data, sink);
     FitProblem main = problem;
     main.alternatives.clear();

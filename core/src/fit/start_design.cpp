@@ -574,6 +574,8 @@ FitProblem StartDesign::problem() const {
         return std::find(notInformed.begin(), notInformed.end(), key) != notInformed.end();
     };
     p.label = std::string(elasticKindName(design.elastic.kind)) + " curve";
+    p.otherStarts = otherStarts;
+    p.symmetricFirst = design.elastic.kind == ElasticKind::PolynomialAsymmetric;
     if (design.elastic.kind == ElasticKind::Table) {
         p.tableLoop = referenceTest;
         // the table's shape is the reference loop's alone and the fit can only scale it; the
@@ -958,6 +960,11 @@ StartDesign startDesignFromData(const std::vector<MeasuredData>& data,
                         key == "calibration.k_dyn" || key == "calibration.phase_dyn_deg"
                             ? dynamicNote
                             : "not informed by the measured data: the start value is kept");
+    }
+    if (asymmetric) {
+        DirectionDesign both = startDesignFromData(data, {StartElastic::Polynomial}).design;
+        both.elastic.kind = ElasticKind::PolynomialAsymmetric;  // (its sides alike)
+        out.otherStarts.push_back(both);
     }
     if (options.elastic == StartElastic::Auto && table) {
         out.alternative = std::make_shared<const StartDesign>(

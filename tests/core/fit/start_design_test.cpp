@@ -360,6 +360,27 @@ TEST(StartDesign, DefaultFitOfARigLoopReachesOnePercentOnItsSteadyLoop) {
     ASSERT_EQ(r.determination.size(), r.free.size());
 }
 
+// The rig loop with the asymmetric polynomial asked for (fit --elastic
+// polynomial-asymmetric): each side's hardening freed, the symmetric fit first and its
+// optimum one of the starts, so the per-side curve ends no worse than the symmetric one
+// (0.931 % steady against 1.21 %) and its _neg inputs move.
+TEST(StartDesign, AsymmetricPolynomialFitOfARigLoopBeatsTheSymmetricOne) {
+    const auto data = rigFiles({"subframe_qs_single_loop.csv"});
+    const StartDesign a = startDesignFromData(data, {StartElastic::PolynomialAsymmetric});
+    const StartDesign s = startDesignFromData(data, {StartElastic::Polynomial});
+    ASSERT_EQ(a.design.elastic.kind, ElasticKind::PolynomialAsymmetric);
+    const FitResult ra = fitDesign(a.problem(), data);
+    const FitResult rs = fitDesign(s.problem(), data);
+    expectPhysical(ra);
+    ASSERT_TRUE(rs.ok) << rs.status;
+    std::printf("rig loop, asymmetric polynomial: steady %.3f %% (symmetric %.3f %%)\n",
+                ra.loopsAfter.at(0).steadyRmsPct, rs.loopsAfter.at(0).steadyRmsPct);
+    EXPECT_EQ(ra.design.elastic.kind, ElasticKind::PolynomialAsymmetric);
+    EXPECT_LE(ra.objectiveEnd, rs.objectiveEnd);
+    EXPECT_LE(ra.loopsAfter.at(0).steadyRmsPct, 1.0);
+    EXPECT_NE(ra.design.elastic.c2NegNPerMm3, a.design.elastic.c2NegNPerMm3);
+}
+
 // Seven tests at once (the loop and six 0.5 mm sine tests): the fit follows the dynamic
 // tests and says where the model family cannot follow (this bushing's loss angle falls with
 // frequency, which no rubber routine's viscous law does).

@@ -115,6 +115,12 @@ struct FitProblem {
     // problem's objective, limits, budget (each its own) and space-filling settings.
     std::vector<FitProblem> alternatives;
     std::string label;  // what this problem is, for that status (e.g. "table curve")
+    // A polynomial-asymmetric start: the symmetric curve is fitted first (the _neg inputs
+    // held equal to the positive side's: not freed, copied after), and its optimum joins
+    // the starts. The per-side problem has twice the hardening inputs, strongly correlated
+    // (x1 with c1); from the per-side reading alone the solver may settle in a worse basin
+    // than the symmetric fit's.
+    bool symmetricFirst = false;
 };
 inline constexpr double kOptionalGain = 0.02;
 inline constexpr int kTableRefinements = 4;

@@ -85,6 +85,10 @@ struct StartDesign {
     // A table start (StartElastic::Auto) keeps the polynomial start read off the same data
     // here: its fit runs beside the table's (FitProblem::alternatives).
     std::shared_ptr<const StartDesign> alternative;
+    // Further starts of the same fit (FitProblem::otherStarts): for polynomial-asymmetric,
+    // the symmetric polynomial's reading with both sides alike (the asymmetric reading's
+    // per-side fits may start the solver in a worse basin than the symmetric one).
+    std::vector<DirectionDesign> otherStarts;
 
     // The fit this start implies, as `bushing-cli fit` without --design runs it: this design,
     // the free inputs above, the Combined objective; a table's refinement to its loop and,
