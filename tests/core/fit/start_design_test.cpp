@@ -390,6 +390,9 @@ TEST(StartDesign, SevenTestSetIsFittedAndTheFamilyLimitReported) {
                                 "subframe_sine_0.5mm_15Hz.csv", "subframe_sine_0.5mm_25Hz.csv",
                                 "subframe_sine_0.5mm_40Hz.csv"});
     const StartDesign s = startDesignFromData(data);
+    // the loop informs the curve (a table); Ke at x0 = 0.5 mm from the table, the start valid
+    EXPECT_EQ(s.design.elastic.kind, ElasticKind::Table);
+    EXPECT_FALSE(hasErrors(validate(s.design)));
     const FitResult r = fitDesign(s.problem(), data);
     expectPhysical(r);
     double meanDk = 0.0, meanDd = 0.0;

@@ -9,17 +9,25 @@
 //                  over the loop's range (denser towards its turning points, where a bump
 //                  stop bends the curve most), each a local quadratic regression of each
 //                  branch's samples, the turning points' own samples at the ends, made
-//                  strictly increasing (isotonic regression); the fit scales each side;
+//                  strictly increasing (isotonic regression); the fit scales each side
+//                  (0.5..2), corrects the table to the loop (FitProblem::tableLoop) and,
+//                  for an Auto start, fits the polynomial beside it (`alternative`);
 //                  polynomial: symmetrised about x = 0, for each pair of onsets (x1, x2) on a
 //                  grid the curve is linear in (K, c1, c2) >= 0 (non-negative least squares);
 //                  Kmax 25 % above the steepest tangent reached within the measured range;
 //                  polynomial-asymmetric: K from the symmetric fit, then each side's onsets,
-//                  coefficients and cap fitted to that side alone with K held.
+//                  coefficients and cap fitted to that side alone with K held; the fit
+//                  frees each side whose hardening the loop shows (the other side in the
+//                  second stage) and starts from the symmetric fit's optimum as well
+//                  (FitProblem::symmetricFirst).
 //                  Auto (the default) takes the table when the reference loop is
 //                  quasi-static and reaches as far as the tests do (no loop test goes more
 //                  than kFartherReach farther, where a table would continue as a straight
 //                  line); otherwise the symmetric polynomial, whose hardening a larger loop
-//                  informs;
+//                  informs. Why: the slow test measures the static curve; a table keeps its
+//                  asymmetry and bump stops as measured, where the thesis's polynomial
+//                  forces a shape on it, but a table says nothing beyond the loop it was
+//                  read off;
 //   friction       Berg's (Ffmax, x2) fitted to the loop's half-width (half the difference
 //                  of the branches, where the elastic curve cancels), whose level at the
 //                  centre sets Ffmax and whose closing towards the turning points sets x2;
