@@ -235,6 +235,18 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     // a stiffness table alone does not give the elastic curve, and the kv fit reads its law
     // off the table: both start from the built-in design
     const bool fromData = !a.opt("design") && hasLoops && objective != "kv";
+    StartDesignOptions startOptions;
+    if (auto e = a.opt("elastic")) {
+        const std::optional<StartElastic> kind = startElasticFromName(*e);
+        if (!kind)
+            throw UsageError(
+                "--elastic: expected table, polynomial or polynomial-asymmetric, got '" + *e + "'");
+        if (a.opt("design"))
+            throw UsageError(
+                "--elastic: the start design's curve kind is the given design's (--design); "
+                "--elastic reads the curve off the data");
+        startOptions.elastic = *kind;
+    }
     if (!a.opt("design") && !fromData)
         out << "start design: the built-in design ("
             << (hasLoops ? "the kv fit reads its law off the stiffness points"
@@ -249,7 +261,7 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
                                  "' (expected x, y, z, rx, ry or rz)");
             direction = *dir;
         }
-        const StartDesign s = startDesignFromData(data);
+        const StartDesign s = startDesignFromData(data, startOptions);
         design.directions.clear();
         design.sameAs.clear();
         design.directions[direction] = s.design;
@@ -270,7 +282,14 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
         // keeps the best; the report says how many starts reached it)
         if (hasLoops && objective != "kv") {
             try {
-                prob.otherStarts.push_back(startDesignFromData(data).design);
+                // of the given design's curve kind, so that the inputs it shares with the
+                // given design (the only ones a further start gives) mean the same
+                const ElasticKind k = prob.start.elastic.kind;
+                startOptions.elastic = k == ElasticKind::Table ? StartElastic::Table
+                                       : k == ElasticKind::Polynomial
+                                           ? StartElastic::Polynomial
+                                           : StartElastic::PolynomialAsymmetric;
+                prob.otherStarts.push_back(startDesignFromData(data, startOptions).design);
             } catch (const InputError&) {
                 // (data a start cannot be read off: the given design alone)
             }
@@ -283,23 +302,29 @@ int cmdFit(const Args& a, std::ostream& out, std::ostream& err) {
     if (auto r = a.opt("routine")) {
         auto routine = routineFromName(*r);
         if (!routine) throw UsageError("--routine: unknown routine '" + *r + "'");
-        prob.start.routine = *routine;
-        if (fromData) {
+        // the start and the fit beside it (the other curve kind's) with that routine
+        const auto withRoutine = [&](FitProblem& p) {
+            p.start.routine = *routine;
+            if (!fromData) return;
             // the data's free inputs the routine reads, plus its own with default bounds
             std::vector<FreeInput> kept;
-            for (const FreeInput& f : prob.free)
-                if (inputUsed(prob.start, f.key)) kept.push_back(f);
-            for (const FreeInput& f : defaultFreeInputs(prob.start)) {
+            for (const FreeInput& f : p.free)
+                if (inputUsed(p.start, f.key)) kept.push_back(f);
+            for (const FreeInput& f : defaultFreeInputs(p.start)) {
                 const bool have = std::any_of(kept.begin(), kept.end(),
                                               [&](const FreeInput& k) { return k.key == f.key; });
                 if (!have) kept.push_back(f);
             }
-            prob.free = kept;
-        }
+            p.free = kept;
+        };
+        withRoutine(prob);
+        for (FitProblem& alt : prob.alternatives) withRoutine(alt);
     }
     if (auto f = a.opt("free")) {
         prob.free = parseFree(*f);
         notInformed.clear();
+        // the inputs named are this start's: the other curve kind's fit is not tried
+        prob.alternatives.clear();
     }
     if (objective == "kv") return fitKelvinVoigt(a, design, designName, direction, prob.start, out);
     if (objective != "stiffness" && objective != "force" && objective != "combined")
@@ -413,6 +438,9 @@ std::vector<CommandSpec> measuredCommands() {
            "what is fitted (default combined); kv: the fractional Kelvin-Voigt law by\n"
            "eq 4.9 with friction, applied as routine fractional-kv"},
           {"amplitude", "X0", "kv: the amplitude whose stiffness points are fitted"},
+          {"elastic", "table|polynomial|polynomial-asymmetric",
+           "the elastic curve read off the data (default: the quasi-static loop's centre\n"
+           "line as a table when it reaches as far as the tests, else polynomial)"},
           directionOption(),
           {"max-evaluations", "N",
            "the evaluation budget (default " + std::to_string(FitProblem{}.maxEvaluations) + ")"},
