@@ -222,10 +222,13 @@ TEST(FitDialog, RigLoopFitsFromTheDataStart) {
     EXPECT_FALSE(d.applyButton()->isEnabled());
     EXPECT_TRUE(d.statusText().contains(QStringLiteral("press Fit")))
         << d.statusText().toStdString();
-    // the elastic curve is freed, labelled as the input panel labels it (name, symbol, unit)
+    // the elastic curve is freed (read off the loop as a table: its side scales), labelled as
+    // the input panel labels it (name, symbol, unit)
     const QStringList labels = d.inputLabels();
     ASSERT_FALSE(labels.isEmpty());
-    EXPECT_TRUE(labels.filter(QStringLiteral("[N/mm]")).size() >= 2)
+    EXPECT_EQ(labels.filter(QStringLiteral("table scale")).size(), 2)
+        << labels.join(", ").toStdString();
+    EXPECT_TRUE(labels.filter(QStringLiteral("[N/mm]")).size() >= 1)
         << labels.join(", ").toStdString();
     for (const QString& l : labels) EXPECT_FALSE(l.contains(QLatin1Char('.'))) << l.toStdString();
     // the before table at once: the one loop test, compared with the start's loop, with both
@@ -270,6 +273,8 @@ TEST(FitDialog, RigLoopFitsFromTheDataStart) {
               QStringLiteral("%1 %").arg(QString::number(r.loopsAfter[0].fromRestRmsPct, 'g', 3)));
     EXPECT_LE(r.loopsAfter[0].steadyRmsPct, r.loopsBefore[0].steadyRmsPct);
     EXPECT_LE(r.loopsAfter[0].fromRestRmsPct, 3.0);
+    // the data start's own problem (the table corrected to its loop): as the CLI's fit
+    EXPECT_LE(r.loopsAfter[0].steadyRmsPct, 1.0);
     ASSERT_EQ(d.outcome()->loops.size(), 1u);
     const FitLoopComparison& loop = d.outcome()->loops[0];
     // the fitted steady loop spans the measured force range (a loop, not a line)

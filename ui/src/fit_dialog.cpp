@@ -431,6 +431,7 @@ void FitDialog::prepareStart() {
                 o.free = s.free;
                 o.notInformed = s.notInformed;
                 o.notes = s.notes;
+                o.problem = s.problem();
             } else {
                 o.design = current;
                 o.free = core::defaultFreeInputs(current);
@@ -582,6 +583,7 @@ bool FitDialog::run() {
                               : QStringLiteral("The start is not ready: %1").arg(status_->text());
     core::FitProblem problem;
     if (error.isEmpty()) {
+        problem = startOutcome_->problem;
         problem.start = startOutcome_->design;
         problem.free = freeInputs();
         problem.objective = static_cast<core::FitObjective>(objective_->currentData().toInt());

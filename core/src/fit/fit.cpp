@@ -725,7 +725,8 @@ FitResult fitDesign(const FitProblem& problem, const std::vector<MeasuredData>& 
     std::string tried;
     for (std::size_t i = 0; i < all.size(); ++i) {
         const FitProblem* p = all[i];
-        if (sink && sink->cancelRequested()) break;
+        // (the first runs whatever was requested: it reports the cancel with its design)
+        if (i > 0 && sink && sink->cancelRequested()) break;
         FitProblem one = *p;
         one.alternatives.clear();
         // the same objective, limits and search settings as the problem (else the objectives

@@ -81,6 +81,10 @@ struct FitStartOutcome {
     core::DirectionDesign design;
     std::vector<core::FreeInput> free;
     std::vector<std::string> notInformed, notes;
+    // The data start's own problem (StartDesign::problem: the second stages, the table's
+    // correction to its loop, the polynomial fitted alongside); the dialog sets its start,
+    // free inputs, objective and budget. Default for the current-design start.
+    core::FitProblem problem;
     core::DeviationTable before;
     std::vector<core::LoopFitFigures> figures;  // the start's, as FitResult::loopsBefore
     std::vector<FitLoopComparison> loops;       // the start's side
