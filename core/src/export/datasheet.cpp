@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <sstream>
 
 #include "bushing/core/design/calibration.hpp"
 #include "bushing/core/design/inputs.hpp"
@@ -94,8 +95,13 @@ DerivedParameters derivedParameters(Direction direction, const DirectionDesign& 
                         n(e.table.front().deflectionMm) + " to " + n(e.table.back().deflectionMm) +
                         " " + xu + ", F(0) = " + n(curve.forceN(0.0)) + " " + u.force +
                         ", tangent at 0 = " + n(curve.tangentNPerMm(0.0)) + " " + ku +
-                        ", side scales " + n(e.scalePos) + " (x &gt; 0), " + n(e.scaleNeg) +
-                        " (x &lt; 0)");
+                        ", side scales " + n(e.scalePos) + " (positive side), " + n(e.scaleNeg) +
+                        " (negative side)");
+        std::string points;
+        for (const ElasticPoint& pt : e.table)
+            points += (points.empty() ? "" : ", ") + n(pt.deflectionMm) + " " + xu + ": " +
+                      n(pt.forceN) + " " + u.force;
+        lines.push_back("table (before the side scales): " + points);
     } else {
         auto side = [&](double x1, double x2, double c1, double c2, double kmax) {
             return "x<sub>1</sub> = " + n(x1) + " " + xu + ", x<sub>2</sub> = " + n(x2) + " " + xu +
@@ -104,10 +110,10 @@ DerivedParameters derivedParameters(Direction direction, const DirectionDesign& 
         };
         const std::string pos = side(e.x1Mm, e.x2Mm, e.c1NPerMm3, e.c2NPerMm3, e.kmaxNPerMm);
         if (e.kind == ElasticKind::PolynomialAsymmetric) {
-            lines.push_back("elastic: K = " + n(e.kNPerMm) + " " + ku + "; x &gt; 0: " + pos);
-            lines.push_back("elastic, x &lt; 0 (on |x|): " + side(e.x1NegMm, e.x2NegMm,
-                                                                  e.c1NegNPerMm3, e.c2NegNPerMm3,
-                                                                  e.kmaxNegNPerMm));
+            lines.push_back("elastic: K = " + n(e.kNPerMm) + " " + ku + "; positive side: " + pos);
+            lines.push_back(
+                "elastic, negative side (on |x|): " +
+                side(e.x1NegMm, e.x2NegMm, e.c1NegNPerMm3, e.c2NegNPerMm3, e.kmaxNegNPerMm));
         } else {
             lines.push_back("elastic: K = " + n(e.kNPerMm) + " " + ku + ", " + pos);
         }
@@ -213,6 +219,39 @@ std::vector<DatasheetInput> inputsOf(const Group& g) {
 
 }  // namespace
 
+namespace {
+// The FIELD text with each SPLINE's X and Y values summarised: a table curve's SPLINE holds
+// about a thousand samples (field_export.cpp), pages of numbers a datasheet's reader does not
+// read; the statement, its id and the count stay, the export file has the values.
+std::string withSplinesSummarised(const std::string& text) {
+    std::istringstream in(text);
+    std::string out, line;
+    bool inSpline = false;
+    std::size_t values = 0;
+    auto close = [&] {
+        if (!inSpline) return;
+        out += "! (" + std::to_string(values / 2) +
+               " X and Y samples: see the file bushing-cli export --format adams-field writes)\n";
+        inSpline = false;
+    };
+    while (std::getline(in, line)) {
+        if (inSpline && !line.empty() && line.front() == ',') {
+            // one comma before each value (", X = a, b" holds two)
+            values += static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+            continue;
+        }
+        close();
+        out += line + "\n";
+        if (line.rfind("SPLINE/", 0) == 0) {
+            inSpline = true;
+            values = 0;
+        }
+    }
+    close();
+    return out;
+}
+}  // namespace
+
 DatasheetContent datasheetContent(const Design& design, const DatasheetOptions& options) {
     const auto modelled = modelledDirections(design);
     if (modelled.empty())
@@ -289,7 +328,7 @@ DatasheetContent datasheetContent(const Design& design, const DatasheetOptions& 
         c.fieldMessage = "Not exported: the design has errors (see the validity findings).";
     } else {
         try {
-            c.fieldText = exportFieldStatements(design, fo);
+            c.fieldText = withSplinesSummarised(exportFieldStatements(design, fo));
         } catch (const InputError& err) {
             c.fieldMessage = "Not exported: " + err.detail;
         }

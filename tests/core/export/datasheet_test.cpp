@@ -5,6 +5,7 @@
 // the adams-field export writes them. The pages themselves: tests/ui/datasheet_test.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -221,3 +222,37 @@ TEST(Datasheet, DerivedParametersAreCalibrateSummary) {
 }
 
 }  // namespace
+
+// A table curve: the derived parameters list its points; the FIELD text keeps the SPLINE
+// statement with its sample count but not its thousand X and Y values (the export file has
+// them), so the datasheet stays two pages.
+TEST(Datasheet, TableCurveListsItsPointsAndSummarisesTheSpline) {
+    DirectionDesign x = test::defaultRubber();
+    x.elastic.kind = ElasticKind::Table;
+    x.elastic.table = {{-6.0, -2900.0}, {-2.5, -820.0}, {0.0, 40.0}, {2.0, 1150.0}, {5.0, 6400.0}};
+    const Design d = test::designWith(x);
+    const DatasheetContent c = datasheetContent(d, dated());
+    const DatasheetDirection* dx = directionOf(c, Direction::X);
+    ASSERT_TRUE(dx);
+    std::string derived;
+    for (const std::string& l : dx->derived.lines) derived += l + "\n";
+    EXPECT_NE(derived.find("table of 5 points"), std::string::npos) << derived;
+    EXPECT_NE(derived.find("-2.5 mm: -820 N"), std::string::npos) << derived;
+    EXPECT_EQ(derived.find("&gt;"), std::string::npos) << derived;  // no markup it cannot show
+    ASSERT_TRUE(c.fieldMessage.empty()) << c.fieldMessage;
+    EXPECT_NE(c.fieldText.find("SPLINE/1\n! ("), std::string::npos) << c.fieldText;
+    EXPECT_NE(c.fieldText.find("X and Y samples"), std::string::npos);
+    EXPECT_EQ(c.fieldText.find(", X = "), std::string::npos);
+    // the full export keeps every sample: as many X as Y values, the count the summary says
+    const std::string full = exportFieldStatements(d, FieldExportOptions{});
+    const std::size_t at = full.find("SPLINE/1\n");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t end = full.find("\nARRAY/", at);
+    const std::string spline = full.substr(at, end - at);
+    const std::size_t commas =
+        static_cast<std::size_t>(std::count(spline.begin(), spline.end(), ','));
+    const std::size_t said = c.fieldText.find("! (");
+    ASSERT_NE(said, std::string::npos);
+    EXPECT_EQ(std::to_string(commas / 2),
+              c.fieldText.substr(said + 3, c.fieldText.find(' ', said + 3) - said - 3));
+}
