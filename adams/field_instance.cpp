@@ -118,23 +118,7 @@ inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
     if (!(std::abs(dh) <= stepTolerance_ * cached_.hS)) [[unlikely]] {
         cached_ = model_.stepCoefficients(h, cachedDecays_.data());
         cached_.decays = cachedDecays_.data();
-        // -d decay_i/dh = decay_i / tau_i; d tangent/dh = (sum_i k_i decay_i - tangent) / h.
-        // A decay near 1 is taken as 1 + (expm1 - slope dh): a slow branch's update
-        // F d + c v (1 - d) turns an ulp of d into c v 1.1e-16 (its c v is the largest force
-        // of the network), so its first-order decay is rounded once, from an exact offset,
-        // as exp rounds the decay itself; a decay below 1/2 as d - slope dh.
-        double kd = 0.0;
-        const auto& br = model_.parameters().viscous.branches;
-        for (int i = 0; i < branches_; ++i) {
-            decaySlopes_[i] = cachedDecays_[i] * decayRates_[i];
-            const bool nearOne = cachedDecays_[i] >= 0.5;
-            decayBases_[i] = nearOne ? 1.0 : 0.0;
-            decayOffsets_[i] = nearOne
-                                   ? std::expm1(-h * br[i].kNPerMm / br[i].cNsPerMm)  // as exp's
-                                   : cachedDecays_[i];
-            kd += br[i].kNPerMm * cachedDecays_[i];
-        }
-        tangentSlope_ = (kd - cached_.networkTangentNPerMm) / h;
+        nearReady_ = false;
         for (int k = 0; k < 2; ++k) {
             near_[k] = cached_;
             near_[k].hS = 0.0;  // none yet
@@ -142,6 +126,8 @@ inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
         }
         return cached_;
     }
+    if (!nearReady_) [[unlikely]]
+        prepareNear();
     const int k = olderNear_;
     olderNear_ = 1 - k;
     double* decays = nearDecays_[k].data();
@@ -150,6 +136,28 @@ inline const core::StepCoefficients& FieldInstance::coefficientsFor(double h) {
     near_[k].hS = h;
     near_[k].networkTangentNPerMm = cached_.networkTangentNPerMm + tangentSlope_ * dh;
     return near_[k];
+}
+
+// The first-order coefficients about cached_.hS: -d decay_i/dh = decay_i / tau_i,
+// d tangent/dh = (sum_i k_i decay_i - tangent) / h. A decay near 1 is taken as
+// 1 + (expm1 - slope dh): a slow branch's update F d + c v (1 - d) turns an ulp of d into
+// c v 1.1e-16 (its c v is the largest force of the network), so its first-order decay is
+// rounded once, from an exact offset, as exp rounds the decay itself; a decay below 1/2 as
+// d - slope dh.
+void FieldInstance::prepareNear() {
+    const double h = cached_.hS;
+    double kd = 0.0;
+    const auto& br = model_.parameters().viscous.branches;
+    for (int i = 0; i < branches_; ++i) {
+        decaySlopes_[i] = cachedDecays_[i] * decayRates_[i];
+        const bool nearOne = cachedDecays_[i] >= 0.5;
+        decayBases_[i] = nearOne ? 1.0 : 0.0;
+        decayOffsets_[i] = nearOne ? std::expm1(-h * br[i].kNPerMm / br[i].cNsPerMm)  // as exp's
+                                   : cachedDecays_[i];
+        kd += br[i].kNPerMm * cachedDecays_[i];
+    }
+    tangentSlope_ = (kd - cached_.networkTangentNPerMm) / h;
+    nearReady_ = true;
 }
 
 // The step from `base` to (t, x) into `next` (base itself for a set-up pass's relaxed

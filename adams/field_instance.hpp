@@ -149,6 +149,11 @@ class FieldInstance {
     // decay_i = base_i + offset_i at the cached size: (1, expm1) near 1, else (0, decay)
     std::array<double, kMaxBranches> decayBases_{}, decayOffsets_{};
     double tangentSlope_ = 0.0;
+    // whether the slopes and offsets above belong to cached_: made on the first step near a
+    // newly computed size only (a solver that changes its step every step never pays their
+    // expm1s; a grid pays them once)
+    bool nearReady_ = false;
+    void prepareNear();
     // what the last two step sizes near cached_.hS are handed (decays in nearDecays_; hS 0:
     // none), and the one a third replaces
     std::array<core::StepCoefficients, 2> near_{};
