@@ -672,6 +672,19 @@ double fitObjective(const FitProblem& problem, const DirectionDesign& d,
 }
 
 namespace {
+// A later stage's result (r2) reported as the continuation of the first (out): its
+// evaluations added to the first's, and the first's start, before-figures, start notes and
+// start count, which the later stage (started from the first's optimum) does not know.
+void keepFirstStage(const FitResult& out, FitResult& r2) {
+    r2.evaluations += out.evaluations;
+    r2.objectiveStart = out.objectiveStart;
+    r2.before = out.before;
+    r2.loopsBefore = out.loopsBefore;
+    r2.startNotes.insert(r2.startNotes.begin(), out.startNotes.begin(), out.startNotes.end());
+    r2.starts = out.starts;
+    r2.startsAtOptimum = out.startsAtOptimum;
+}
+
 FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& data,
                  ProgressSink* sink);
 }  // namespace
@@ -1095,14 +1108,7 @@ FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& dat
                 out.evaluations += r2.evaluations;
                 break;
             }
-            r2.evaluations += out.evaluations;
-            r2.objectiveStart = out.objectiveStart;
-            r2.before = out.before;
-            r2.loopsBefore = out.loopsBefore;
-            r2.startNotes.insert(r2.startNotes.begin(), out.startNotes.begin(),
-                                 out.startNotes.end());
-            r2.starts = out.starts;
-            r2.startsAtOptimum = out.startsAtOptimum;
+            keepFirstStage(out, r2);
             out = std::move(r2);
             ++kept;
             stillFalling = better;
@@ -1140,14 +1146,7 @@ FitResult fitOne(const FitProblem& problem, const std::vector<MeasuredData>& dat
         if (r2.ok && r2.objectiveEnd < (1.0 - kOptionalGain) * out.objectiveEnd) {
             r2.optionalStage = "freed " + names + ": the objective fell from " +
                                num(out.objectiveEnd) + " to " + num(r2.objectiveEnd);
-            r2.evaluations += out.evaluations;
-            r2.objectiveStart = out.objectiveStart;
-            r2.before = out.before;
-            r2.loopsBefore = out.loopsBefore;
-            r2.startNotes.insert(r2.startNotes.begin(), out.startNotes.begin(),
-                                 out.startNotes.end());
-            r2.starts = out.starts;
-            r2.startsAtOptimum = out.startsAtOptimum;
+            keepFirstStage(out, r2);
             r2.status += "; " + r2.optionalStage;
             out = std::move(r2);
         } else {

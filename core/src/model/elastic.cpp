@@ -127,11 +127,7 @@ ElasticCurve::ElasticCurve(const ElasticParameters& p) : p_(p), k_(p.kNPerMm) {
         }
         // the unscaled table at zero: the point the sides scale about
         double unused = 0.0;
-        const double sp = p_.scalePos, sn = p_.scaleNeg;
-        p_.scalePos = p_.scaleNeg = 1.0;
-        t0_ = tableForceN(0.0, unused);
-        p_.scalePos = sp;
-        p_.scaleNeg = sn;
+        t0_ = unscaledTableForceN(0.0, unused);
         k_ = d.empty() ? 0.0 : tangentNPerMm(0.0);
         pos_ = neg_ = Side{0.0, 0.0, 0.0, 0.0, 0.0, kInf, 0.0};
         kinks_ = tx_;
@@ -149,7 +145,7 @@ ElasticCurve::ElasticCurve(const ElasticParameters& p) : p_(p), k_(p.kNPerMm) {
     kinks_.erase(std::unique(kinks_.begin(), kinks_.end()), kinks_.end());
 }
 
-double ElasticCurve::tableForceN(double xMm, double& tangent) const {
+double ElasticCurve::unscaledTableForceN(double xMm, double& tangent) const {
     const std::size_t n = tx_.size();
     double t, f;
     if (xMm <= tx_[0]) {
@@ -166,6 +162,13 @@ double ElasticCurve::tableForceN(double xMm, double& tangent) const {
         f = ta_[i] + h * (tb_[i] + h * (tc_[i] + h * td_[i]));
         t = tb_[i] + h * (2.0 * tc_[i] + 3.0 * h * td_[i]);
     }
+    tangent = t;
+    return f;
+}
+
+double ElasticCurve::tableForceN(double xMm, double& tangent) const {
+    double t;
+    const double f = unscaledTableForceN(xMm, t);
     const double s = xMm < 0.0 ? p_.scaleNeg : p_.scalePos;
     tangent = s * t;
     return t0_ + s * (f - t0_);

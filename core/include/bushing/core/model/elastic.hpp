@@ -94,7 +94,8 @@ class ElasticCurve {
         double capStartMm, capForceN;
     };
     static Side makeSide(double k, const ElasticSide& s);
-    double tableForceN(double xMm, double& tangent) const;
+    double unscaledTableForceN(double xMm, double& tangent) const;  // T(x), T'(x)
+    double tableForceN(double xMm, double& tangent) const;          // with the side scales
 
     ElasticParameters p_;
     double k_;
